@@ -1,0 +1,72 @@
+#include "controller/controller.hpp"
+
+#include <cmath>
+
+#include "sensors/accelerometer.hpp"
+
+namespace atmd {
+
+Controller::Controller(const ControllerConfig& cfg)
+    : cfg_(cfg), meter_(cfg_), window_(cfg_), output_(cfg_) {
+  cfg_.validate();
+  accel_scale_ = cfg_.accel_adc_full_scale_v / std::ldexp(1.0, cfg_.accel_adc_bits - 1) /
+                 cfg_.accel_sensitivity_v_per_g * kStandardGravity;
+  ref_scale_ = cfg_.ref_adc_full_scale_v / std::ldexp(1.0, cfg_.ref_adc_bits - 1);
+  accel_rail_hi_ = static_cast<std::int32_t>((1LL << (cfg_.accel_adc_bits - 1)) - 1);
+  accel_rail_lo_ = static_cast<std::int32_t>(-(1LL << (cfg_.accel_adc_bits - 1)));
+  reset();
+}
+
+void Controller::reset() {
+  meter_.reset();
+  for (int k = 0; k < 2; ++k) {
+    lpf_[k].reset();
+    vel_[k] = Integrator(integrator_pole(cfg_), cfg_.Ts);
+    pos_[k] = Integrator(integrator_pole(cfg_), cfg_.Ts);
+  }
+  window_.reset();
+  output_.reset();
+  active_ = compute_coefficients(cfg_, cfg_.fa_hz);  // until the first estimate
+  pending_ = active_;
+  pending_countdown_ = 0;
+}
+
+ChannelEstimates Controller::filter(int ch, double a) {
+  ChannelEstimates e;
+  e.a = lpf_[ch].step(a, active_.lpf);
+  e.v = vel_[ch].step(e.a);
+  e.x = pos_[ch].step(e.v);
+  return e;
+}
+
+ControllerOutputs Controller::step(const ControllerInputs& in) {
+  // Swap at the period boundary, before any sample of this period is used.
+  if (pending_countdown_ > 0 && --pending_countdown_ == 0) active_ = pending_;
+
+  ControllerOutputs o;
+  ControllerTrace& t = o.trace;
+  t.adc_clip = in.accel_table >= accel_rail_hi_ || in.accel_table <= accel_rail_lo_ ||
+               in.accel_absorber >= accel_rail_hi_ || in.accel_absorber <= accel_rail_lo_;
+  t.table = filter(0, in.accel_table * accel_scale_);
+  t.absorber = filter(1, in.accel_absorber * accel_scale_);
+
+  const PeriodEstimate& est = meter_.step(in.reference * ref_scale_);
+  if (est.updated) {
+    pending_ = compute_coefficients(cfg_, est.fe_hz);
+    pending_countdown_ = kCoefficientLatency;
+  }
+  t.fe_hz = est.fe_hz;
+  t.period_samples = est.period_samples;
+  t.fe_valid = est.valid;
+  t.ref_lost = est.ref_lost;
+  t.gains = active_.gains;
+
+  t.window_on = window_.update(active_.fe_hz, est.valid, active_.gains.feasible);
+  t.force_cmd = feedback_law(cfg_, active_.gains, t.table, t.absorber);
+  t.out = output_.step(t.force_cmd, t.window_on);
+  o.dac_code = t.out.dac_code;
+  o.active = t.out.ramp > 0.0;
+  return o;
+}
+
+}  // namespace atmd

@@ -1,0 +1,68 @@
+#pragma once
+// The floating-point controller: the whole FPGA signal chain in double, block
+// for block what hls/atmd_core computes in fixed point. One call per 20 us
+// control period: ADC codes in, DAC code out, every intermediate on the trace.
+#include <cstdint>
+
+#include "controller/coefficients.hpp"
+#include "controller/control_window.hpp"
+#include "controller/controller_config.hpp"
+#include "controller/feedback_law.hpp"
+#include "controller/integrator.hpp"
+#include "controller/lowpass.hpp"
+#include "controller/output_stage.hpp"
+#include "controller/period_meter.hpp"
+
+namespace atmd {
+
+struct ControllerInputs {
+  std::int32_t accel_table = 0;     // ADC code, a1
+  std::int32_t accel_absorber = 0;  // ADC code, a2
+  std::int32_t reference = 0;       // ADC code of the excitation reference
+};
+
+struct ControllerTrace {
+  double fe_hz = 0.0, period_samples = 0.0;
+  bool fe_valid = false, ref_lost = true;
+  ChannelEstimates table, absorber;
+  ScheduledGains gains;  // the set in force this period
+  double force_cmd = 0.0;
+  OutputResult out;
+  bool window_on = false;
+  bool adc_clip = false;  // an accelerometer code sits on a rail
+};
+
+struct ControllerOutputs {
+  std::int32_t dac_code = 0;
+  bool active = false;  // ramp > 0
+  ControllerTrace trace;
+};
+
+class Controller {
+ public:
+  // Slow-path results become active this many periods after the estimate that
+  // triggered them (the RTL coefficient engine's time budget; same in HLS).
+  static constexpr int kCoefficientLatency = 4;
+
+  explicit Controller(const ControllerConfig& cfg);
+  ControllerOutputs step(const ControllerInputs& in);
+  void reset();
+  [[nodiscard]] const ControllerConfig& config() const { return cfg_; }
+  [[nodiscard]] const CoefficientSet& coefficients() const { return active_; }
+
+ private:
+  ChannelEstimates filter(int ch, double accel_si);
+
+  ControllerConfig cfg_;
+  double accel_scale_, ref_scale_;  // code -> m/s^2, code -> V
+  std::int32_t accel_rail_hi_, accel_rail_lo_;
+  PeriodMeter meter_;
+  Lowpass lpf_[2];
+  Integrator vel_[2], pos_[2];
+  ControlWindow window_;
+  OutputStage output_;
+  CoefficientSet active_, pending_;
+  int pending_countdown_ = 0;
+};
+
+}  // namespace atmd

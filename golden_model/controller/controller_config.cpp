@@ -1,0 +1,99 @@
+#include "controller/controller_config.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "io/errors.hpp"
+
+namespace atmd {
+
+double ControllerConfig::m2() const {
+  const double wa = 2.0 * std::numbers::pi * fa_hz;
+  return k2 / (wa * wa);
+}
+
+namespace {
+void require(bool ok, const char* field, const char* what) {
+  if (!ok) throw InputError(std::string("controller.") + field + " " + what);
+}
+bool finite_pos(double v) { return std::isfinite(v) && v > 0.0; }
+bool finite_nonneg(double v) { return std::isfinite(v) && v >= 0.0; }
+}  // namespace
+
+void ControllerConfig::validate() const {
+  require(finite_pos(Ts), "Ts", "must be positive");
+  require(accel_adc_bits >= 8 && accel_adc_bits <= 31, "accel_adc_bits", "must be in 8..31");
+  require(finite_pos(accel_adc_full_scale_v), "accel_adc_full_scale_v", "must be positive");
+  require(finite_pos(accel_sensitivity_v_per_g), "accel_sensitivity_v_per_g", "must be positive");
+  require(finite_nonneg(accel_ac_corner_hz), "accel_ac_corner_hz", "must be >= 0");
+  require(ref_adc_bits >= 8 && ref_adc_bits <= 31, "ref_adc_bits", "must be in 8..31");
+  require(finite_pos(ref_adc_full_scale_v), "ref_adc_full_scale_v", "must be positive");
+  require(dac_bits >= 8 && dac_bits <= 24, "dac_bits", "must be in 8..24");
+  require(finite_pos(dac_full_scale_v), "dac_full_scale_v", "must be positive");
+  require(finite_nonneg(output_latency_s) && output_latency_s <= Ts, "output_latency_s",
+          "must be in [0, Ts]");
+  require(finite_nonneg(ref_hysteresis_v), "ref_hysteresis_v", "must be >= 0");
+  require(period_average >= 1 && period_average <= 8, "period_average", "must be in 1..8");
+  require(finite_pos(ref_timeout_s), "ref_timeout_s", "must be positive");
+  require(finite_pos(f_valid_min_hz) && std::isfinite(f_valid_max_hz) &&
+              f_valid_max_hz > f_valid_min_hz,
+          "f_valid_max_hz", "must exceed f_valid_min_hz > 0");
+  require(finite_pos(fa_hz), "fa_hz", "must be positive");
+  require(finite_pos(k2), "k2", "must be positive (negative stiffness is not an absorber)");
+  require(!beta_poly.empty() && beta_poly.size() <= 4, "beta_poly", "must have 1..4 coefficients");
+  for (double b : beta_poly) require(std::isfinite(b), "beta_poly", "must be finite");
+  require(std::isfinite(beta_poly_center_hz), "beta_poly_center_hz", "must be finite");
+  require(finite_pos(Kf), "Kf", "must be positive");
+  require(finite_pos(coil_L), "coil_L", "must be positive");
+  require(finite_pos(coil_R), "coil_R", "must be positive");
+  require(finite_nonneg(amp_Kp), "amp_Kp", "must be >= 0");
+  require(finite_pos(amp_gain_a_per_v), "amp_gain_a_per_v", "must be positive");
+  require(finite_pos(ideal_force_n_per_v), "ideal_force_n_per_v", "must be positive");
+  require(finite_pos(force_limit_n), "force_limit_n", "must be positive");
+  require(finite_pos(hpf_hz) && hpf_hz < 20.0, "hpf_hz", "must be in (0, 20) Hz");
+  require(std::isfinite(lpf_lead), "lpf_lead", "must be finite (negative: derive)");
+  require(std::isfinite(lpf_lag), "lpf_lag", "must be finite (negative: derive)");
+  require(finite_pos(lpf_fc_min_hz) && std::isfinite(lpf_fc_max_hz) &&
+              lpf_fc_max_hz > lpf_fc_min_hz && lpf_fc_max_hz < 0.25 / Ts,
+          "lpf_fc_max_hz", "must exceed lpf_fc_min_hz > 0 and stay below fs/4");
+  require(finite_pos(window_lo_hz) && std::isfinite(window_hi_hz) && window_hi_hz > window_lo_hz,
+          "window_hi_hz", "must exceed window_lo_hz > 0 (window inverted?)");
+  require(finite_nonneg(window_edge_tol_hz), "window_edge_tol_hz", "must be >= 0");
+  require(finite_nonneg(window_hysteresis_hz) && window_hysteresis_hz >= window_edge_tol_hz,
+          "window_hysteresis_hz", "must be >= window_edge_tol_hz");
+  require(finite_nonneg(ramp_time_s), "ramp_time_s", "must be >= 0");
+  require(finite_pos(guard_m1), "guard_m1", "must be positive");
+  require(finite_pos(guard_k1), "guard_k1", "must be positive");
+  require(finite_nonneg(guard_c1), "guard_c1", "must be >= 0");
+  require(finite_nonneg(guard_c2), "guard_c2", "must be >= 0");
+  require(finite_nonneg(guard_sigma), "guard_sigma", "must be >= 0");
+  require(finite_pos(i_limit_a), "i_limit_a", "must be positive");
+}
+
+ControllerConfig rig_controller_defaults() { return ControllerConfig{}; }
+
+ControllerConfig engine_controller_defaults() {
+  ControllerConfig c;
+  c.k2 = 986960.0;
+  c.fa_hz = 49.999989;  // sqrt(986960 / 10) / 2 pi
+  c.beta_poly = {-2.7};
+  c.actuator = Actuator::IdealForce;
+  c.window_lo_hz = 47.0;
+  c.window_hi_hz = 53.0;
+  c.guard_m1 = 50.0;
+  c.guard_k1 = 9477.0;
+  c.guard_c1 = 60.0;
+  c.guard_c2 = 2.7;
+  return c;
+}
+
+const char* to_string(Feedback f) { return f == Feedback::Position ? "position" : "acceleration"; }
+const char* to_string(Measurement m) {
+  return m == Measurement::Relative ? "relative" : "absolute";
+}
+const char* to_string(Actuator a) {
+  return a == Actuator::VcmCurrentAmplifier ? "vcm" : "ideal_force";
+}
+
+}  // namespace atmd

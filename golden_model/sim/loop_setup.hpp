@@ -1,0 +1,39 @@
+#pragma once
+// Everything one closed-loop run needs: which plant, its parameters, the
+// sensors and converters at the FPGA boundary, the controller and the
+// excitation frequency profile.
+#include <cstdint>
+#include <functional>
+
+#include "controller/controller_config.hpp"
+#include "plant/engine_plant.hpp"
+#include "plant/rig_plant.hpp"
+#include "sensors/accelerometer.hpp"
+#include "sensors/adc.hpp"
+#include "sensors/dac.hpp"
+
+namespace atmd {
+
+enum class PlantKind { Rig, Engine };
+
+struct BoundarySetup {
+  Accelerometer accel;
+  Adc accel_adc{24, 7.1};
+  Adc ref_adc{24, 10.0};
+  Dac dac{16, 10.0};
+  double engine_ref_amplitude_v = 5.0;  // engine: scaled grid voltage into the ref ADC
+  double ref_noise_v = 0.0;             // white noise on the reference (std per sample)
+  std::uint64_t seed = 1;
+};
+
+struct LoopSetup {
+  PlantKind kind = PlantKind::Rig;
+  RigParams rig;
+  EngineParams engine;
+  BoundarySetup boundary;
+  ControllerConfig controller;
+  bool control = true;  // false: the controller runs but its output is not applied
+  std::function<double(double)> fe_of_t = [](double) { return 50.0; };  // excitation [Hz]
+};
+
+}  // namespace atmd
