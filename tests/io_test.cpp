@@ -148,6 +148,7 @@ TEST_F(IoCsvRoundTrip, WriterRejectsBadColumnNames) {
   EXPECT_THROW(CsvWriter(dir_ / "x.csv", {"#a"}), std::invalid_argument);
   EXPECT_THROW(CsvWriter(dir_ / "x.csv", {" a"}), std::invalid_argument);
   EXPECT_THROW(CsvWriter(dir_ / "x.csv", {""}), std::invalid_argument);
+  EXPECT_THROW(CsvWriter(dir_ / "x.csv", {"\"q\""}), std::invalid_argument);
   EXPECT_TRUE(entries().empty());  // failed writers leave nothing behind
 }
 

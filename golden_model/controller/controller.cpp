@@ -31,6 +31,32 @@ void Controller::reset() {
   pending_countdown_ = 0;
 }
 
+void Controller::reconfigure(const ControllerConfig& cfg) {
+  cfg.validate();
+  const bool boundary_same = cfg.accel_adc_bits == cfg_.accel_adc_bits &&
+                             cfg.accel_adc_full_scale_v == cfg_.accel_adc_full_scale_v &&
+                             cfg.accel_sensitivity_v_per_g == cfg_.accel_sensitivity_v_per_g &&
+                             cfg.ref_adc_bits == cfg_.ref_adc_bits &&
+                             cfg.ref_adc_full_scale_v == cfg_.ref_adc_full_scale_v;
+  cfg_ = cfg;
+  if (!boundary_same) {
+    accel_scale_ = cfg_.accel_adc_full_scale_v / std::ldexp(1.0, cfg_.accel_adc_bits - 1) /
+                   cfg_.accel_sensitivity_v_per_g * kStandardGravity;
+    ref_scale_ = cfg_.ref_adc_full_scale_v / std::ldexp(1.0, cfg_.ref_adc_bits - 1);
+    accel_rail_hi_ = static_cast<std::int32_t>((1LL << (cfg_.accel_adc_bits - 1)) - 1);
+    accel_rail_lo_ = static_cast<std::int32_t>(-(1LL << (cfg_.accel_adc_bits - 1)));
+  }
+  meter_.retune(cfg_);
+  for (int k = 0; k < 2; ++k) {
+    vel_[k].retune(integrator_pole(cfg_), cfg_.Ts);
+    pos_[k].retune(integrator_pole(cfg_), cfg_.Ts);
+  }
+  output_.retune(cfg_);
+  const double fe = meter_.estimate().valid ? meter_.estimate().fe_hz : active_.fe_hz;
+  pending_ = compute_coefficients(cfg_, fe);
+  pending_countdown_ = kCoefficientLatency;
+}
+
 ChannelEstimates Controller::filter(int ch, double a) {
   ChannelEstimates e;
   e.a = lpf_[ch].step(a, active_.lpf);

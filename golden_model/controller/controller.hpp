@@ -45,8 +45,16 @@ class Controller {
   static constexpr int kCoefficientLatency = 4;
 
   explicit Controller(const ControllerConfig& cfg);
+  // Blocks hold a pointer to cfg_: no copies.
+  Controller(const Controller&) = delete;
+  Controller& operator=(const Controller&) = delete;
   ControllerOutputs step(const ControllerInputs& in);
   void reset();
+  // A configuration write in mid-run: validated first (InputError leaves the
+  // running configuration untouched), then the filters keep their state and a
+  // coefficient set for the current estimate is computed and swapped in whole
+  // after the usual slow-path latency, like any new frequency estimate.
+  void reconfigure(const ControllerConfig& cfg);
   [[nodiscard]] const ControllerConfig& config() const { return cfg_; }
   [[nodiscard]] const CoefficientSet& coefficients() const { return active_; }
 

@@ -20,6 +20,10 @@ class Integrator {
     return y_;
   }
   void reset() { y_ = 0.0; }
+  void retune(double pole, double gain) {  // keeps the state: no bump on reconfiguration
+    p_ = pole;
+    g_ = gain;
+  }
   [[nodiscard]] double value() const { return y_; }
 
  private:

@@ -5,7 +5,10 @@
 
 namespace atmd {
 
-OutputStage::OutputStage(const ControllerConfig& cfg) : cfg_(&cfg) {
+OutputStage::OutputStage(const ControllerConfig& cfg) { retune(cfg); }
+
+void OutputStage::retune(const ControllerConfig& cfg) {
+  cfg_ = &cfg;
   ramp_step_ = cfg.ramp_time_s > 0 ? cfg.Ts / cfg.ramp_time_s : 1.0;
   volts_per_unit_ = cfg.actuator == Actuator::VcmCurrentAmplifier ? 1.0 / cfg.amp_gain_a_per_v
                                                                   : 1.0 / cfg.ideal_force_n_per_v;

@@ -22,6 +22,7 @@ class OutputStage {
   explicit OutputStage(const ControllerConfig& cfg);
   OutputResult step(double force_cmd_n, bool window_on);
   void reset() { ramp_ = 0.0; }
+  void retune(const ControllerConfig& cfg);  // keeps the ramp where it is
 
  private:
   const ControllerConfig* cfg_;

@@ -12,6 +12,19 @@ PeriodMeter::PeriodMeter(const ControllerConfig& cfg)
       n_avg_(cfg.period_average),
       timeout_samples_(std::lround(cfg.ref_timeout_s / cfg.Ts)) {}
 
+void PeriodMeter::retune(const ControllerConfig& cfg) {
+  const int old_avg = n_avg_;
+  hysteresis_ = cfg.ref_hysteresis_v;
+  p_min_ = 1.0 / (cfg.f_valid_max_hz * cfg.Ts);
+  p_max_ = 1.0 / (cfg.f_valid_min_hz * cfg.Ts);
+  Ts_ = cfg.Ts;
+  n_avg_ = cfg.period_average;
+  timeout_samples_ = std::lround(cfg.ref_timeout_s / cfg.Ts);
+  if (n_avg_ != old_avg) {
+    head_ = good_ = 0;
+  }
+}
+
 void PeriodMeter::reset() {
   armed_ = have_prev_ = have_crossing_ = false;
   prev_ = 0.0;

@@ -32,6 +32,9 @@ class PeriodMeter {
   explicit PeriodMeter(const ControllerConfig& cfg);
   PeriodEstimate step(double ref_volts);
   void reset();
+  // New limits/hysteresis/averaging; the measurement in progress carries on
+  // (a changed averaging length restarts the average).
+  void retune(const ControllerConfig& cfg);
   [[nodiscard]] const PeriodEstimate& estimate() const { return est_; }
 
  private:

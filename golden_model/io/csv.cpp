@@ -49,11 +49,11 @@ std::string where(const std::string& source, std::size_t line) {
 
 void check_column_name(const std::string& name) {
   if (name.empty()) throw std::invalid_argument("CsvWriter: empty column name");
-  if (name.find_first_of(",\r\n") != std::string::npos || name.front() == '#' ||
+  if (name.find_first_of(",\"\r\n") != std::string::npos || name.front() == '#' ||
       trim(name).size() != name.size()) {
     throw std::invalid_argument("CsvWriter: column name '" + name +
-                                "' must not contain ',' or line breaks, start with '#' or "
-                                "have surrounding spaces");
+                                "' must not contain ',', '\"' or line breaks, start with '#' "
+                                "or have surrounding spaces");
   }
 }
 

@@ -21,8 +21,9 @@ namespace atmd {
 
 class CsvWriter {
  public:
-  // Column names must be non-empty, unique, must not contain ',', '\r', '\n'
-  // or start with '#' (std::invalid_argument otherwise). Each comment becomes
+  // Column names must be non-empty and unique, without ',', '"', line breaks,
+  // a leading '#' or surrounding spaces, so that read_csv gives them back
+  // unchanged (std::invalid_argument otherwise). Each comment becomes
   // a "# <text>" line before the header (multi-line text gives several lines).
   // Throws InputError if the file cannot be created (see AtomicFile).
   CsvWriter(const std::filesystem::path& path, std::vector<std::string> columns,

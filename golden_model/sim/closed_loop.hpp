@@ -18,12 +18,15 @@ class ControllerPort {
  public:
   virtual ~ControllerPort() = default;
   virtual ControllerOutputs step(const ControllerInputs& in) = 0;
+  // Configuration write in mid-run (InputError if rejected).
+  virtual void reconfigure(const ControllerConfig& cfg) = 0;
 };
 
 class FloatControllerPort final : public ControllerPort {
  public:
   explicit FloatControllerPort(const ControllerConfig& cfg) : c_(cfg) {}
   ControllerOutputs step(const ControllerInputs& in) override { return c_.step(in); }
+  void reconfigure(const ControllerConfig& cfg) override { c_.reconfigure(cfg); }
   Controller& controller() { return c_; }
 
  private:

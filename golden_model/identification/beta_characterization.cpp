@@ -1,0 +1,107 @@
+#include "identification/beta_characterization.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <thread>
+
+#include "analysis/sine_fit.hpp"
+#include "analysis/steady_state.hpp"
+#include "controller/scheduler.hpp"
+#include "controller/stability_guard.hpp"
+#include "sim/closed_loop.hpp"
+
+namespace atmd {
+
+namespace {
+
+BetaPoint characterize_at(const LoopSetup& base, double fe, const BetaCharacterizationOptions& opt) {
+  LoopSetup s = base;
+  s.fe_of_t = [fe](double) { return fe; };
+  s.control = true;
+  ControllerConfig cfg = s.controller;
+  cfg.feedback = Feedback::Position;
+  const double r = fe / cfg.fa_hz;
+  const GuardResult guard = stability_beta_min(cfg, 0.0, cfg.k2 * (r * r - 1.0));
+  BetaPoint pt;
+  pt.fe_hz = fe;
+  pt.beta_min = guard.beta_min;
+  const double lo = guard.beta_min + opt.margin;
+  double beta = std::max(-cfg.guard_c2, lo);
+  cfg.beta_poly = {beta};
+  s.controller = cfg;
+  ClosedLoop loop(s, std::make_unique<FloatControllerPort>(cfg));
+  const double Ts = cfg.Ts;
+  auto run = [&](double seconds) {
+    for (long k = 0, n = std::lround(seconds / Ts); k < n; ++k) loop.step();
+  };
+  auto measure = [&] {
+    SineFit fit;
+    for (long k = 0, n = std::lround(opt.measure_s / Ts); k < n; ++k) {
+      const LoopSample& x = loop.step();
+      fit.add(x.phase, x.a1);
+    }
+    return fit.amplitude();
+  };
+  auto set_beta = [&](double b) {
+    cfg.beta_poly = {b};
+    loop.controller().reconfigure(cfg);
+    run(opt.resettle_s);
+  };
+  run(opt.settle_s);
+  std::complex<double> a_prev = measure();
+  double b_prev = beta;
+  beta = std::max(beta - 0.5, lo);
+  if (beta == b_prev) beta = b_prev + 0.5;
+  set_beta(beta);
+  std::complex<double> a = measure();
+  int it = 1;
+  for (; it < opt.max_iterations; ++it) {
+    const std::complex<double> v = (a - a_prev) / (beta - b_prev);
+    if (std::norm(v) == 0.0) break;
+    double next = beta - std::real(std::conj(v) * a) / std::norm(v);
+    next = std::clamp(next, lo, beta + 5.0);
+    pt.at_guard = next <= lo;
+    if (std::abs(next - beta) < opt.tolerance) break;
+    b_prev = beta;
+    a_prev = a;
+    beta = next;
+    set_beta(beta);
+    a = measure();
+  }
+  pt.beta = beta;
+  pt.a1_amp = std::abs(a);
+  pt.iterations = it;
+  return pt;
+}
+
+}  // namespace
+
+BetaCharacterization characterize_beta(const LoopSetup& setup, const BetaCharacterizationOptions& opt,
+                                       const std::function<void(size_t, size_t)>& progress) {
+  const std::vector<double> freqs = frequency_grid(opt.f_lo_hz, opt.f_hi_hz, opt.step_hz);
+  BetaCharacterization res;
+  res.points.resize(freqs.size());
+  std::atomic<size_t> next{0}, done{0};
+  auto work = [&](bool report) {
+    for (size_t i; (i = next.fetch_add(1)) < freqs.size();) {
+      res.points[i] = characterize_at(setup, freqs[i], opt);
+      done.fetch_add(1);
+      if (report && progress) progress(done.load(), freqs.size());
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::max(1, opt.threads); ++t) pool.emplace_back(work, false);
+  work(true);
+  for (auto& t : pool) t.join();
+  if (progress) progress(freqs.size(), freqs.size());
+  std::vector<double> f, b;
+  for (const auto& p : res.points) {
+    f.push_back(p.fe_hz);
+    b.push_back(p.beta);
+  }
+  res.fit = polyfit(f, b, opt.degree, setup.controller.beta_poly_center_hz);
+  return res;
+}
+
+}  // namespace atmd
