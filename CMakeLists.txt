@@ -21,8 +21,10 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
 
 add_subdirectory(golden_model)
+add_subdirectory(hls)
 add_subdirectory(app)
 
 if(ATMD_BUILD_TESTS)

@@ -1,1 +1,97 @@
-int main() { return 0; }
+// atmd: the command-line front end of the golden model. One subcommand per
+// job; every job reads the same config file, writes CSV/PNG into --out and
+// prints a summary (or, with --json, one JSON document on stdout).
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "io/errors.hpp"
+
+int main(int argc, char** argv) {
+  using namespace atmd;
+  CLI::App app{"atmd - golden model, scenarios and tools of the ATMD FPGA controller core"};
+  app.require_subcommand(1);
+  CommonOptions common;
+  auto add_common = [&](CLI::App* sub) {
+    sub->add_option("--config", common.config, "configuration file (JSON with comments)")
+        ->check(CLI::ExistingFile);
+    sub->add_option("--out", common.out, "output folder for CSV, PNG and reports")->capture_default_str();
+    sub->add_flag("--json", common.json, "print one machine-readable JSON summary on stdout");
+    sub->add_option("--threads", common.threads, "worker threads")->capture_default_str()->check(CLI::Range(1, 64));
+    sub->add_flag("--no-progress", common.no_progress, "never draw progress bars");
+  };
+
+  std::vector<std::string> names;
+  auto* sc = app.add_subcommand("scenario", "run named experiments of the paper (or 'all'; 'list' lists them)");
+  sc->add_option("names", names, "scenario names")->required();
+  add_common(sc);
+
+  FrfOptions frf;
+  auto* fr = app.add_subcommand("frf", "exact frequency response of a plant, passive or with control");
+  fr->add_option("--plant", frf.plant, "rig or engine")->check(CLI::IsMember({"rig", "engine"}))->capture_default_str();
+  fr->add_option("--controlled", frf.controlled_hz, "controller frozen at this design frequency [Hz]");
+  fr->add_option("--from", frf.from_hz, "first frequency [Hz]")->capture_default_str();
+  fr->add_option("--to", frf.to_hz, "last frequency [Hz]")->capture_default_str();
+  fr->add_option("--points", frf.points, "number of frequencies (linear)")->capture_default_str()->check(CLI::Range(2, 1000000));
+  fr->add_flag("--coil-open", frf.coil_open, "rig: VCM coil open");
+  add_common(fr);
+
+  IdentifyOptions id;
+  auto* idn = app.add_subcommand("identify", "identification procedures on measured data (CSV in, result out)");
+  idn->require_subcommand(1);
+  auto* sp = idn->add_subcommand("spring", "stiffness and dynamic mass from added-mass peak frequencies (eq. 8)");
+  sp->add_option("csv", id.csv, "CSV with columns added_mass_kg, frequency_hz")->required()->check(CLI::ExistingFile);
+  sp->add_option("--target-hz", id.target_hz, "tuning target for the mass to add")->capture_default_str();
+  add_common(sp);
+  auto* dm = idn->add_subcommand("damping", "damping by reverse fit of the transmissibility");
+  dm->add_option("csv", id.csv, "CSV with columns frequency_hz, transmissibility [, phase_rad]")
+      ->required()->check(CLI::ExistingFile);
+  dm->add_option("--mass", id.mass, "absorber dynamic mass [kg]")->required();
+  dm->add_option("--stiffness", id.stiffness, "absorber stiffness [N/m]; omit to fit it too");
+  add_common(dm);
+  auto* bf = idn->add_subcommand("beta-fit", "eq. 9 polynomial fit of characterized beta(f)");
+  bf->add_option("csv", id.csv, "CSV with columns fe_hz, beta")->required()->check(CLI::ExistingFile);
+  bf->add_option("--degree", id.degree, "polynomial degree")->capture_default_str()->check(CLI::Range(0, 3));
+  add_common(bf);
+
+  bool print_default = false;
+  std::string check_file;
+  auto* cf = app.add_subcommand("config", "print the commented default configuration, or check a file");
+  cf->add_flag("--default", print_default, "print the commented default configuration");
+  cf->add_option("--check", check_file, "validate a configuration file");
+
+  auto* demo = app.add_subcommand("demo", "the main job: every scenario, the tables, plots and a report");
+  add_common(demo);
+
+  int bench_repeats = 3;
+  auto* bench = app.add_subcommand("bench", "benchmark: the 60 s Fig. 20 closed loop (3 million periods)");
+  bench->add_option("--repeats", bench_repeats, "runs (median reported)")->capture_default_str()->check(CLI::Range(1, 100));
+  add_common(bench);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    if (sc->parsed()) return run_scenarios(common, names);
+    if (fr->parsed()) return run_frf(common, frf);
+    if (sp->parsed()) return run_identify_spring(common, id);
+    if (dm->parsed()) return run_identify_damping(common, id);
+    if (bf->parsed()) return run_identify_beta(common, id);
+    if (cf->parsed()) return run_config(print_default, check_file);
+    if (demo->parsed()) return run_demo(common);
+    if (bench->parsed()) return run_bench(common, bench_repeats);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "atmd: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "atmd: internal error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

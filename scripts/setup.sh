@@ -10,6 +10,7 @@ packages=(
   libgtest-dev googletest  # unit tests (find_package(GTest))
   libbenchmark-dev         # throughput benchmarks (outside CI)
   nlohmann-json3-dev       # config files (JSON with comments) and --json output
+  libcli11-dev             # command-line parsing of the atmd tool
   libsystemc-dev           # sc_fixed: oracle for the fixed-point type tests
   verilator iverilog       # RTL simulation (two independent simulators)
   yosys nextpnr-ice40 fpga-icestorm  # synthesis, iCE40 place and route

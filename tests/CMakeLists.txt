@@ -7,3 +7,17 @@ foreach(src IN LISTS ATMD_TEST_SOURCES)
   target_link_libraries(${name} PRIVATE atmd_golden GTest::gtest_main atmd_warnings)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS golden)
 endforeach()
+
+# fixed_point_test checks hls/fixed against SystemC's sc_fixed (libsystemc-dev). Only the
+# datatypes are used, no simulation; the library still wants an sc_main, which the test defines.
+# C++17 because the library was built with it and its headers check the API version.
+find_path(SYSTEMC_INCLUDE_DIR NAMES systemc)
+find_library(SYSTEMC_LIBRARY NAMES systemc)
+if(NOT SYSTEMC_INCLUDE_DIR OR NOT SYSTEMC_LIBRARY)
+  message(FATAL_ERROR "fixed_point_test needs SystemC (apt-get install libsystemc-dev)")
+endif()
+set_target_properties(fixed_point_test PROPERTIES CXX_STANDARD 17)
+target_include_directories(fixed_point_test SYSTEM PRIVATE ${SYSTEMC_INCLUDE_DIR})
+target_include_directories(fixed_point_test PRIVATE ${CMAKE_SOURCE_DIR}/hls)
+target_compile_definitions(fixed_point_test PRIVATE SC_INCLUDE_FX)
+target_link_libraries(fixed_point_test PRIVATE ${SYSTEMC_LIBRARY})

@@ -117,6 +117,12 @@ SampledLoopModel::Loop SampledLoopModel::build(double f) const {
 }
 
 std::complex<double> SampledLoopModel::response(const std::string& output, double f) const {
+  return solve(f, output);
+}
+
+std::complex<double> SampledLoopModel::held_input_response(double f) const { return solve(f, ""); }
+
+std::complex<double> SampledLoopModel::solve(double f, const std::string& output) const {
   const Loop L = build(f);
   const double w = 2.0 * std::numbers::pi * f, T = setup_.controller.Ts;
   const int n = L.n_plant, N = static_cast<int>(L.A.rows());
@@ -131,6 +137,8 @@ std::complex<double> SampledLoopModel::response(const std::string& output, doubl
   B.head(n) += E;
   const Eigen::VectorXcd xi =
       (z * Eigen::MatrixXcd::Identity(N, N) - L.A.cast<cd>()).partialPivLu().solve(B);
+  // The held input u[n-1] is a loop state; its phasor times z is u[n].
+  if (output.empty()) return xi(n) * z;
   const int row = L.plant.output_index(output);
   return (L.C.row(row).cast<cd>() * xi)(0) + L.Dexc(N + row, 0);
 }

@@ -40,6 +40,8 @@ class SampledLoopModel {
   // per unit excitation amplitude (Vs [V] for the rig, F [N] for the engine),
   // at the sample instants, for excitation at f (plant damping taken at f).
   [[nodiscard]] std::complex<double> response(const std::string& output, double f_hz) const;
+  // Steady-state phasor of the held actuator input (i_ref [A] or Fa [N]).
+  [[nodiscard]] std::complex<double> held_input_response(double f_hz) const;
   // Eigenvalues of the discrete closed loop with the plant at frequency f.
   [[nodiscard]] Eigen::VectorXcd eigenvalues(double f_hz) const;
   [[nodiscard]] double spectral_radius(double f_hz) const;
@@ -55,6 +57,7 @@ class SampledLoopModel {
     int n_plant = 0;
   };
   [[nodiscard]] Loop build(double f_hz) const;
+  [[nodiscard]] std::complex<double> solve(double f_hz, const std::string& output) const;
 
   LoopSetup setup_;
   double fe_design_;

@@ -12,6 +12,7 @@ namespace atmd {
 SteadyStateMetrics measure_steady_state(const LoopSetup& s0, double fe, const SteadyStateOptions& opt) {
   LoopSetup s = s0;
   s.fe_of_t = [fe](double) { return fe; };
+  s.start_steady = true;
   ClosedLoop loop(s, std::make_unique<FloatControllerPort>(s.controller));
   const double Ts = s.controller.Ts;
   const long n_settle = std::lround(opt.settle_s / Ts), n_meas = std::lround(opt.measure_s / Ts);

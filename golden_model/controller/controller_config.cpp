@@ -77,7 +77,16 @@ ControllerConfig engine_controller_defaults() {
   ControllerConfig c;
   c.k2 = 986960.0;
   c.fa_hz = 49.999989;  // sqrt(986960 / 10) / 2 pi
-  c.beta_poly = {-2.7};
+  // Not -c2: the engine mounts damp the coupled modes so little that the
+  // sampled chain's phase drift between fe and the mode ~5 Hz above it (a few
+  // mrad, times gamma ~ 1e5 N/m) would undamp that mode at 53 Hz if all of
+  // c2 = 2.7 Ns/m were removed (closed-loop eigenvalues, analysis/frf.hpp).
+  // Keeping 0.7 Ns/m costs nothing the grid code needs: |x1| stays < 0.25 um.
+  c.beta_poly = {-2.0};
+  // The mounts' 2 Hz mode would sit in the phase lead of a 2.5 Hz high-pass,
+  // where the large negative gamma below 50 Hz turns that lead into negative
+  // damping; a 0.5 Hz corner keeps the estimator phase-flat at 2 Hz.
+  c.hpf_hz = 0.5;
   c.actuator = Actuator::IdealForce;
   c.window_lo_hz = 47.0;
   c.window_hi_hz = 53.0;
@@ -85,6 +94,10 @@ ControllerConfig engine_controller_defaults() {
   c.guard_k1 = 9477.0;
   c.guard_c1 = 60.0;
   c.guard_c2 = 2.7;
+  // The mounts damp the 2 Hz mode at only ~0.6 1/s and, with the absorber
+  // damping removed, the 55 Hz mode decays through c1 alone: 0.05 1/s still
+  // admits beta = -c2 (the bound is -3.5 Ns/m there).
+  c.guard_sigma = 0.05;
   return c;
 }
 

@@ -29,7 +29,7 @@ struct ControllerConfig {
 
   // --- period measurement --------------------------------------------------
   double ref_hysteresis_v = 0.1;  // zero-crossing hysteresis band +-
-  int period_average = 2;         // periods averaged (1..8)
+  int period_average = 1;         // periods averaged (1..8); 1 keeps a frequency step < 1 s to 40 dB
   double ref_timeout_s = 0.1;     // no crossing for this long: reference lost
   double f_valid_min_hz = 20.0;   // periods outside this range are rejected
   double f_valid_max_hz = 100.0;

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <thread>
 
+#include "analysis/frf.hpp"
 #include "analysis/sine_fit.hpp"
+#include "identification/brent_minimize.hpp"
 #include "analysis/steady_state.hpp"
 #include "controller/scheduler.hpp"
 #include "controller/stability_guard.hpp"
@@ -13,7 +15,42 @@
 
 namespace atmd {
 
+double stability_limited_beta(const LoopSetup& setup, double fe, double min_decay, double lo,
+                              double hi) {
+  auto decays = [&](double b) {
+    LoopSetup s = setup;
+    s.controller.feedback = Feedback::Position;
+    s.controller.beta_poly = {b};
+    const double rho = SampledLoopModel(s, fe).spectral_radius(fe);
+    return (1.0 - rho) / s.controller.Ts >= min_decay;
+  };
+  // The decay rate is not monotone in beta (modes trade places), so walk down
+  // from the well-damped end and bisect only inside the first failing step:
+  // the answer is the edge of the stable range that contains beta_hi.
+  if (!decays(hi)) return hi;  // nothing stable enough in range: the largest
+  constexpr double kStep = 0.05;
+  double good = hi;
+  while (good - kStep > lo && decays(good - kStep)) good -= kStep;
+  if (good - kStep <= lo && decays(lo)) return lo;
+  double bad = std::max(lo, good - kStep);
+  for (int it = 0; it < 20; ++it) {
+    const double mid = 0.5 * (good + bad);
+    (decays(mid) ? good : bad) = mid;
+  }
+  return good;
+}
+
 namespace {
+
+// A least-squares polynomial may dip below a point's stability bound between
+// or at the points where the bound was active; lift it by the worst dip.
+void respect_bounds(BetaCharacterization& res) {
+  double lift = 0.0;
+  for (const auto& p : res.points)
+    lift = std::max(lift, std::max(p.beta_min, p.beta_stable) - polyval(res.fit, p.fe_hz));
+  if (lift > 0.0) res.fit.coefficients(0) += lift;
+  res.fit_lift = lift;
+}
 
 BetaPoint characterize_at(const LoopSetup& base, double fe, const BetaCharacterizationOptions& opt) {
   LoopSetup s = base;
@@ -26,7 +63,8 @@ BetaPoint characterize_at(const LoopSetup& base, double fe, const BetaCharacteri
   BetaPoint pt;
   pt.fe_hz = fe;
   pt.beta_min = guard.beta_min;
-  const double lo = guard.beta_min + opt.margin;
+  pt.beta_stable = stability_limited_beta(s, fe, opt.min_decay_per_s, guard.beta_min, cfg.guard_c2);
+  const double lo = std::max(guard.beta_min, pt.beta_stable) + opt.margin;
   double beta = std::max(-cfg.guard_c2, lo);
   cfg.beta_poly = {beta};
   s.controller = cfg;
@@ -77,6 +115,42 @@ BetaPoint characterize_at(const LoopSetup& base, double fe, const BetaCharacteri
 
 }  // namespace
 
+BetaCharacterization characterize_beta_model(const LoopSetup& setup,
+                                             const BetaCharacterizationOptions& opt) {
+  BetaCharacterization res;
+  std::vector<double> f, b;
+  for (double fe : frequency_grid(opt.f_lo_hz, opt.f_hi_hz, opt.step_hz)) {
+    LoopSetup s = setup;
+    s.controller.feedback = Feedback::Position;
+    const double r = fe / s.controller.fa_hz;
+    const GuardResult guard = stability_beta_min(s.controller, 0.0, s.controller.k2 * (r * r - 1.0));
+    BetaPoint pt;
+    pt.fe_hz = fe;
+    pt.beta_min = guard.beta_min;
+    pt.beta_stable =
+        stability_limited_beta(s, fe, opt.min_decay_per_s, guard.beta_min, s.controller.guard_c2);
+    const double lo = std::max(guard.beta_min, pt.beta_stable) + opt.margin;
+    auto a1 = [&](double beta) {
+      LoopSetup t = s;
+      t.controller.beta_poly = {beta};
+      return std::abs(SampledLoopModel(t, fe).response("a1", fe));
+    };
+    BrentOptions bo;
+    bo.tol_x = opt.tolerance;
+    const BrentResult m = brent_minimize(a1, lo, lo + 2.0 * s.controller.guard_c2 + 5.0, bo);
+    pt.beta = m.x - lo < 2.0 * opt.tolerance ? lo : m.x;
+    pt.at_guard = pt.beta == lo;
+    pt.a1_amp = a1(pt.beta);
+    pt.iterations = m.evaluations;
+    res.points.push_back(pt);
+    f.push_back(fe);
+    b.push_back(pt.beta);
+  }
+  res.fit = polyfit(f, b, opt.degree, setup.controller.beta_poly_center_hz);
+  respect_bounds(res);
+  return res;
+}
+
 BetaCharacterization characterize_beta(const LoopSetup& setup, const BetaCharacterizationOptions& opt,
                                        const std::function<void(size_t, size_t)>& progress) {
   const std::vector<double> freqs = frequency_grid(opt.f_lo_hz, opt.f_hi_hz, opt.step_hz);
@@ -101,6 +175,7 @@ BetaCharacterization characterize_beta(const LoopSetup& setup, const BetaCharact
     b.push_back(p.beta);
   }
   res.fit = polyfit(f, b, opt.degree, setup.controller.beta_poly_center_hz);
+  respect_bounds(res);
   return res;
 }
 

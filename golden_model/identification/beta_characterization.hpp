@@ -27,6 +27,10 @@ struct BetaCharacterizationOptions {
   int max_iterations = 8;
   double tolerance = 1e-4;  // beta change that ends the search [Ns/m]
   double margin = 0.0;      // keep beta this far above the guard's bound [Ns/m]
+  // Every closed-loop pole of the exact sampled loop (analysis/frf.hpp) must
+  // decay at least this fast [1/s]: the paper's "slight damping to ensure
+  // stability", made explicit. The bound is found by bisection on beta.
+  double min_decay_per_s = 0.1;
   int degree = 2;           // eq. 9 polynomial degree
   int threads = 2;
 };
@@ -34,15 +38,30 @@ struct BetaCharacterizationOptions {
 struct BetaPoint {
   double fe_hz = 0, beta = 0, a1_amp = 0, beta_min = 0;
   int iterations = 0;
-  bool at_guard = false;  // the minimum lay beyond the guard's bound
+  bool at_guard = false;  // the minimum lay beyond the guard's / stability bound
+  double beta_stable = 0;  // smallest beta meeting min_decay_per_s
 };
 
 struct BetaCharacterization {
   std::vector<BetaPoint> points;
   PolyFit fit;  // centered at the controller's beta_poly_center_hz
+  double fit_lift = 0;  // added to the fit so it respects every point's bound
 };
 
+// On the time-domain rig (or engine) simulation, lock-in measurements.
 BetaCharacterization characterize_beta(const LoopSetup& setup, const BetaCharacterizationOptions& opt,
                                        const std::function<void(size_t, size_t)>& progress = {});
+
+// The same procedure on the exact steady-state loop model: minimize |a1| at fe
+// over beta by Brent's method. For plants whose lightly damped modes take
+// tens of seconds to settle (the engine), where a time-domain search would
+// spend minutes per point for the same answer.
+BetaCharacterization characterize_beta_model(const LoopSetup& setup,
+                                             const BetaCharacterizationOptions& opt);
+
+// Smallest beta (position feedback, design frequency fe) for which every pole
+// of the exact closed loop decays at min_decay_per_s or faster.
+double stability_limited_beta(const LoopSetup& setup, double fe_hz, double min_decay_per_s,
+                              double beta_lo, double beta_hi);
 
 }  // namespace atmd

@@ -1,6 +1,7 @@
 #include "sim/closed_loop.hpp"
 
 #include <cmath>
+#include <complex>
 #include <numbers>
 
 namespace atmd {
@@ -33,6 +34,15 @@ ClosedLoop::ClosedLoop(const LoopSetup& setup, std::unique_ptr<ControllerPort> c
                                           std::vector<int>{1}, std::vector<int>{0}, clamp);
   c2_key_ = std::lround(fe0 / kQuasiStaticStepHz);
   x_ = Eigen::VectorXd::Zero(p.states());
+  if (setup_.start_steady) {
+    // Excitation amp * sin(w t) = Im(amp e^{jwt}): state phasor X, x(0) = Im(X).
+    using cd = std::complex<double>;
+    const double w = 2.0 * std::numbers::pi * fe0;
+    const Eigen::MatrixXcd M =
+        cd(0, w) * Eigen::MatrixXcd::Identity(p.states(), p.states()) - p.A.cast<cd>();
+    const Eigen::VectorXcd X = M.partialPivLu().solve(p.B.col(0).cast<cd>() * excitation_at(0.5 * std::numbers::pi));
+    x_ = X.imag();
+  }
   held_ = held_new_ = ramp0_ = ramp1_ = Eigen::VectorXd::Zero(1);
   idx_a1_ = p.output_index("a1");
   idx_a2_ = p.output_index("a2");

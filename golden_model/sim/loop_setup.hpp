@@ -33,6 +33,10 @@ struct LoopSetup {
   BoundarySetup boundary;
   ControllerConfig controller;
   bool control = true;  // false: the controller runs but its output is not applied
+  // Start the plant in its periodic steady state at fe_of_t(0) with zero
+  // command (a running machine before control starts), instead of at rest:
+  // no start-up transient in the slow, lightly damped modes.
+  bool start_steady = false;
   std::function<double(double)> fe_of_t = [](double) { return 50.0; };  // excitation [Hz]
 };
 

@@ -1,0 +1,272 @@
+#include "commands.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "analysis/frf.hpp"
+#include "analysis/frf_features.hpp"
+#include "config/project_config.hpp"
+#include "identification/damping_fit.hpp"
+#include "identification/polyfit.hpp"
+#include "identification/spring_identification.hpp"
+#include "io/atomic_file.hpp"
+#include "io/csv.hpp"
+#include "io/errors.hpp"
+#include "io/progress.hpp"
+#include "scenarios/scenario.hpp"
+#include "sim/closed_loop.hpp"
+
+namespace atmd {
+
+namespace {
+
+using ojson = nlohmann::ordered_json;
+
+ScenarioContext make_context(const CommonOptions& c) {
+  ScenarioContext ctx;
+  if (!c.config.empty()) ctx.cfg = load_config(c.config);
+  ctx.out_dir = c.out;
+  std::error_code ec;
+  std::filesystem::create_directories(ctx.out_dir, ec);
+  if (ec) throw InputError(c.out + ": cannot create output folder: " + ec.message());
+  ctx.progress = !c.json && !c.no_progress && ProgressBar::stderr_is_terminal();
+  ctx.threads = c.threads;
+  return ctx;
+}
+
+ojson result_json(const ScenarioResult& r) {
+  return {{"name", r.name}, {"passed", r.passed}, {"summary", r.summary}, {"files", r.files}};
+}
+
+// Prints the text or collects the JSON; returns 1 if any result failed its targets.
+int report(const CommonOptions& c, const std::string& command, const std::vector<ScenarioResult>& rs,
+           const std::filesystem::path& report_file = {}) {
+  bool ok = true;
+  ojson doc = {{"command", command}, {"results", ojson::array()}};
+  std::ostringstream text;
+  for (const auto& r : rs) {
+    ok = ok && r.passed;
+    doc["results"].push_back(result_json(r));
+    text << r.text << (r.passed ? "" : "  ** targets NOT met **\n") << "\n";
+  }
+  doc["passed"] = ok;
+  if (!report_file.empty()) write_file_atomically(report_file, text.str());
+  if (c.json)
+    std::cout << doc.dump(2) << "\n";
+  else
+    std::cout << text.str();
+  return ok ? 0 : 1;
+}
+
+}  // namespace
+
+int run_scenarios(const CommonOptions& c, const std::vector<std::string>& names) {
+  if (names.size() == 1 && names[0] == "list") {
+    for (const auto& s : scenarios()) std::printf("  %-18s %s\n", s.name.c_str(), s.description.c_str());
+    return 0;
+  }
+  std::vector<const ScenarioInfo*> todo;
+  for (const auto& n : names) {
+    if (n == "all") {
+      for (const auto& s : scenarios()) todo.push_back(&s);
+      continue;
+    }
+    const ScenarioInfo* s = find_scenario(n);
+    if (!s) {
+      std::string all;
+      for (const auto& x : scenarios()) all += " " + x.name;
+      throw InputError("unknown scenario '" + n + "' (known:" + all + ", all)");
+    }
+    todo.push_back(s);
+  }
+  const ScenarioContext ctx = make_context(c);
+  std::vector<ScenarioResult> rs;
+  for (const auto* s : todo) rs.push_back(s->run(ctx));
+  return report(c, "scenario", rs);
+}
+
+int run_demo(const CommonOptions& c) {
+  const ScenarioContext ctx = make_context(c);
+  std::vector<ScenarioResult> rs;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (const auto& s : scenarios()) {
+    if (ctx.progress) std::fprintf(stderr, "[%s] %s\n", s.name.c_str(), s.description.c_str());
+    rs.push_back(s.run(ctx));
+  }
+  const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ScenarioResult tail;
+  tail.name = "demo";
+  tail.text = "All scenarios done in " + std::to_string(static_cast<int>(dt)) + " s; outputs in " +
+              ctx.out_dir.string() + "/ (report.txt, CSV, PNG)\n";
+  tail.summary["elapsed_s"] = dt;
+  rs.push_back(tail);
+  return report(c, "demo", rs, ctx.out_dir / "report.txt");
+}
+
+int run_frf(const CommonOptions& c, const FrfOptions& o) {
+  if (!(o.from_hz > 0 && o.to_hz > o.from_hz)) throw InputError("--from/--to: need 0 < from < to");
+  const ScenarioContext ctx = make_context(c);
+  LoopSetup s;
+  s.boundary = ctx.cfg.boundary;
+  if (o.plant == "rig") {
+    s.kind = PlantKind::Rig;
+    s.rig = ctx.cfg.rig;
+    s.rig.coil_open = o.coil_open;
+    s.controller = ctx.cfg.rig_controller;
+  } else {
+    s.kind = PlantKind::Engine;
+    s.engine = ctx.cfg.engine;
+    s.controller = ctx.cfg.engine_controller;
+  }
+  const LinearPlant p0 = loop_plant(s, 50.0);
+  const std::vector<std::string> outs = {"x1", "x2", "a1", "a2"};
+  std::optional<SampledLoopModel> loop;
+  if (o.controlled_hz > 0) loop.emplace(s, o.controlled_hz);
+  auto h = [&](const std::string& out, double f) {
+    return loop ? loop->response(out, f) : frequency_response(loop_plant(s, f), 0, p0.output_index(out), f);
+  };
+  const std::string tag = o.plant + (o.controlled_hz > 0 ? "_controlled" : "_passive");
+  const auto csv = ctx.out_dir / ("frf_" + tag + ".csv");
+  CsvWriter w(csv, {"f_hz", "x1_mag", "x1_phase_deg", "x2_mag", "x2_phase_deg", "a1_mag", "a2_mag",
+                    "transmissibility"},
+              {"Exact FRF per unit excitation (" + std::string(o.plant == "rig" ? "Vs [V]" : "F [N]") + "), " +
+               tag});
+  for (int k = 0; k < o.points; ++k) {
+    const double f = o.from_hz + (o.to_hz - o.from_hz) * k / (o.points - 1);
+    const auto x1 = h("x1", f), x2 = h("x2", f);
+    w.row(f, std::abs(x1), std::arg(x1) * 180 / M_PI, std::abs(x2), std::arg(x2) * 180 / M_PI,
+          std::abs(h("a1", f)), std::abs(h("a2", f)), std::abs(x2 / x1));
+  }
+  w.commit();
+  const FrfFeatures feat =
+      find_frf_features([&](double f) { return std::abs(h("x1", f)); }, o.from_hz, o.to_hz, 1000);
+  ScenarioResult r;
+  r.name = "frf_" + tag;
+  r.files = {csv.string()};
+  std::ostringstream t;
+  t << "FRF " << tag << ": x1 peaks";
+  r.summary["peaks_hz"] = ojson::array();
+  r.summary["notches_hz"] = ojson::array();
+  for (const auto& pk : feat.peaks) {
+    t << " " << pk.f_hz;
+    r.summary["peaks_hz"].push_back(pk.f_hz);
+  }
+  t << " Hz; notches";
+  for (const auto& n : feat.notches) {
+    t << " " << n.f_hz;
+    r.summary["notches_hz"].push_back(n.f_hz);
+  }
+  t << " Hz\n  written " << csv.string() << "\n";
+  r.text = t.str();
+  return report(c, "frf", {r});
+}
+
+int run_identify_spring(const CommonOptions& c, const IdentifyOptions& o) {
+  const CsvTable t = read_csv(o.csv, {"added_mass_kg", "frequency_hz"});
+  const SpringIdentification s = identify_spring(t.column("added_mass_kg"), t.column("frequency_hz"));
+  const double add = mass_to_add(s.stiffness, s.dynamic_mass, o.target_hz);
+  ScenarioResult r;
+  r.name = "identify_spring";
+  std::ostringstream x;
+  x << "Spring identification (eq. 8, Nelder-Mead) from " << t.rows() << " added masses\n"
+    << "  stiffness k = " << s.stiffness << " N/m\n  dynamic mass m = " << s.dynamic_mass << " kg\n"
+    << "  bare resonance " << std::sqrt(s.stiffness / s.dynamic_mass) / (2 * M_PI) << " Hz, residual RMS "
+    << s.residual_rms_hz * 1e3 << " mHz, " << s.iterations << " iterations\n"
+    << "  mass to add for " << o.target_hz << " Hz tuning: " << add << " kg\n";
+  r.text = x.str();
+  r.summary = {{"stiffness_n_per_m", s.stiffness}, {"dynamic_mass_kg", s.dynamic_mass},
+               {"residual_rms_hz", s.residual_rms_hz}, {"converged", s.converged},
+               {"mass_to_add_kg", add}, {"target_hz", o.target_hz}};
+  r.passed = s.converged;
+  return report(c, "identify spring", {r});
+}
+
+int run_identify_damping(const CommonOptions& c, const IdentifyOptions& o) {
+  const CsvTable t = read_csv(o.csv, {"frequency_hz", "transmissibility"});
+  std::vector<double> phase;
+  if (t.has_column("phase_rad")) phase = t.column("phase_rad");
+  const DampingFit d = o.stiffness > 0
+                           ? fit_damping(o.stiffness, o.mass, t.column("frequency_hz"),
+                                         t.column("transmissibility"), phase)
+                           : fit_damping_and_stiffness(o.mass, t.column("frequency_hz"),
+                                                       t.column("transmissibility"), phase);
+  ScenarioResult r;
+  r.name = "identify_damping";
+  std::ostringstream x;
+  x << "Damping reverse fit of the transmissibility (" << t.rows() << " points"
+    << (phase.empty() ? "" : ", with phase") << ")\n  damping c = " << d.damping << " Ns/m\n  stiffness k = "
+    << d.stiffness << " N/m" << (o.stiffness > 0 ? " (given)" : " (fitted)") << "\n  residual RMS "
+    << d.residual_rms_db << " dB\n";
+  r.text = x.str();
+  r.summary = {{"damping_ns_per_m", d.damping}, {"stiffness_n_per_m", d.stiffness},
+               {"residual_rms_db", d.residual_rms_db}};
+  return report(c, "identify damping", {r});
+}
+
+int run_identify_beta(const CommonOptions& c, const IdentifyOptions& o) {
+  const CsvTable t = read_csv(o.csv, {"fe_hz", "beta"});
+  const PolyFit p = polyfit(t.column("fe_hz"), t.column("beta"), o.degree, 50.0);
+  ScenarioResult r;
+  r.name = "identify_beta";
+  std::ostringstream x;
+  x << "eq. 9 fit of beta(fe), degree " << o.degree << ", centered at 50 Hz\n  \"beta_poly\": [";
+  ojson coeffs = ojson::array();
+  for (int i = 0; i < p.coefficients.size(); ++i) {
+    x << (i ? ", " : "") << p.coefficients(i);
+    coeffs.push_back(p.coefficients(i));
+  }
+  x << "]  (paste into rig_controller)\n  residual RMS " << p.residual_rms << " Ns/m, max " << p.residual_max
+    << " Ns/m\n";
+  r.text = x.str();
+  r.summary = {{"beta_poly", coeffs}, {"beta_poly_center_hz", 50.0}, {"residual_rms", p.residual_rms}};
+  return report(c, "identify beta-fit", {r});
+}
+
+int run_config(bool print_default, const std::string& check_file) {
+  if (!check_file.empty()) {
+    load_config(check_file);
+    std::printf("%s: valid\n", check_file.c_str());
+    return 0;
+  }
+  if (print_default || check_file.empty()) std::cout << commented_config(ProjectConfig{});
+  return 0;
+}
+
+int run_bench(const CommonOptions& c, int repeats) {
+  const ScenarioContext ctx = make_context(c);
+  LoopSetup s;
+  s.rig = ctx.cfg.rig;
+  s.boundary = ctx.cfg.boundary;
+  s.controller = ctx.cfg.rig_controller;
+  s.fe_of_t = [](double t) { return 40.0 + 20.0 * t / 60.0; };
+  const long n = std::lround(60.0 / s.controller.Ts);
+  std::vector<double> times;
+  double sink = 0;
+  for (int r = 0; r < repeats; ++r) {
+    ClosedLoop loop(s, std::make_unique<FloatControllerPort>(s.controller));
+    const auto t0 = std::chrono::steady_clock::now();
+    for (long k = 0; k < n; ++k) sink += loop.step().a1;
+    times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::sort(times.begin(), times.end());
+  const double med = times[times.size() / 2];
+  ScenarioResult r;
+  r.name = "bench";
+  std::ostringstream x;
+  x << "Benchmark: Fig. 20 closed loop, float controller + rig plant, 60 s = " << n << " periods\n"
+    << "  median of " << repeats << ": " << med << " s (" << n / med / 1e6 << " M periods/s), min "
+    << times.front() << " s, max " << times.back() << " s; target < 5 s\n";
+  r.text = x.str();
+  r.summary = {{"periods", n}, {"median_s", med}, {"min_s", times.front()}, {"max_s", times.back()},
+               {"periods_per_s", n / med}, {"checksum", sink}};
+  r.passed = med < 5.0;
+  return report(c, "bench", {r});
+}
+
+}  // namespace atmd

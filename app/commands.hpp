@@ -1,0 +1,42 @@
+#pragma once
+// The atmd subcommands. Each returns the process exit code: 0 success, 1 a
+// scenario's own acceptance figures were not met, 2 bad input (InputError).
+#include <string>
+#include <vector>
+
+namespace atmd {
+
+struct CommonOptions {
+  std::string config;  // empty: built-in defaults
+  std::string out = "out";
+  bool json = false;
+  bool no_progress = false;
+  int threads = 2;
+};
+
+struct FrfOptions {
+  std::string plant = "rig";
+  double controlled_hz = 0.0;  // 0: passive
+  double from_hz = 5.0, to_hz = 100.0;
+  int points = 1901;
+  bool coil_open = false;
+};
+
+struct IdentifyOptions {
+  std::string csv;
+  double target_hz = 50.0;
+  double mass = 0.0;
+  double stiffness = 0.0;  // 0: fit it
+  int degree = 2;
+};
+
+int run_scenarios(const CommonOptions& c, const std::vector<std::string>& names);
+int run_frf(const CommonOptions& c, const FrfOptions& o);
+int run_identify_spring(const CommonOptions& c, const IdentifyOptions& o);
+int run_identify_damping(const CommonOptions& c, const IdentifyOptions& o);
+int run_identify_beta(const CommonOptions& c, const IdentifyOptions& o);
+int run_config(bool print_default, const std::string& check_file);
+int run_demo(const CommonOptions& c);
+int run_bench(const CommonOptions& c, int repeats);
+
+}  // namespace atmd

@@ -1,0 +1,43 @@
+#pragma once
+// A named experiment of the paper: it runs on the golden model, writes its data
+// (CSV) and a plot (PNG) into the output folder, and returns a summary, both as
+// text for a person and as JSON for a machine.
+#include <filesystem>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "config/project_config.hpp"
+
+namespace atmd {
+
+struct ScenarioContext {
+  ProjectConfig cfg;
+  std::filesystem::path out_dir = "out";
+  bool progress = false;  // draw progress bars on stderr
+  int threads = 2;
+};
+
+struct ScenarioResult {
+  std::string name;
+  std::string text;                 // human summary (printed)
+  nlohmann::ordered_json summary;   // machine summary (--json)
+  std::vector<std::string> files;   // written outputs
+  bool passed = true;               // the scenario's own acceptance figures hold
+};
+
+struct ScenarioInfo {
+  std::string name, description;
+  std::function<ScenarioResult(const ScenarioContext&)> run;
+};
+
+const std::vector<ScenarioInfo>& scenarios();
+const ScenarioInfo* find_scenario(const std::string& name);
+
+// Writes a plot next to a CSV; a missing gnuplot is a warning in the text, not a failure.
+struct PlotSpec;
+void add_plot(ScenarioResult& r, const std::filesystem::path& csv, const std::filesystem::path& png,
+              const PlotSpec& spec);
+
+}  // namespace atmd
