@@ -1,5 +1,6 @@
 #include "config/project_config.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -346,7 +347,7 @@ ProjectConfig parse_config(const std::string& text, const std::string& name) {
   json root;
   try {
     root = json::parse(text, nullptr, true, /*ignore_comments=*/true);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse errors, and numbers beyond double range
     throw InputError(name + ": not valid JSON: " + e.what());
   }
   if (!root.is_object()) throw InputError(name + ": the top level must be a JSON object");
@@ -362,7 +363,21 @@ ProjectConfig parse_config(const std::string& text, const std::string& name) {
     // file sets it (else the default it kept is what is wrong with the rest).
     const std::string msg = e.what();
     const std::string path = msg.substr(0, msg.find(' '));
-    const int line = locate_line(text, path);
+    int line = locate_line(text, path);
+    // A cross-field check ("hi must exceed lo") may name the key the file did
+    // not set; point at a sibling the message mentions that the file does set.
+    const std::string parent = path.substr(0, path.rfind('.') + 1);
+    for (size_t i = 0; line == 0 && i < msg.size();) {
+      const size_t b = msg.find_first_of("abcdefghijklmnopqrstuvwxyz", i);
+      if (b == std::string::npos) break;
+      size_t e = b;
+      while (e < msg.size() && (std::islower(static_cast<unsigned char>(msg[e])) ||
+                                std::isdigit(static_cast<unsigned char>(msg[e])) || msg[e] == '_'))
+        ++e;
+      const std::string word = msg.substr(b, e - b);
+      if (word.find('_') != std::string::npos) line = locate_line(text, parent + word);
+      i = e;
+    }
     throw InputError(name + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": key '" +
                      path + "':" + msg.substr(path.size()));
   }
