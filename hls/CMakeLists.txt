@@ -7,3 +7,19 @@ set_target_properties(atmd_hls_cxx14_check PROPERTIES CXX_STANDARD 14 CXX_STANDA
 target_include_directories(atmd_hls_cxx14_check PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(atmd_hls_cxx14_check PRIVATE atmd_warnings)
 target_compile_options(atmd_hls_cxx14_check PRIVATE -Werror)
+
+# The synthesizable core: C++14 exactly as an HLS tool compiles it.
+add_library(atmd_hls STATIC atmd_core.cpp)
+set_target_properties(atmd_hls PROPERTIES CXX_STANDARD 14 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+target_include_directories(atmd_hls PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(atmd_hls PRIVATE atmd_warnings)
+# Loop labels name loops for HLS directives; unused by plain g++.
+# HLS pragmas are directives for the HLS tool; plain g++ ignores them.
+target_compile_options(atmd_hls PUBLIC -Wno-unused-label -Wno-unknown-pragmas)
+
+# Host side (C++20): register packing from the float configuration, and the
+# core behind the closed loop's controller port.
+add_library(atmd_hls_host STATIC host/pack_config.cpp
+                          host/float_compare.cpp)
+target_include_directories(atmd_hls_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(atmd_hls_host PUBLIC atmd_hls atmd_golden PRIVATE atmd_warnings)

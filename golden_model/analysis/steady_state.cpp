@@ -9,11 +9,16 @@
 
 namespace atmd {
 
-SteadyStateMetrics measure_steady_state(const LoopSetup& s0, double fe, const SteadyStateOptions& opt) {
+ControllerFactory float_controller_factory() {
+  return [](const ControllerConfig& c) { return std::make_unique<FloatControllerPort>(c); };
+}
+
+SteadyStateMetrics measure_steady_state(const LoopSetup& s0, double fe, const SteadyStateOptions& opt,
+                                        const ControllerFactory& make) {
   LoopSetup s = s0;
   s.fe_of_t = [fe](double) { return fe; };
   s.start_steady = true;
-  ClosedLoop loop(s, std::make_unique<FloatControllerPort>(s.controller));
+  ClosedLoop loop(s, make(s.controller));
   const double Ts = s.controller.Ts;
   const long n_settle = std::lround(opt.settle_s / Ts), n_meas = std::lround(opt.measure_s / Ts);
   for (long k = 0; k < n_settle; ++k) loop.step();
@@ -48,7 +53,8 @@ SteadyStateMetrics measure_steady_state(const LoopSetup& s0, double fe, const St
 
 std::vector<AttenuationPoint> attenuation_table(const LoopSetup& active, const std::vector<double>& freqs,
                                                 const SteadyStateOptions& opt,
-                                                const std::function<void(size_t, size_t)>& progress) {
+                                                const std::function<void(size_t, size_t)>& progress,
+                                                const ControllerFactory& make) {
   std::vector<AttenuationPoint> out(freqs.size());
   LoopSetup passive = active;
   passive.control = false;
@@ -62,7 +68,7 @@ std::vector<AttenuationPoint> attenuation_table(const LoopSetup& active, const s
     const double fe = freqs[i];
     if (j % 3 == 0) out[i].passive = measure_steady_state(passive, fe, opt);
     if (j % 3 == 1) out[i].zero_command = measure_steady_state(zero, fe, opt);
-    if (j % 3 == 2) out[i].active = measure_steady_state(active, fe, opt);
+    if (j % 3 == 2) out[i].active = measure_steady_state(active, fe, opt, make);
     done.fetch_add(1);
   };
   auto worker = [&] {

@@ -7,9 +7,15 @@
 #include <functional>
 #include <vector>
 
+#include "sim/closed_loop.hpp"
 #include "sim/loop_setup.hpp"
 
 namespace atmd {
+
+// Makes the controller under test (float by default; the HLS core or the
+// Verilated RTL in their testbenches).
+using ControllerFactory = std::function<std::unique_ptr<ControllerPort>(const ControllerConfig&)>;
+ControllerFactory float_controller_factory();
 
 struct SteadyStateOptions {
   double settle_s = 3.0;   // > 9 time constants of the slowest loop pole (0.5 Hz AC coupling)
@@ -33,7 +39,8 @@ struct SteadyStateMetrics {
 };
 
 SteadyStateMetrics measure_steady_state(const LoopSetup& setup, double fe_hz,
-                                        const SteadyStateOptions& opt);
+                                        const SteadyStateOptions& opt,
+                                        const ControllerFactory& make = float_controller_factory());
 
 struct AttenuationPoint {
   double fe_hz = 0;
@@ -47,7 +54,8 @@ struct AttenuationPoint {
 // progress(done, total) is called from the calling thread.
 std::vector<AttenuationPoint> attenuation_table(
     const LoopSetup& active_setup, const std::vector<double>& freqs, const SteadyStateOptions& opt,
-    const std::function<void(size_t, size_t)>& progress = {});
+    const std::function<void(size_t, size_t)>& progress = {},
+    const ControllerFactory& make = float_controller_factory());
 
 std::vector<double> frequency_grid(double lo, double hi, double step);
 

@@ -45,7 +45,7 @@ bool hurwitz_with_margin(const std::array<double, 5>& d, double sigma) {
 GuardResult stability_beta_min(const ControllerConfig& cfg, double alpha, double gamma) {
   // Bracket: strong extra damping is stable whenever anything is; removing far
   // more damping than the absorber has is not.
-  const double span = 4.0 * (cfg.guard_c1 + cfg.guard_c2) + 1.0;
+  const double span = 4.0 * (cfg.guard_c1 + cfg.guard_c2);
   double hi = cfg.guard_c2 + span, lo = -cfg.guard_c2 - span;
   GuardResult r;
   if (!hurwitz_with_margin(closed_loop_denominator(cfg, alpha, hi, gamma), cfg.guard_sigma))
@@ -55,7 +55,7 @@ GuardResult stability_beta_min(const ControllerConfig& cfg, double alpha, double
     r.beta_min = lo;
     return r;
   }
-  for (int it = 0; it < 32; ++it) {
+  for (int it = 0; it < kGuardIterations; ++it) {
     const double mid = 0.5 * (lo + hi);
     if (hurwitz_with_margin(closed_loop_denominator(cfg, alpha, mid, gamma), cfg.guard_sigma))
       hi = mid;

@@ -20,7 +20,9 @@ struct GuardResult {
   double beta_min = 0.0;  // smallest admissible beta at these alpha, gamma
   bool feasible = false;  // false: no beta makes the loop stable (control must stay off)
 };
-// Fixed-iteration bisection (the HLS engine runs the same 32 steps).
+// Fixed-iteration bisection (the HLS engine runs the same steps): the bound
+// to span / 2^24 (~3e-5 Ns/m on the rig).
+inline constexpr int kGuardIterations = 24;
 GuardResult stability_beta_min(const ControllerConfig& cfg, double alpha, double gamma);
 
 }  // namespace atmd

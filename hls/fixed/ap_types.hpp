@@ -29,9 +29,9 @@ __extension__ typedef unsigned __int128 uwide_t;
 
 template <int W, bool S>
 struct raw_type {
-  typedef typename std::conditional<
-      (W <= 64), typename std::conditional<S, std::int64_t, std::uint64_t>::type,
-      typename std::conditional<S, wide_t, uwide_t>::type>::type type;
+  typedef typename std::conditional<(W <= 64),
+                                    typename std::conditional<S, std::int64_t, std::uint64_t>::type,
+                                    typename std::conditional<S, wide_t, uwide_t>::type>::type type;
 };
 
 // Through range(), which every vendor type has; two 64-bit halves above 64 bits.

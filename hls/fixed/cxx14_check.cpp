@@ -71,5 +71,5 @@ double atmd_hls_cxx14_check(double in) {
   acc_t acc = x * kCoef + ap_int<12>(3) - 2;
   ap_int<16> i = acc;
   if (x > kSample && i != 0 && x.is_neg()) acc -= x;
-  return acc.to_double() + static_cast<double>(i.to_int64()) + x.to_uint64();
+  return acc.to_double() + static_cast<double>(i.to_int64()) + static_cast<double>(x.to_uint64());
 }

@@ -23,18 +23,20 @@
 //  - Comparisons are exact, except that, like the vendor's simulation model (which mimics C's
 //    usual arithmetic conversions), a signed operand compared with an unsigned one that is at least
 //    as wide, when either is 32 bits or wider, is compared as unsigned: a negative value then
-//    compares above every non-negative one. Widths are those after aligning the binary points.
+//    compares above every non-negative one; and == / != compare the bit patterns extended to
+//    max(W1, W2, 32) bits (so ap_int<32>(-1) == ap_uint<32>(0xFFFFFFFF)). Widths are those after
+//    aligning the binary points. Both only matter when a negative value meets an unsigned one.
 //  - to_int(), to_uint(), to_int64(), to_uint64() and conversion to ap_[u]int truncate toward zero
 //    and keep the low bits; to_double() rounds to nearest even. ap_[u]int wrap on every assignment.
 //
 // Not implemented (using them fails to compile): widths above 128 bits (127 for unsigned types),
-// so the product of two 64-bit values is the widest result and a third factor needs a narrowing
-// assignment first; N != 0; division and %; bitwise & | ^ on ap_[u]fixed; writable bit and range
-// references (operator[] and range() are read-only); concatenation; arithmetic and comparisons
-// between ap_[u]fixed and floating point; implicit conversion of ap_[u]fixed to C types (use
-// to_int() / to_double()); strings and streams; constructing ap_[u]int from floating point.
-// Known divergence: for a negative ap_fixed with I <= 0, to_int() gives 0 (the value truncated
-// toward zero) where the vendor's code returns -1.
+// so the widest exact products are 64 x 64 bits signed and 64 x 63 bits unsigned, and a third
+// factor needs a narrowing assignment first; N != 0; division and %; bitwise & | ^ on ap_[u]fixed;
+// writable bit and range references (operator[] and range() are read-only); concatenation;
+// arithmetic and comparisons between ap_[u]fixed and floating point; implicit conversion of
+// ap_[u]fixed to C types (use to_int() / to_double()); strings and streams; constructing ap_[u]int
+// from floating point. Known divergence: for a negative ap_fixed with I <= 0, to_int() and friends
+// give 0 (the value truncated toward zero); the vendor's code, as read, returns -1 there.
 //
 // Extensions, not in the vendor API and usable with either implementation through ap_types.hpp:
 // atmd_raw(x) returns the stored two's-complement integer (int64_t / uint64_t up to 64 bits,
@@ -52,7 +54,15 @@
 #include <limits>
 #include <type_traits>
 
-enum ap_q_mode { AP_RND, AP_RND_ZERO, AP_RND_MIN_INF, AP_RND_INF, AP_RND_CONV, AP_TRN, AP_TRN_ZERO };
+enum ap_q_mode {
+  AP_RND,
+  AP_RND_ZERO,
+  AP_RND_MIN_INF,
+  AP_RND_INF,
+  AP_RND_CONV,
+  AP_TRN,
+  AP_TRN_ZERO
+};
 enum ap_o_mode { AP_SAT, AP_SAT_ZERO, AP_SAT_SYM, AP_WRAP, AP_WRAP_SM };
 
 template <int W, int I, bool S = true, ap_q_mode Q = AP_TRN, ap_o_mode O = AP_WRAP, int N = 0>
@@ -80,9 +90,9 @@ constexpr int kMaxUnsignedWidth = 127;
 
 template <int W, bool S>
 struct raw_type {
-  typedef typename std::conditional<
-      (W <= 64), typename std::conditional<S, std::int64_t, std::uint64_t>::type,
-      typename std::conditional<S, wide_t, uwide_t>::type>::type type;
+  typedef typename std::conditional<(W <= 64),
+                                    typename std::conditional<S, std::int64_t, std::uint64_t>::type,
+                                    typename std::conditional<S, wide_t, uwide_t>::type>::type type;
 };
 
 // Tags the constructor that takes stored bits as they are.
@@ -437,7 +447,8 @@ struct ap_int_base {
   constexpr ap_int_base(const ap_fixed_base<W2, I2, S2, Q2, O2, N2>& x)
       : v_(store(static_cast<uwide>(
             atmd::fixed_detail::trunc_toward_zero(atmd::fixed_detail::access::raw(x), W2 - I2)))) {}
-  constexpr ap_int_base(atmd::fixed_detail::raw_tag, wide raw) : v_(store(static_cast<uwide>(raw))) {}
+  constexpr ap_int_base(atmd::fixed_detail::raw_tag, wide raw)
+      : v_(store(static_cast<uwide>(raw))) {}
 
   // The vendor converts implicitly to the C type (used for array indices and C arithmetic).
   typedef typename std::conditional<
@@ -465,12 +476,16 @@ struct ap_int_base {
   constexpr const ap_uint<W> range() const { return range(W - 1, 0); }
   constexpr const ap_uint<W> operator()(int hi, int lo) const { return range(hi, lo); }
 
-  constexpr self_type operator+() const { return self_type(atmd::fixed_detail::raw_tag(), value()); }
+  constexpr self_type operator+() const {
+    return self_type(atmd::fixed_detail::raw_tag(), value());
+  }
   constexpr typename atmd::fixed_detail::int_rtype<1, false, W, S>::minus operator-() const {
     return atmd::fixed_detail::make<typename atmd::fixed_detail::int_rtype<1, false, W, S>::minus>(
         atmd::fixed_detail::sub(0, value()));
   }
-  constexpr self_type operator~() const { return self_type(atmd::fixed_detail::raw_tag(), ~value()); }
+  constexpr self_type operator~() const {
+    return self_type(atmd::fixed_detail::raw_tag(), ~value());
+  }
   constexpr bool operator!() const { return v_ == 0; }
 
   template <class T, typename std::enable_if<std::is_integral<T>::value, int>::type = 0>
@@ -723,12 +738,19 @@ struct ap_fixed_base {
     return old;
   }
 
-  constexpr self_type operator+() const { return self_type(atmd::fixed_detail::raw_tag(), value()); }
+  constexpr self_type operator+() const {
+    return self_type(atmd::fixed_detail::raw_tag(), value());
+  }
   // Exact: one more bit, always signed.
   constexpr ap_fixed<W + 1, I + 1> operator-() const {
-    return ap_fixed<W + 1, I + 1>(atmd::fixed_detail::raw_tag(), atmd::fixed_detail::sub(0, value()));
+    return ap_fixed<W + 1, I + 1>(atmd::fixed_detail::raw_tag(),
+                                  atmd::fixed_detail::sub(0, value()));
   }
-  constexpr self_type operator~() const { return self_type(atmd::fixed_detail::raw_tag(), ~value()); }
+  // Like the vendor's, the complement has the default Q and O.
+  constexpr typename atmd::fixed_detail::fixed_factory<W, I, S>::type operator~() const {
+    return atmd::fixed_detail::make<typename atmd::fixed_detail::fixed_factory<W, I, S>::type>(
+        ~value());
+  }
   constexpr bool operator!() const { return v_ == 0; }
 
  private:
@@ -771,33 +793,33 @@ struct ap_ufixed : ap_fixed_base<W, I, false, Q, O, N> {
 
 #define ATMD_FX_ARITH(op, kind, core)                                                             \
   template <ATMD_FX_PARAMS(1), ATMD_FX_PARAMS(2)>                                                 \
-  constexpr ATMD_FX_RTYPE(W1, I1, S1, W2, I2, S2, kind)                                           \
-      operator op(const ATMD_FX_TYPE(1) & a, const ATMD_FX_TYPE(2) & b) {                         \
+  constexpr ATMD_FX_RTYPE(W1, I1, S1, W2, I2, S2, kind) operator op(const ATMD_FX_TYPE(1) & a,    \
+                                                                    const ATMD_FX_TYPE(2) & b) {  \
     return atmd::fixed_detail::core<ATMD_FX_RTYPE(W1, I1, S1, W2, I2, S2, kind)>(                 \
         ATMD_FX_RAW(a), W1 - I1, ATMD_FX_RAW(b), W2 - I2);                                        \
   }                                                                                               \
   template <ATMD_FX_PARAMS(1), int W2, bool S2>                                                   \
-  constexpr ATMD_FX_RTYPE(W1, I1, S1, W2, W2, S2, kind)                                           \
-      operator op(const ATMD_FX_TYPE(1) & a, const ap_int_base<W2, S2>& b) {                      \
+  constexpr ATMD_FX_RTYPE(W1, I1, S1, W2, W2, S2, kind) operator op(                              \
+      const ATMD_FX_TYPE(1) & a, const ap_int_base<W2, S2>& b) {                                  \
     return atmd::fixed_detail::core<ATMD_FX_RTYPE(W1, I1, S1, W2, W2, S2, kind)>(                 \
         ATMD_FX_RAW(a), W1 - I1, ATMD_FX_RAW(b), 0);                                              \
   }                                                                                               \
   template <int W1, bool S1, ATMD_FX_PARAMS(2)>                                                   \
-  constexpr ATMD_FX_RTYPE(W1, W1, S1, W2, I2, S2, kind)                                           \
-      operator op(const ap_int_base<W1, S1>& a, const ATMD_FX_TYPE(2) & b) {                      \
+  constexpr ATMD_FX_RTYPE(W1, W1, S1, W2, I2, S2, kind) operator op(const ap_int_base<W1, S1>& a, \
+                                                                    const ATMD_FX_TYPE(2) & b) {  \
     return atmd::fixed_detail::core<ATMD_FX_RTYPE(W1, W1, S1, W2, I2, S2, kind)>(                 \
         ATMD_FX_RAW(a), 0, ATMD_FX_RAW(b), W2 - I2);                                              \
   }                                                                                               \
   template <ATMD_FX_PARAMS(1), class T>                                                           \
   constexpr ATMD_FX_RTYPE(W1, I1, S1, ATMD_CINT_W(T), ATMD_CINT_W(T), ATMD_CINT_S(T), kind)       \
-      operator op(const ATMD_FX_TYPE(1) & a, T b) {                                               \
+  operator op(const ATMD_FX_TYPE(1) & a, T b) {                                                   \
     return atmd::fixed_detail::core<ATMD_FX_RTYPE(W1, I1, S1, ATMD_CINT_W(T), ATMD_CINT_W(T),     \
                                                   ATMD_CINT_S(T), kind)>(                         \
         ATMD_FX_RAW(a), W1 - I1, static_cast<atmd::fixed_detail::wide_t>(b), 0);                  \
   }                                                                                               \
   template <class T, ATMD_FX_PARAMS(2)>                                                           \
   constexpr ATMD_FX_RTYPE(ATMD_CINT_W(T), ATMD_CINT_W(T), ATMD_CINT_S(T), W2, I2, S2, kind)       \
-      operator op(T a, const ATMD_FX_TYPE(2) & b) {                                               \
+  operator op(T a, const ATMD_FX_TYPE(2) & b) {                                                   \
     return atmd::fixed_detail::core<ATMD_FX_RTYPE(ATMD_CINT_W(T), ATMD_CINT_W(T), ATMD_CINT_S(T), \
                                                   W2, I2, S2, kind)>(                             \
         static_cast<atmd::fixed_detail::wide_t>(a), 0, ATMD_FX_RAW(b), W2 - I2);                  \
@@ -867,20 +889,20 @@ ATMD_FX_COMPARE(>=, kGe)
 // for & | ^, whose operands are sign- or zero-extended to the common width first.
 #define ATMD_INT_ARITH(op, kind, core)                                                             \
   template <int W1, bool S1, int W2, bool S2>                                                      \
-  constexpr ATMD_INT_RTYPE(W1, S1, W2, S2, kind)                                                   \
-      operator op(const ap_int_base<W1, S1>& a, const ap_int_base<W2, S2>& b) {                    \
+  constexpr ATMD_INT_RTYPE(W1, S1, W2, S2, kind) operator op(const ap_int_base<W1, S1>& a,         \
+                                                             const ap_int_base<W2, S2>& b) {       \
     return atmd::fixed_detail::make<ATMD_INT_RTYPE(W1, S1, W2, S2, kind)>(                         \
         core(ATMD_FX_RAW(a), ATMD_FX_RAW(b)));                                                     \
   }                                                                                                \
   template <int W1, bool S1, class T>                                                              \
-  constexpr ATMD_INT_RTYPE(W1, S1, ATMD_CINT_W(T), ATMD_CINT_S(T), kind)                           \
-      operator op(const ap_int_base<W1, S1>& a, T b) {                                             \
+  constexpr ATMD_INT_RTYPE(W1, S1, ATMD_CINT_W(T), ATMD_CINT_S(T), kind) operator op(              \
+      const ap_int_base<W1, S1>& a, T b) {                                                         \
     return atmd::fixed_detail::make<ATMD_INT_RTYPE(W1, S1, ATMD_CINT_W(T), ATMD_CINT_S(T), kind)>( \
         core(ATMD_FX_RAW(a), static_cast<atmd::fixed_detail::wide_t>(b)));                         \
   }                                                                                                \
   template <class T, int W2, bool S2>                                                              \
-  constexpr ATMD_INT_RTYPE(ATMD_CINT_W(T), ATMD_CINT_S(T), W2, S2, kind)                           \
-      operator op(T a, const ap_int_base<W2, S2>& b) {                                             \
+  constexpr ATMD_INT_RTYPE(ATMD_CINT_W(T), ATMD_CINT_S(T), W2, S2, kind) operator op(              \
+      T a, const ap_int_base<W2, S2>& b) {                                                         \
     return atmd::fixed_detail::make<ATMD_INT_RTYPE(ATMD_CINT_W(T), ATMD_CINT_S(T), W2, S2, kind)>( \
         core(static_cast<atmd::fixed_detail::wide_t>(a), ATMD_FX_RAW(b)));                         \
   }

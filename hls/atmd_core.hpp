@@ -1,0 +1,203 @@
+#pragma once
+// The HLS core: one call per 20 us control period (fixed-point twin of
+// golden_model/controller/controller). ADC codes in, DAC code out, every
+// intermediate on the trace.
+//
+//   in.accel_* (24 bit) -> lowpass -> integrate -> integrate   per channel
+//   in.reference -> period_meter -> fe ---------+
+//            slow path on each new fe or config: coefficients, chain_model,
+//            stability_guard, scheduler -> pending set, swapped in whole
+//            kCoefficientLatency periods later (the RTL engine's budget)
+//   feedback_law -> output_stage (limit, window ramp) -> dac (16 bit)
+#include <stdint.h>
+
+#include "coefficients.hpp"
+#include "control_window.hpp"
+#include "core_config.hpp"
+#include "feedback_law.hpp"
+#include "integrator.hpp"
+#include "lowpass.hpp"
+#include "output_stage.hpp"
+#include "period_meter.hpp"
+#include "scheduler.hpp"
+
+namespace atmd_hls {
+
+const int kCoefficientLatency = 4;  // periods, as the float model
+
+template <class F>
+struct CoefficientSet {
+  typename F::freq_t fe;
+  typename F::slow_t K;
+  LowpassCoefs<F> lpf;
+  typename F::pole_t pole, gain;
+  Gains<F> gains;
+  bool math_error;  // a reciprocal saw a non-positive input or saturated
+};
+
+struct CoreInputs {
+  int32_t accel_table;     // 24-bit ADC codes (sign-extended)
+  int32_t accel_absorber;
+  int32_t reference;
+  bool config_write;       // latch `config` this period
+};
+
+template <class F>
+struct CoreTraceT {
+  typename F::freq_t fe;
+  typename F::period_t period;
+  bool fe_valid, ref_lost;
+  ChannelEstimates<F> table, absorber;
+  CoefficientSet<F> coef;  // the set in force this period
+  typename F::force_t force_cmd;
+  typename F::ramp_t ramp;
+  bool window_on;
+};
+
+struct CoreOutputs {
+  int16_t dac;
+  bool active;          // ramp > 0
+  bool limited;         // current limit clipped the command
+  bool dac_saturated;
+  bool adc_clip;        // an accelerometer code on a rail
+  bool ref_lost;
+  bool fe_valid;
+  bool config_rejected; // the last config write was invalid and not applied
+  bool math_error;      // the slow path saturated (flagged, never garbage)
+};
+
+template <class F>
+struct CoreStateT {
+  CoreConfigT<F> cfg;  // the configuration in force
+  PeriodMeterState<F> meter;
+  LowpassState<F> lpf[2];
+  typename F::integ_t vel[2], pos[2];
+  bool window_on;
+  typename F::ramp_t ramp;
+  CoefficientSet<F> active, pending;
+  int countdown;
+  bool config_rejected;
+};
+
+typedef CoreStateT<DefaultFormats> CoreState;
+typedef CoreTraceT<DefaultFormats> CoreTrace;
+
+// Checks a configuration write; false: rejected, the running one stays.
+template <class F>
+bool config_valid(const CoreConfigT<F>& c) {
+  typedef typename F::slow_t S;
+  return c.k2_n > 0 && c.m2_n > 0 && c.fa_hz > 0 && c.fa_inv2 > 0 && c.theta0 > 0 &&
+         c.fs_hz > 0 && c.period_average >= 1 && c.period_average <= 8 && c.period_min > 0 &&
+         c.period_max > c.period_min && c.timeout_samples > 0 && c.timeout_samples < 32768 &&
+         c.window_hi > c.window_lo && c.window_lo > 0 && c.window_edge_tol >= 0 &&
+         c.window_hysteresis >= c.window_edge_tol && c.ramp_step > 0 && c.limit > 0 &&
+         c.lpf_k_min > 0 && c.lpf_k_max > c.lpf_k_min && c.hpf_x > 0 && c.hpf_x < S(1) &&
+         c.m1_n > 0 && c.k1_n > 0 && c.c1_n >= 0 && c.c2_n >= 0 && c.sigma_n >= 0 &&
+         c.amp_dc > 0 && c.tau_n >= 0 && c.wac_n >= 0 && c.ref_hysteresis >= 0;
+}
+
+template <class F>
+CoefficientSet<F> compute_coefficients(const typename F::freq_t& fe, const CoreConfigT<F>& cfg) {
+  typedef typename F::slow_t S;
+  bool bad = false;
+  CoefficientSet<F> s;
+  s.fe = fe;
+  const S w_n = S(fe) * ratio<S>(1, 50);
+  const LowpassDesign<F> lp = design_lowpass(w_n, cfg, &bad);
+  s.K = lp.K;
+  s.lpf = lp.c;
+  const S pole = exp_neg_small(cfg.hpf_x);
+  s.pole = pole;
+  s.gain = cfg.theta0;
+  s.gains = schedule_gains(fe, w_n, s.lpf, S(s.pole), cfg, &bad);
+  s.math_error = bad;
+  return s;
+}
+
+template <class F>
+void core_reset(const CoreConfigT<F>& cfg, CoreStateT<F>& st) {
+  st.cfg = cfg;
+  period_meter_reset(st.meter);
+  for (int k = 0; k < 2; ++k) {
+    lowpass_reset(st.lpf[k]);
+    st.vel[k] = 0;
+    st.pos[k] = 0;
+  }
+  st.window_on = false;
+  st.ramp = 0;
+  st.active = compute_coefficients(cfg.fa_hz, cfg);
+  st.pending = st.active;
+  st.countdown = 0;
+  st.config_rejected = false;
+}
+
+template <class F>
+void core_step(const CoreInputs& in, const CoreConfigT<F>& cfg_in, CoreOutputs& out,
+               CoreTraceT<F>& tr, CoreStateT<F>& st) {
+#pragma HLS INLINE
+  typedef typename F::adc_t A;
+  // Swap at the period boundary, before any sample of this period is used.
+  if (st.countdown > 0 && --st.countdown == 0) st.active = st.pending;
+  const CoreConfigT<F>& cfg = st.cfg;
+
+  const A a1 = atmd_from_raw<A>(in.accel_table);
+  const A a2 = atmd_from_raw<A>(in.accel_absorber);
+  const A r = atmd_from_raw<A>(in.reference);
+  const int32_t rail_hi = (1 << 23) - 1, rail_lo = -(1 << 23);
+  out.adc_clip = in.accel_table >= rail_hi || in.accel_table <= rail_lo ||
+                 in.accel_absorber >= rail_hi || in.accel_absorber <= rail_lo;
+
+  const CoefficientSet<F>& c = st.active;
+CHANNELS:
+  for (int ch = 0; ch < 2; ++ch) {
+    ChannelEstimates<F>& e = ch == 0 ? tr.table : tr.absorber;
+    e.a = lowpass(ch == 0 ? a1 : a2, c.lpf, st.lpf[ch]);
+    e.v = integrate<F>(e.a, c.pole, c.gain, st.vel[ch]);
+    e.x = integrate<F>(e.v, c.pole, c.gain, st.pos[ch]);
+  }
+
+  period_meter(r, cfg, st.meter);
+  if (st.meter.updated) {
+    st.pending = compute_coefficients(st.meter.fe, cfg);
+    st.countdown = kCoefficientLatency;
+  }
+  if (in.config_write) {
+    if (config_valid(cfg_in)) {
+      st.cfg = cfg_in;
+      const typename F::freq_t fe = st.meter.valid ? st.meter.fe : st.active.fe;
+      st.pending = compute_coefficients(fe, st.cfg);
+      st.countdown = kCoefficientLatency;
+      st.config_rejected = false;
+    } else {
+      st.config_rejected = true;
+    }
+  }
+  tr.fe = st.meter.fe;
+  tr.period = st.meter.period_avg;
+  tr.fe_valid = st.meter.valid;
+  tr.ref_lost = st.meter.ref_lost;
+  tr.coef = c;
+
+  const bool on = control_window(c.fe, st.meter.valid, c.gains.feasible && cfg.enable, cfg,
+                                 st.window_on);
+  tr.window_on = on;
+  tr.force_cmd = feedback_law<F>(cfg.relative, c.gains.g_x, c.gains.g_v, c.gains.g_a, tr.table,
+                                 tr.absorber);
+  const OutputResult<F> o = output_stage(tr.force_cmd, on, cfg, st.ramp);
+  tr.ramp = st.ramp;
+  out.dac = o.dac;
+  out.active = st.ramp > 0;
+  out.limited = o.limited;
+  out.dac_saturated = o.dac_saturated;
+  out.ref_lost = st.meter.ref_lost;
+  out.fe_valid = st.meter.valid;
+  out.config_rejected = st.config_rejected;
+  out.math_error = c.math_error || st.meter.math_error;
+}
+
+// The synthesis top: one call per period; state in `state` (the
+// testbench can run many cores side by side).
+void atmd_core(const CoreInputs& in, const CoreConfig& config, CoreOutputs& out, CoreTrace& trace,
+               CoreState& state);
+
+}  // namespace atmd_hls

@@ -1,0 +1,71 @@
+#pragma once
+// The HLS core behind the closed loop's ControllerPort: the fixed-point model
+// runs where the float controller ran, through the same ADC/DAC boundary.
+// Templated on the formats (the word-length study runs narrower variants).
+#include <memory>
+
+#include "atmd_core.hpp"
+#include "host/pack_config.hpp"
+#include "sim/closed_loop.hpp"
+
+namespace atmd_hls {
+
+template <class F>
+class HlsControllerPortT final : public atmd::ControllerPort {
+ public:
+  explicit HlsControllerPortT(const atmd::ControllerConfig& cfg)
+      : state_(std::make_unique<CoreStateT<F> >()), config_(pack_config<F>(cfg)) {
+    core_reset(config_, *state_);
+  }
+  void reconfigure(const atmd::ControllerConfig& cfg) override {
+    config_ = pack_config<F>(cfg);
+    write_ = true;
+  }
+  atmd::ControllerOutputs step(const atmd::ControllerInputs& in) override {
+    const CoreInputs ci{in.accel_table, in.accel_absorber, in.reference, write_};
+    write_ = false;
+    step_core(ci);
+    atmd::ControllerOutputs o;
+    o.dac_code = out_.dac;
+    o.active = out_.active;
+    atmd::ControllerTrace& t = o.trace;
+    t.fe_hz = trace_.fe.to_double();
+    t.period_samples = trace_.period.to_double();
+    t.fe_valid = trace_.fe_valid;
+    t.ref_lost = trace_.ref_lost;
+    t.window_on = trace_.window_on;
+    t.out.ramp = trace_.ramp.to_double();
+    t.out.limited = out_.limited;
+    t.out.dac_saturated = out_.dac_saturated;
+    t.out.dac_code = out_.dac;
+    t.adc_clip = out_.adc_clip;
+    t.force_cmd = trace_.force_cmd.to_double();
+    return o;
+  }
+  // One raw core call (benchmarks, vectors).
+  void step_core(const CoreInputs& in);
+  [[nodiscard]] const CoreOutputs& outputs() const { return out_; }
+  [[nodiscard]] const CoreTraceT<F>& trace() const { return trace_; }
+  [[nodiscard]] const CoreStateT<F>& state() const { return *state_; }
+
+ private:
+  std::unique_ptr<CoreStateT<F> > state_;
+  CoreConfigT<F> config_;
+  CoreOutputs out_{};
+  CoreTraceT<F> trace_{};
+  bool write_ = false;
+};
+
+// The default formats go through the synthesis top itself.
+template <>
+inline void HlsControllerPortT<DefaultFormats>::step_core(const CoreInputs& in) {
+  atmd_core(in, config_, out_, trace_, *state_);
+}
+template <class F>
+void HlsControllerPortT<F>::step_core(const CoreInputs& in) {
+  core_step(in, config_, out_, trace_, *state_);
+}
+
+typedef HlsControllerPortT<DefaultFormats> HlsControllerPort;
+
+}  // namespace atmd_hls
