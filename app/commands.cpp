@@ -19,6 +19,8 @@
 #include "io/csv.hpp"
 #include "io/errors.hpp"
 #include "io/progress.hpp"
+#include "host/hls_controller_port.hpp"
+#include "host/word_length_study.hpp"
 #include "scenarios/scenario.hpp"
 #include "sim/closed_loop.hpp"
 
@@ -246,27 +248,90 @@ int run_bench(const CommonOptions& c, int repeats) {
   s.controller = ctx.cfg.rig_controller;
   s.fe_of_t = [](double t) { return 40.0 + 20.0 * t / 60.0; };
   const long n = std::lround(60.0 / s.controller.Ts);
-  std::vector<double> times;
+  auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  // 1. The golden model's closed loop (plant + float controller).
+  std::vector<double> t_loop, t_hls;
   double sink = 0;
+  std::vector<atmd_hls::CoreInputs> inputs;
+  inputs.reserve(static_cast<size_t>(n));
   for (int r = 0; r < repeats; ++r) {
     ClosedLoop loop(s, std::make_unique<FloatControllerPort>(s.controller));
+    const bool record = inputs.empty();
     const auto t0 = std::chrono::steady_clock::now();
-    for (long k = 0; k < n; ++k) sink += loop.step().a1;
-    times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    for (long k = 0; k < n; ++k) {
+      const LoopSample& x = loop.step();
+      sink += x.a1;
+      if (record) inputs.push_back({x.in.accel_table, x.in.accel_absorber, x.in.reference, false});
+    }
+    t_loop.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
-  std::sort(times.begin(), times.end());
-  const double med = times[times.size() / 2];
+  // 2. The HLS core alone on the same 3 million periods of ADC inputs,
+  //    interleaved with the loop runs' machine state (same process, same load).
+  for (int r = 0; r < repeats; ++r) {
+    atmd_hls::HlsControllerPort core(s.controller);
+    const auto t0 = std::chrono::steady_clock::now();
+    for (const auto& in : inputs) {
+      core.step_core(in);
+      sink += core.outputs().dac;
+    }
+    t_hls.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  const double ml = median(t_loop), mh = median(t_hls);
   ScenarioResult r;
   r.name = "bench";
   std::ostringstream x;
-  x << "Benchmark: Fig. 20 closed loop, float controller + rig plant, 60 s = " << n << " periods\n"
-    << "  median of " << repeats << ": " << med << " s (" << n / med / 1e6 << " M periods/s), min "
-    << times.front() << " s, max " << times.back() << " s; target < 5 s\n";
+  x << "Benchmark, 60 s Fig. 20 sweep = " << n << " control periods, median of " << repeats << "\n"
+    << "  golden model closed loop (rig + float controller): " << ml << " s = " << n / ml / 1e6
+    << " M periods/s (target: < 5 s)\n"
+    << "  HLS core alone (C model, same ADC inputs):         " << mh << " s = " << n / mh / 1e6
+    << " M periods/s (target: >= 10 M/s)\n"
+    << "  ratio loop / core: " << ml / mh << "\n";
   r.text = x.str();
-  r.summary = {{"periods", n}, {"median_s", med}, {"min_s", times.front()}, {"max_s", times.back()},
-               {"periods_per_s", n / med}, {"checksum", sink}};
-  r.passed = med < 5.0;
+  r.summary = {{"periods", n},
+               {"loop_median_s", ml},
+               {"loop_periods_per_s", n / ml},
+               {"hls_median_s", mh},
+               {"hls_periods_per_s", n / mh},
+               {"checksum", sink}};
+  r.passed = ml < 5.0 && n / mh >= 10e6;
   return report(c, "bench", {r});
+}
+
+int run_hls_study(const CommonOptions& c) {
+  const ScenarioContext ctx = make_context(c);
+  LoopSetup s;
+  s.rig = ctx.cfg.rig;
+  s.boundary = ctx.cfg.boundary;
+  s.controller = ctx.cfg.rig_controller;
+  s.controller.beta_poly = {-7.0, -0.3};  // the characterized eq. 9 (see `atmd scenario beta`)
+  const auto rows = atmd_hls::word_length_study(s, ctx.threads);
+  ScenarioResult r;
+  r.name = "hls_word_length_study";
+  std::ostringstream x;
+  x << "Word-length study of the HLS core: DAC error vs the float chain (same ADC inputs,\n"
+    << "45 Hz steady state and 45->55 Hz steps, 22 s) and closed-loop attenuation at fe\n"
+    << "  variant     DAC rms[LSB]  peak  math  att45[dB] att50[dB] att55[dB]  formats\n";
+  r.summary["rows"] = ojson::array();
+  for (const auto& row : rows) {
+    char line[256];
+    std::snprintf(line, sizeof line, "  %-10s  %10.4f  %5d  %4ld  %8.1f  %8.1f  %8.1f   ", row.name.c_str(),
+                  row.dac_rms_lsb, row.dac_peak_lsb, row.math_errors, row.att_45_db, row.att_50_db,
+                  row.att_55_db);
+    x << line << row.formats << "\n";
+    r.summary["rows"].push_back({{"variant", row.name},
+                                 {"formats", row.formats},
+                                 {"dac_rms_lsb", row.dac_rms_lsb},
+                                 {"dac_peak_lsb", row.dac_peak_lsb},
+                                 {"math_errors", row.math_errors},
+                                 {"att_45_db", row.att_45_db},
+                                 {"att_50_db", row.att_50_db},
+                                 {"att_55_db", row.att_55_db}});
+  }
+  r.text = x.str();
+  return report(c, "hls-study", {r});
 }
 
 }  // namespace atmd

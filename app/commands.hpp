@@ -38,5 +38,6 @@ int run_identify_beta(const CommonOptions& c, const IdentifyOptions& o);
 int run_config(bool print_default, const std::string& check_file);
 int run_demo(const CommonOptions& c);
 int run_bench(const CommonOptions& c, int repeats);
+int run_hls_study(const CommonOptions& c);
 
 }  // namespace atmd

@@ -68,7 +68,10 @@ int main(int argc, char** argv) {
   add_common(demo);
 
   int bench_repeats = 3;
-  auto* bench = app.add_subcommand("bench", "benchmark: the 60 s Fig. 20 closed loop (3 million periods)");
+  auto* study = app.add_subcommand("hls-study", "word-length study of the HLS core's fixed-point formats");
+  add_common(study);
+
+  auto* bench = app.add_subcommand("bench", "benchmark: the 60 s Fig. 20 closed loop and the HLS core alone");
   bench->add_option("--repeats", bench_repeats, "runs (median reported)")->capture_default_str()->check(CLI::Range(1, 100));
   add_common(bench);
 
@@ -86,6 +89,7 @@ int main(int argc, char** argv) {
     if (cf->parsed()) return run_config(print_default, check_file);
     if (demo->parsed()) return run_demo(common);
     if (bench->parsed()) return run_bench(common, bench_repeats);
+    if (study->parsed()) return run_hls_study(common);
   } catch (const InputError& e) {
     std::fprintf(stderr, "atmd: error: %s\n", e.what());
     return 2;

@@ -48,7 +48,9 @@ struct CoreTraceT {
   typename F::period_t period;
   bool fe_valid, ref_lost;
   ChannelEstimates<F> table, absorber;
-  CoefficientSet<F> coef;  // the set in force this period
+  // Of the set in force this period: design and realized gains.
+  typename F::slow_t gamma_n, alpha_n, beta_n;
+  typename F::gain_t g_p, g_v;
   typename F::force_t force_cmd;
   typename F::ramp_t ramp;
   bool window_on;
@@ -176,13 +178,17 @@ CHANNELS:
   tr.period = st.meter.period_avg;
   tr.fe_valid = st.meter.valid;
   tr.ref_lost = st.meter.ref_lost;
-  tr.coef = c;
+  tr.gamma_n = c.gains.gamma_n;
+  tr.alpha_n = c.gains.alpha_n;
+  tr.beta_n = c.gains.beta_n;
+  tr.g_p = c.gains.g_p;
+  tr.g_v = c.gains.g_v;
 
   const bool on = control_window(c.fe, st.meter.valid, c.gains.feasible && cfg.enable, cfg,
                                  st.window_on);
   tr.window_on = on;
-  tr.force_cmd = feedback_law<F>(cfg.relative, c.gains.g_x, c.gains.g_v, c.gains.g_a, tr.table,
-                                 tr.absorber);
+  tr.force_cmd = feedback_law<F>(cfg.relative, cfg.position_feedback, c.gains.g_p, c.gains.g_v,
+                                 tr.table, tr.absorber);
   const OutputResult<F> o = output_stage(tr.force_cmd, on, cfg, st.ramp);
   tr.ramp = st.ramp;
   out.dac = o.dac;

@@ -16,7 +16,8 @@ struct Gains {
   typedef typename F::slow_t S;
   S gamma_n, alpha_n, beta_req_n, beta_n, beta_min_n;
   bool clamped, feasible;
-  typename F::gain_t g_x, g_v, g_a;  // u = -(g_x x' + g_v v' + g_a a_f)
+  // u = -(g_p p + g_v v'), p = x' (position feedback) or a_f (acceleration)
+  typename F::gain_t g_p, g_v;
 };
 
 template <class F>
@@ -54,8 +55,7 @@ HORNER:
   }
   const S stiffness = g.gamma_n - S(g.alpha_n * w2);
   if (!cfg.chain_compensation) {
-    g.g_x = cfg.position_feedback ? g.gamma_n : S(0);
-    g.g_a = cfg.position_feedback ? S(0) : g.alpha_n;
+    g.g_p = cfg.position_feedback ? g.gamma_n : g.alpha_n;
     g.g_v = g.beta_n;
     return g;
   }
@@ -69,8 +69,7 @@ HORNER:
   const S inv_det = reciprocal_signed(det, bad);  // < 0 for acceleration feedback
   const S gp = S(S(W.re * V.im) - S(W.im * V.re)) * inv_det;
   const S gv = S(S(P.re * W.im) - S(P.im * W.re)) * inv_det;
-  g.g_x = cfg.position_feedback ? gp : S(0);
-  g.g_a = cfg.position_feedback ? S(0) : gp;
+  g.g_p = gp;
   g.g_v = gv;
   return g;
 }

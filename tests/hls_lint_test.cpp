@@ -73,7 +73,7 @@ TEST(HlsLint, NoFunctionCallsItself) {
     std::ifstream in(f);
     std::stringstream ss;
     ss << in.rdbuf();
-    const std::string code = strip_comments(ss.str());
+    const std::string code = "\n" + strip_comments(ss.str());
     for (auto it = std::sregex_iterator(code.begin(), code.end(), def); it != std::sregex_iterator(); ++it) {
       const std::string name = (*it)[1];
       if (name == "if" || name == "for" || name == "switch") continue;

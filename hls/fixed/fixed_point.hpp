@@ -189,8 +189,14 @@ constexpr wide_t convert(wide_t v, int fs) {
   bool huge = false;
   if (fs > F) {
     const int d = fs - F;
-    q = shift_right_floor(v, d);
-    if (rounds_up<Q>(dropped(v, d), v < 0, (q & 1) != 0)) ++q;
+    if (Q == AP_RND && d < 127 && v < max_value(128, true) - (wide_t(1) << (d - 1))) {
+      // Round half up as the hardware does it: add half an LSB, floor. Same
+      // result as the general path (tested against sc_fixed), several times faster.
+      q = shift_right_floor(add(v, wide_t(1) << (d - 1)), d);
+    } else {
+      q = shift_right_floor(v, d);
+      if (rounds_up<Q>(dropped(v, d), v < 0, (q & 1) != 0)) ++q;
+    }
   } else if (fs < F) {
     const scaled s = scale_up(v, F - fs);
     q = s.value;
