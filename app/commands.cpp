@@ -20,7 +20,10 @@
 #include "io/errors.hpp"
 #include "io/progress.hpp"
 #include "host/hls_controller_port.hpp"
+#include "host/float_compare.hpp"
 #include "host/word_length_study.hpp"
+#include "scenarios/beta_source.hpp"
+#include "analysis/steady_state.hpp"
 #include "scenarios/scenario.hpp"
 #include "sim/closed_loop.hpp"
 
@@ -68,6 +71,8 @@ int report(const CommonOptions& c, const std::string& command, const std::vector
 
 }  // namespace
 
+ScenarioResult hls_attenuation(const ScenarioContext& ctx);
+
 int run_scenarios(const CommonOptions& c, const std::vector<std::string>& names) {
   if (names.size() == 1 && names[0] == "list") {
     for (const auto& s : scenarios()) std::printf("  %-18s %s\n", s.name.c_str(), s.description.c_str());
@@ -101,6 +106,8 @@ int run_demo(const CommonOptions& c) {
     if (ctx.progress) std::fprintf(stderr, "[%s] %s\n", s.name.c_str(), s.description.c_str());
     rs.push_back(s.run(ctx));
   }
+  if (ctx.progress) std::fprintf(stderr, "[hls] fixed-point core vs float, and in the loop\n");
+  rs.push_back(hls_attenuation(ctx));
   const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ScenarioResult tail;
   tail.name = "demo";
@@ -298,6 +305,80 @@ int run_bench(const CommonOptions& c, int repeats) {
                {"checksum", sink}};
   r.passed = ml < 5.0 && n / mh >= 10e6;
   return report(c, "bench", {r});
+}
+
+ScenarioResult hls_attenuation(const ScenarioContext& ctx) {
+  ScenarioResult r;
+  r.name = "hls";
+  LoopSetup s;
+  s.rig = ctx.cfg.rig;
+  s.boundary = ctx.cfg.boundary;
+  s.controller = ctx.cfg.rig_controller;
+  s.controller.beta_poly = characterized_beta_poly(ctx);
+  std::ostringstream t;
+  t << "HLS core (fixed point) vs float controller\n";
+  // Bit accuracy on the Fig. 20 sweep, same ADC inputs.
+  LoopSetup sw = s;
+  sw.fe_of_t = [](double tt) { return 40.0 + 20.0 * std::min(tt, 60.0) / 60.0; };
+  r.summary["bit_accuracy"] = ojson::array();
+  for (Measurement m : {Measurement::Relative, Measurement::Absolute}) {
+    sw.controller.measurement = m;
+    const atmd_hls::CompareStats st = atmd_hls::compare_with_float(sw, 60.0);
+    t << "  Fig. 20 sweep, " << to_string(m) << ": " << st.periods << " periods, DAC error RMS "
+      << st.dac_err_rms << " LSB, peak " << st.dac_err_peak << " LSB (active), frequency error peak "
+      << st.fe_err_peak << " Hz, math/overflow flags " << st.math_errors + st.saturations << "\n";
+    r.summary["bit_accuracy"].push_back({{"measurement", to_string(m)}, {"periods", st.periods},
+                                         {"dac_err_rms_lsb", st.dac_err_rms},
+                                         {"dac_err_peak_lsb", st.dac_err_peak},
+                                         {"fe_err_peak_hz", st.fe_err_peak},
+                                         {"flags", st.math_errors + st.saturations}});
+    r.passed = r.passed && st.dac_err_rms <= 0.5 && st.dac_err_peak <= 2 && st.fe_err_peak <= 1e-4 &&
+               st.math_errors + st.saturations == 0;
+  }
+  // Closed loop with the core in the loop.
+  const std::vector<double> freqs = frequency_grid(45.0, 55.0, 0.5);
+  SteadyStateOptions opt;
+  opt.threads = ctx.threads;
+  t << "  closed loop, attenuation at fe [dB]:  fe   relative hls/float   absolute hls/float\n";
+  std::vector<std::vector<AttenuationPoint>> hls, flt;
+  for (Measurement m : {Measurement::Relative, Measurement::Absolute}) {
+    LoopSetup a = s;
+    a.controller.measurement = m;
+    ProgressBar bar(std::string("hls closed loop ") + to_string(m), 6 * freqs.size(), ctx.progress);
+    hls.push_back(attenuation_table(a, freqs, opt, [&](size_t d, size_t) { bar.update(d); },
+                                    [](const ControllerConfig& cc) {
+                                      return std::make_unique<atmd_hls::HlsControllerPort>(cc);
+                                    }));
+    flt.push_back(attenuation_table(a, freqs, opt, [&](size_t d, size_t) { bar.update(3 * freqs.size() + d); }));
+    bar.finish();
+  }
+  r.summary["closed_loop"] = ojson::array();
+  double worst_diff = 0, worst_att = 1e9;
+  for (size_t i = 0; i < freqs.size(); ++i) {
+    char line[160];
+    std::snprintf(line, sizeof line, "      %5.1f   %6.1f / %6.1f        %6.1f / %6.1f\n", freqs[i],
+                  hls[0][i].att_db, flt[0][i].att_db, hls[1][i].att_db, flt[1][i].att_db);
+    t << line;
+    for (int m = 0; m < 2; ++m) {
+      worst_diff = std::max(worst_diff, std::abs(hls[static_cast<size_t>(m)][i].att_db - flt[static_cast<size_t>(m)][i].att_db));
+      worst_att = std::min(worst_att, hls[static_cast<size_t>(m)][i].att_db);
+    }
+    r.summary["closed_loop"].push_back({{"fe_hz", freqs[i]},
+                                        {"relative_hls_db", hls[0][i].att_db},
+                                        {"relative_float_db", flt[0][i].att_db},
+                                        {"absolute_hls_db", hls[1][i].att_db},
+                                        {"absolute_float_db", flt[1][i].att_db}});
+  }
+  t << "  worst HLS attenuation " << worst_att << " dB (target >= 60), largest |HLS - float| " << worst_diff
+    << " dB (target <= 2)\n";
+  r.passed = r.passed && worst_att >= 60.0 && worst_diff <= 2.0;
+  r.text = t.str();
+  return r;
+}
+
+int run_hls_attenuation(const CommonOptions& c) {
+  const ScenarioContext ctx = make_context(c);
+  return report(c, "hls", {hls_attenuation(ctx)});
 }
 
 int run_hls_study(const CommonOptions& c) {

@@ -39,5 +39,6 @@ int run_config(bool print_default, const std::string& check_file);
 int run_demo(const CommonOptions& c);
 int run_bench(const CommonOptions& c, int repeats);
 int run_hls_study(const CommonOptions& c);
+int run_hls_attenuation(const CommonOptions& c);
 
 }  // namespace atmd

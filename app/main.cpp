@@ -70,6 +70,8 @@ int main(int argc, char** argv) {
   int bench_repeats = 3;
   auto* study = app.add_subcommand("hls-study", "word-length study of the HLS core's fixed-point formats");
   add_common(study);
+  auto* hlsc = app.add_subcommand("hls", "HLS core vs float: bit accuracy on Fig. 20, closed-loop table");
+  add_common(hlsc);
 
   auto* bench = app.add_subcommand("bench", "benchmark: the 60 s Fig. 20 closed loop and the HLS core alone");
   bench->add_option("--repeats", bench_repeats, "runs (median reported)")->capture_default_str()->check(CLI::Range(1, 100));
@@ -90,6 +92,7 @@ int main(int argc, char** argv) {
     if (demo->parsed()) return run_demo(common);
     if (bench->parsed()) return run_bench(common, bench_repeats);
     if (study->parsed()) return run_hls_study(common);
+    if (hlsc->parsed()) return run_hls_attenuation(common);
   } catch (const InputError& e) {
     std::fprintf(stderr, "atmd: error: %s\n", e.what());
     return 2;

@@ -51,7 +51,8 @@ struct CoreTraceT {
   // Of the set in force this period: design and realized gains.
   typename F::slow_t gamma_n, alpha_n, beta_n;
   typename F::gain_t g_p, g_v;
-  typename F::force_t force_cmd;
+  typename F::force_t force_cmd;  // feedback law output [DAC FS]
+  typename F::force_t command;    // after limit and ramp: i_ref [DAC FS]
   typename F::ramp_t ramp;
   bool window_on;
 };
@@ -191,6 +192,7 @@ CHANNELS:
                                  tr.table, tr.absorber);
   const OutputResult<F> o = output_stage(tr.force_cmd, on, cfg, st.ramp);
   tr.ramp = st.ramp;
+  tr.command = o.command;
   out.dac = o.dac;
   out.active = st.ramp > 0;
   out.limited = o.limited;
