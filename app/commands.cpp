@@ -21,6 +21,7 @@
 #include "io/progress.hpp"
 #include "host/hls_controller_port.hpp"
 #include "host/float_compare.hpp"
+#include "host/vector_scenarios.hpp"
 #include "host/word_length_study.hpp"
 #include "scenarios/beta_source.hpp"
 #include "analysis/steady_state.hpp"
@@ -379,6 +380,70 @@ ScenarioResult hls_attenuation(const ScenarioContext& ctx) {
 int run_hls_attenuation(const CommonOptions& c) {
   const ScenarioContext ctx = make_context(c);
   return report(c, "hls", {hls_attenuation(ctx)});
+}
+
+int run_vectors(const CommonOptions& c, const std::string& action, const std::vector<std::string>& args,
+                std::uint64_t seed, long periods) {
+  if (action == "list") {
+    for (const auto& v : atmd_hls::vector_scenarios())
+      std::printf("  %-16s %8ld periods  %s\n", v.name.c_str(), v.default_periods, v.description.c_str());
+    return 0;
+  }
+  if (action == "generate") {
+    if (args.empty()) throw InputError("vectors generate: name at least one scenario (or 'all')");
+    const ScenarioContext ctx = make_context(c);
+    std::vector<std::string> names;
+    for (const auto& a : args) {
+      if (a == "all")
+        for (const auto& v : atmd_hls::vector_scenarios()) names.push_back(v.name);
+      else
+        names.push_back(a);
+    }
+    ScenarioResult r;
+    r.name = "vectors";
+    std::ostringstream t;
+    r.summary["files"] = ojson::array();
+    for (const auto& n : names) {
+      ProgressBar bar("vectors " + n, 1, ctx.progress);
+      const atmd_hls::VectorSet set = atmd_hls::generate_vectors(n, seed, periods, [&](long d, long tot) {
+        (void)d;
+        (void)tot;
+      });
+      bar.finish();
+      const auto path = ctx.out_dir / (n + ".csv");
+      atmd_hls::write_vectors(path, set);
+      t << "  " << path.string() << ": " << set.rows.size() << " periods, seed " << seed << "\n";
+      r.files.push_back(path.string());
+      r.summary["files"].push_back({{"path", path.string()}, {"periods", set.rows.size()}});
+    }
+    r.text = "Vector sets (format atmd-vectors " + std::to_string(atmd_hls::kVectorFormatVersion) + ")\n" + t.str();
+    return report(c, "vectors generate", {r});
+  }
+  if (action == "check") {
+    if (args.empty()) throw InputError("vectors check: name at least one vector file");
+    ScenarioResult r;
+    r.name = "vectors_check";
+    std::ostringstream t;
+    long total = 0;
+    for (const auto& f : args) {
+      const atmd_hls::VectorSet set = atmd_hls::read_vectors(f);
+      const auto mm = atmd_hls::replay_hls(set);
+      total += static_cast<long>(set.rows.size());
+      if (mm) {
+        r.passed = false;
+        t << "  " << f << ": MISMATCH at period " << mm->period << ", signal '" << mm->signal << "': expected "
+          << mm->expected << ", got " << mm->actual << "\n";
+        r.summary["mismatch"] = {{"file", f}, {"period", mm->period}, {"signal", mm->signal},
+                                 {"expected", mm->expected}, {"actual", mm->actual}};
+      } else {
+        t << "  " << f << ": " << set.rows.size() << " periods, 0 mismatches\n";
+      }
+    }
+    r.summary["periods"] = total;
+    r.text = "HLS model replayed against vector files\n" + t.str();
+    return report(c, "vectors check", {r});
+  }
+  throw InputError("vectors: unknown action '" + action + "' (list, generate, check)");
 }
 
 int run_hls_study(const CommonOptions& c) {

@@ -1,6 +1,7 @@
 #pragma once
 // The atmd subcommands. Each returns the process exit code: 0 success, 1 a
 // scenario's own acceptance figures were not met, 2 bad input (InputError).
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -40,5 +41,7 @@ int run_demo(const CommonOptions& c);
 int run_bench(const CommonOptions& c, int repeats);
 int run_hls_study(const CommonOptions& c);
 int run_hls_attenuation(const CommonOptions& c);
+int run_vectors(const CommonOptions& c, const std::string& action, const std::vector<std::string>& args,
+                std::uint64_t seed, long periods);
 
 }  // namespace atmd

@@ -73,6 +73,18 @@ int main(int argc, char** argv) {
   auto* hlsc = app.add_subcommand("hls", "HLS core vs float: bit accuracy on Fig. 20, closed-loop table");
   add_common(hlsc);
 
+  std::string vec_action;
+  std::vector<std::string> vec_args;
+  std::uint64_t vec_seed = 1;
+  long vec_periods = 0;
+  auto* vec = app.add_subcommand("vectors", "test vectors: list | generate SCENARIO... | check FILE...");
+  vec->add_option("action", vec_action, "list, generate or check")->required()->check(
+      CLI::IsMember({"list", "generate", "check"}));
+  vec->add_option("args", vec_args, "scenario names (or 'all') / vector files");
+  vec->add_option("--seed", vec_seed, "noise seed")->capture_default_str();
+  vec->add_option("--periods", vec_periods, "periods (0: the scenario's length)")->capture_default_str();
+  add_common(vec);
+
   auto* bench = app.add_subcommand("bench", "benchmark: the 60 s Fig. 20 closed loop and the HLS core alone");
   bench->add_option("--repeats", bench_repeats, "runs (median reported)")->capture_default_str()->check(CLI::Range(1, 100));
   add_common(bench);
@@ -93,6 +105,7 @@ int main(int argc, char** argv) {
     if (bench->parsed()) return run_bench(common, bench_repeats);
     if (study->parsed()) return run_hls_study(common);
     if (hlsc->parsed()) return run_hls_attenuation(common);
+    if (vec->parsed()) return run_vectors(common, vec_action, vec_args, vec_seed, vec_periods);
   } catch (const InputError& e) {
     std::fprintf(stderr, "atmd: error: %s\n", e.what());
     return 2;

@@ -164,17 +164,6 @@ CHANNELS:
     st.pending = compute_coefficients(st.meter.fe, cfg);
     st.countdown = kCoefficientLatency;
   }
-  if (in.config_write) {
-    if (config_valid(cfg_in)) {
-      st.cfg = cfg_in;
-      const typename F::freq_t fe = st.meter.valid ? st.meter.fe : st.active.fe;
-      st.pending = compute_coefficients(fe, st.cfg);
-      st.countdown = kCoefficientLatency;
-      st.config_rejected = false;
-    } else {
-      st.config_rejected = true;
-    }
-  }
   tr.fe = st.meter.fe;
   tr.period = st.meter.period_avg;
   tr.fe_valid = st.meter.valid;
@@ -199,8 +188,21 @@ CHANNELS:
   out.dac_saturated = o.dac_saturated;
   out.ref_lost = st.meter.ref_lost;
   out.fe_valid = st.meter.valid;
-  out.config_rejected = st.config_rejected;
   out.math_error = c.math_error || st.meter.math_error;
+  // A configuration write is latched after this period's outputs: it acts
+  // from the next period on, and never half-way through one.
+  if (in.config_write) {
+    if (config_valid(cfg_in)) {
+      st.cfg = cfg_in;
+      const typename F::freq_t fe = st.meter.valid ? st.meter.fe : st.active.fe;
+      st.pending = compute_coefficients(fe, st.cfg);
+      st.countdown = kCoefficientLatency;
+      st.config_rejected = false;
+    } else {
+      st.config_rejected = true;
+    }
+  }
+  out.config_rejected = st.config_rejected;
 }
 
 // The synthesis top: one call per period; state in `state` (the

@@ -428,4 +428,35 @@ std::string commented_config(const ProjectConfig& cfg) {
   return o.str();
 }
 
+std::string controller_config_json(const ControllerConfig& c) {
+  ControllerConfig copy = c;
+  Binder b(Binder::Mode::Save, nullptr, nullptr);
+  b.start_save();
+  bind(b, "controller", copy, "");
+  return b.saved["controller"].dump();
+}
+
+ControllerConfig parse_controller_config_json(const std::string& text, const std::string& name) {
+  json obj;
+  try {
+    obj = json::parse(text);
+  } catch (const json::exception& e) {
+    throw InputError(name + ": controller configuration is not valid JSON: " + e.what());
+  }
+  if (!obj.is_object()) throw InputError(name + ": controller configuration must be a JSON object");
+  json root = json::object();
+  root["controller"] = obj;
+  ControllerConfig c;
+  Binder b(Binder::Mode::Load, nullptr, &name);
+  b.start_load(&root);
+  bind(b, "controller", c, "");
+  b.finish_load();
+  try {
+    c.validate();
+  } catch (const InputError& e) {
+    throw InputError(name + ": " + e.what());
+  }
+  return c;
+}
+
 }  // namespace atmd

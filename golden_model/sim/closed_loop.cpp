@@ -102,6 +102,8 @@ const LoopSample& ClosedLoop::step() {
                      : b.engine_ref_amplitude_v * std::sin(phase_);
   if (b.ref_noise_v > 0) ref_v += b.ref_noise_v * gauss_(rng_);
   s_.in.reference = b.ref_adc.convert(ref_v).code;
+  if (setup_.input_fault)
+    setup_.input_fault(t, s_.in.accel_table, s_.in.accel_absorber, s_.in.reference);
 
   s_.out = controller_->step(s_.in);
   const int code = setup_.control ? s_.out.dac_code : 0;

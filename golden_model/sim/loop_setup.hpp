@@ -37,6 +37,11 @@ struct LoopSetup {
   // command (a running machine before control starts), instead of at rest:
   // no start-up transient in the slow, lightly damped modes.
   bool start_steady = false;
+  // Fault injection at the FPGA boundary: called with the time and the ADC
+  // codes just converted, may overwrite them (stuck, flat or clipped channels).
+  std::function<void(double, std::int32_t& accel_table, std::int32_t& accel_absorber,
+                     std::int32_t& reference)>
+      input_fault;
   std::function<double(double)> fe_of_t = [](double) { return 50.0; };  // excitation [Hz]
 };
 

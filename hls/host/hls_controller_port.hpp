@@ -17,6 +17,12 @@ class HlsControllerPortT final : public atmd::ControllerPort {
       : state_(std::make_unique<CoreStateT<F> >()), config_(pack_config<F>(cfg)) {
     core_reset(config_, *state_);
   }
+  // Core reset: states cleared, the configuration in force kept.
+  void reset() {
+    const CoreConfigT<F> latched = state_->cfg;
+    core_reset(latched, *state_);
+    write_ = false;
+  }
   void reconfigure(const atmd::ControllerConfig& cfg) override {
     config_ = pack_config<F>(cfg);
     write_ = true;

@@ -1,0 +1,63 @@
+#pragma once
+// Test-vector files: per control period the core's inputs (ADC codes, reset,
+// configuration write), the HLS model's expected outputs and trace signals
+// as raw two's-complement integers, and the float controller's DAC code (for
+// the error budget). Format "atmd-vectors 1", documented in vectors/README.md:
+//
+//   # atmd-vectors 1
+//   # scenario: <name>
+//   # seed: <uint64>
+//   # generator: atmd <version>
+//   # formats: <column>=<Q format>, ...
+//   # config <id>: <one-line JSON of the controller configuration>
+//   n,reset,config_write,config_id,accel_table,...   (header)
+//   0,0,0,0,-1234,...                                 (one row per period)
+//
+// CSV of integers so standard tools read it; a strict reader here, because
+// 64-bit raw values do not survive a trip through double.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "controller/controller_config.hpp"
+
+namespace atmd_hls {
+
+inline constexpr int kVectorFormatVersion = 1;
+
+// Column names, in file order; fixed for format version 1.
+const std::vector<std::string>& vector_columns();
+
+struct VectorRow {
+  std::int64_t v[32];  // by vector_columns() index
+};
+
+struct VectorSet {
+  std::string scenario;
+  std::uint64_t seed = 0;
+  std::string generator;
+  std::vector<atmd::ControllerConfig> configs;  // index = config_id
+  std::vector<VectorRow> rows;
+};
+
+// Indices of the columns, for readable code.
+enum VectorColumn : int {
+  kN, kReset, kConfigWrite, kConfigId, kAccelTable, kAccelAbsorber, kReference,  // inputs
+  kDac, kActive, kLimited, kDacSaturated, kAdcClip, kRefLost, kFeValid, kConfigRejected,
+  kMathError,                                                                     // outputs
+  kFe, kPeriod, kA1, kV1, kX1, kA2, kV2, kX2, kGamma, kBeta, kGp, kGv, kForce, kCommand,
+  kRamp, kFloatDac,                                                               // trace
+  kColumnCount
+};
+
+// Writes atomically (temporary file, then rename).
+void write_vectors(const std::filesystem::path& path, const VectorSet& set);
+// Throws atmd::InputError naming the file, line and column on any defect:
+// wrong magic or version, missing header lines, malformed config, wrong
+// column set, non-integer or out-of-range fields, truncated rows.
+VectorSet read_vectors(const std::filesystem::path& path);
+VectorSet parse_vectors(const std::string& text, const std::string& source);
+std::string format_vectors(const VectorSet& set);
+
+}  // namespace atmd_hls

@@ -1,0 +1,256 @@
+#include "host/vector_scenarios.hpp"
+
+#include <cmath>
+#include <random>
+
+#include "host/hls_controller_port.hpp"
+#include "io/errors.hpp"
+#include "sim/closed_loop.hpp"
+
+namespace atmd_hls {
+
+namespace {
+
+const char* kGenerator = "atmd 0.1.0";
+
+struct Event {
+  double t;
+  enum Kind { Reset, Config } kind;
+  int config_id;
+};
+
+struct Plan {
+  atmd::LoopSetup setup;
+  std::vector<atmd::ControllerConfig> configs;  // [0] is the initial one
+  std::vector<Event> events;
+  bool random_inputs = false;  // open loop: uniformly random ADC codes
+  double seconds = 1.0;
+};
+
+atmd::LoopSetup rig() {
+  atmd::LoopSetup s;
+  s.controller.beta_poly = {-7.0, -0.3};  // the characterized eq. 9
+  return s;
+}
+
+Plan plan_for(const std::string& name) {
+  Plan p;
+  p.setup = rig();
+  auto& s = p.setup;
+  if (name == "fig20-relative" || name == "fig20-absolute") {
+    if (name == "fig20-absolute") s.controller.measurement = atmd::Measurement::Absolute;
+    s.fe_of_t = [](double t) { return 40.0 + 20.0 * std::min(t, 60.0) / 60.0; };
+    p.seconds = 60.0;
+  } else if (name == "fig14" || name == "fig15") {
+    if (name == "fig15") s.controller.feedback = atmd::Feedback::Acceleration;
+    s.fe_of_t = [](double t) { return 45.0 + std::min(std::floor(t / 5.0), 10.0); };
+    p.seconds = 60.0;
+  } else if (name == "engine") {
+    s.kind = atmd::PlantKind::Engine;
+    s.controller = atmd::engine_controller_defaults();
+    s.fe_of_t = [](double t) { return 47.0 + 6.0 * std::min(t, 30.0) / 30.0; };
+    p.seconds = 30.0;
+  } else if (name == "frequency-steps") {
+    s.fe_of_t = [](double t) { return t < 2.0 ? 50.0 : t < 4.0 ? 47.0 : 53.0; };
+    p.seconds = 6.0;
+  } else if (name == "reference-loss") {
+    s.fe_of_t = [](double) { return 50.0; };
+    s.input_fault = [](double t, std::int32_t&, std::int32_t&, std::int32_t& ref) {
+      if (t >= 1.0 && t < 1.5) ref = 0;                  // flat
+      if (t >= 2.5 && t < 3.0) ref = (1 << 23) - 1;      // stuck at the rail
+    };
+    p.seconds = 4.0;
+  } else if (name == "noisy-reference") {
+    s.fe_of_t = [](double) { return 49.0; };
+    s.boundary.ref_noise_v = 0.1 * 3.0 / std::sqrt(2.0);  // 20 dB below the 3 V sine
+    p.seconds = 3.0;
+  } else if (name == "adc-clipping") {
+    s.fe_of_t = [](double) { return 52.0; };
+    s.input_fault = [](double t, std::int32_t& a1, std::int32_t& a2, std::int32_t&) {
+      if (t >= 1.0 && t < 1.2) {
+        const std::int32_t rail = (1 << 23) - 1, clip = 1 << 18;
+        a1 = std::clamp(a1 * 64, -rail - 1, rail);  // a gain fault drives table channel into the rails
+        a2 = std::clamp(a2, -clip, clip);
+      }
+    };
+    p.seconds = 2.0;
+  } else if (name == "random-inputs") {
+    p.random_inputs = true;
+    p.seconds = 1.0;
+  } else if (name == "reset-mid-run") {
+    s.fe_of_t = [](double) { return 48.0; };
+    p.events = {{1.0, Event::Reset, 0}};
+    p.seconds = 2.0;
+  } else if (name == "config-changes") {
+    s.fe_of_t = [](double) { return 51.0; };
+    atmd::ControllerConfig b = s.controller;
+    b.measurement = atmd::Measurement::Absolute;
+    atmd::ControllerConfig c = b;
+    c.window_lo_hz = 52.0;  // 51 Hz leaves the window: ramps off
+    c.window_hi_hz = 56.0;
+    p.configs = {s.controller, b, c, s.controller};
+    p.events = {{0.6, Event::Config, 1}, {1.0, Event::Config, 2}, {1.4, Event::Config, 3}};
+    p.seconds = 2.0;
+  } else if (name == "smoke") {  // short, committed: start-up, ramp, a step
+    s.fe_of_t = [](double t) { return t < 0.12 ? 50.0 : 51.0; };
+    p.seconds = 0.2;
+  } else if (name == "smoke-events") {  // short, committed: config write and reset
+    s.fe_of_t = [](double) { return 49.0; };
+    atmd::ControllerConfig b = s.controller;
+    b.measurement = atmd::Measurement::Absolute;
+    b.ramp_time_s = 0.02;
+    p.configs = {s.controller, b};
+    p.events = {{0.08, Event::Config, 1}, {0.14, Event::Reset, 0}};
+    p.seconds = 0.2;
+  } else {
+    std::string all;
+    for (const auto& v : vector_scenarios()) all += " " + v.name;
+    throw atmd::InputError("unknown vector scenario '" + name + "' (known:" + all + ")");
+  }
+  if (p.configs.empty()) p.configs = {s.controller};
+  return p;
+}
+
+std::int64_t raw(const auto& x) { return static_cast<std::int64_t>(atmd_raw(x)); }
+
+void fill_outputs(VectorRow& r, const HlsControllerPort& h) {
+  const CoreOutputs& o = h.outputs();
+  const CoreTrace& t = h.trace();
+  r.v[kDac] = o.dac;
+  r.v[kActive] = o.active;
+  r.v[kLimited] = o.limited;
+  r.v[kDacSaturated] = o.dac_saturated;
+  r.v[kAdcClip] = o.adc_clip;
+  r.v[kRefLost] = o.ref_lost;
+  r.v[kFeValid] = o.fe_valid;
+  r.v[kConfigRejected] = o.config_rejected;
+  r.v[kMathError] = o.math_error;
+  r.v[kFe] = raw(t.fe);
+  r.v[kPeriod] = raw(t.period);
+  r.v[kA1] = raw(t.table.a);
+  r.v[kV1] = raw(t.table.v);
+  r.v[kX1] = raw(t.table.x);
+  r.v[kA2] = raw(t.absorber.a);
+  r.v[kV2] = raw(t.absorber.v);
+  r.v[kX2] = raw(t.absorber.x);
+  r.v[kGamma] = raw(t.gamma_n);
+  r.v[kBeta] = raw(t.beta_n);
+  r.v[kGp] = raw(t.g_p);
+  r.v[kGv] = raw(t.g_v);
+  r.v[kForce] = raw(t.force_cmd);
+  r.v[kCommand] = raw(t.command);
+  r.v[kRamp] = raw(t.ramp);
+}
+
+}  // namespace
+
+const std::vector<VectorScenario>& vector_scenarios() {
+  static const std::vector<VectorScenario> v = {
+      {"fig20-relative", "Fig. 20 sweep 40->60 Hz in 60 s, relative measurement", 3000000},
+      {"fig20-absolute", "Fig. 20 sweep, absolute measurement", 3000000},
+      {"fig14", "steps 45->55 Hz every 5 s, position + velocity feedback", 3000000},
+      {"fig15", "steps 45->55 Hz every 5 s, acceleration + velocity feedback", 3000000},
+      {"engine", "engine grid-code ramp 47->53 Hz in 30 s", 1500000},
+      {"frequency-steps", "50 -> 47 -> 53 Hz steps", 300000},
+      {"reference-loss", "reference flat, then stuck at the rail, and recovery", 200000},
+      {"noisy-reference", "white noise 20 dB below the reference", 150000},
+      {"adc-clipping", "table channel driven into the rails, absorber clipped", 100000},
+      {"random-inputs", "uniformly random full-scale ADC codes, open loop", 50000},
+      {"reset-mid-run", "core reset at 1 s", 100000},
+      {"config-changes", "measurement switched, window moved away and back", 100000},
+      {"smoke", "0.2 s: start-up, ramp and a 50 -> 51 Hz step (committed)", 10000},
+      {"smoke-events", "0.2 s: a configuration write and a reset (committed)", 10000},
+  };
+  return v;
+}
+
+VectorSet generate_vectors(const std::string& name, std::uint64_t seed, long periods,
+                           const std::function<void(long, long)>& progress) {
+  Plan p = plan_for(name);
+  p.setup.boundary.seed = seed;
+  const double Ts = p.setup.controller.Ts;
+  const long n = periods > 0 ? periods : std::lround(p.seconds / Ts);
+  VectorSet set;
+  set.scenario = name;
+  set.seed = seed;
+  set.generator = kGenerator;
+  set.configs = p.configs;
+  set.rows.resize(static_cast<size_t>(n));
+  HlsControllerPort hls(p.configs[0]);
+  atmd::ClosedLoop loop(p.setup, std::make_unique<atmd::FloatControllerPort>(p.configs[0]));
+  auto& flt = static_cast<atmd::FloatControllerPort&>(loop.controller()).controller();
+  std::mt19937_64 rng(seed);
+  std::uniform_int_distribution<std::int32_t> code(-(1 << 23), (1 << 23) - 1);
+  atmd::Controller open_loop(p.configs[0]);  // float reference for random inputs
+  int cfg_id = 0;
+  size_t next_event = 0;
+  for (long k = 0; k < n; ++k) {
+    VectorRow& r = set.rows[static_cast<size_t>(k)];
+    r = VectorRow{};
+    r.v[kN] = k;
+    const double t = static_cast<double>(k) * Ts;
+    // Events take effect at the start of this period, in both models.
+    while (next_event < p.events.size() && p.events[next_event].t <= t + 0.5 * Ts) {
+      const Event& e = p.events[next_event++];
+      if (e.kind == Event::Reset) {
+        r.v[kReset] = 1;
+        hls.reset();
+        flt.reset();
+        open_loop.reset();
+      } else {
+        cfg_id = e.config_id;
+        r.v[kConfigWrite] = 1;
+        // The core latches a write after this period's samples; the float
+        // model is reconfigured after its step below, to match.
+      }
+    }
+    r.v[kConfigId] = cfg_id;
+    atmd::ControllerInputs in;
+    int float_dac;
+    if (p.random_inputs) {
+      in.accel_table = code(rng);
+      in.accel_absorber = code(rng);
+      in.reference = code(rng);
+      float_dac = open_loop.step(in).dac_code;
+    } else {
+      const atmd::LoopSample& x = loop.step();  // runs the float controller
+      in = x.in;
+      float_dac = x.out.dac_code;
+    }
+    if (r.v[kConfigWrite]) {
+      hls.reconfigure(p.configs[static_cast<size_t>(cfg_id)]);
+      flt.reconfigure(p.configs[static_cast<size_t>(cfg_id)]);
+      open_loop.reconfigure(p.configs[static_cast<size_t>(cfg_id)]);
+    }
+    hls.step(in);
+    r.v[kAccelTable] = in.accel_table;
+    r.v[kAccelAbsorber] = in.accel_absorber;
+    r.v[kReference] = in.reference;
+    r.v[kFloatDac] = float_dac;
+    fill_outputs(r, hls);
+    if (progress && (k & 0xFFFF) == 0) progress(k, n);
+  }
+  return set;
+}
+
+std::optional<VectorMismatch> replay_hls(const VectorSet& set) {
+  HlsControllerPort hls(set.configs.at(0));
+  const auto& cols = vector_columns();
+  for (const VectorRow& r : set.rows) {
+    if (r.v[kReset]) hls.reset();
+    if (r.v[kConfigWrite]) hls.reconfigure(set.configs.at(static_cast<size_t>(r.v[kConfigId])));
+    atmd::ControllerInputs in;
+    in.accel_table = static_cast<std::int32_t>(r.v[kAccelTable]);
+    in.accel_absorber = static_cast<std::int32_t>(r.v[kAccelAbsorber]);
+    in.reference = static_cast<std::int32_t>(r.v[kReference]);
+    hls.step(in);
+    VectorRow got = r;
+    fill_outputs(got, hls);
+    for (int c = kDac; c < kFloatDac; ++c)
+      if (got.v[c] != r.v[c])
+        return VectorMismatch{static_cast<long>(r.v[kN]), cols[static_cast<size_t>(c)], r.v[c], got.v[c]};
+  }
+  return std::nullopt;
+}
+
+}  // namespace atmd_hls

@@ -1,0 +1,38 @@
+#pragma once
+// Vector scenarios: the golden model's plant in closed loop with the float
+// controller produces realistic ADC codes; the HLS core sees the same codes
+// every period and its outputs and trace are the expected values. Mid-run
+// events (reset, configuration writes) go to both. Reproducible bit for bit
+// from the seed (same toolchain: the noise is std::mt19937_64 through libm).
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "host/vector_format.hpp"
+
+namespace atmd_hls {
+
+struct VectorScenario {
+  std::string name, description;
+  long default_periods;
+};
+
+const std::vector<VectorScenario>& vector_scenarios();
+
+// periods <= 0: the scenario's default length. Throws atmd::InputError for an
+// unknown name.
+VectorSet generate_vectors(const std::string& scenario, std::uint64_t seed, long periods,
+                           const std::function<void(long, long)>& progress = {});
+
+// The HLS model replayed over a set's inputs, every output and trace column
+// compared every period. The first mismatch, with the rows before it.
+struct VectorMismatch {
+  long period = 0;
+  std::string signal;
+  std::int64_t expected = 0, actual = 0;
+};
+std::optional<VectorMismatch> replay_hls(const VectorSet& set);
+
+}  // namespace atmd_hls
