@@ -11,7 +11,12 @@
 
 #include "analysis/frf.hpp"
 #include "analysis/frf_features.hpp"
+#include "analysis/steady_state.hpp"
 #include "config/project_config.hpp"
+#include "host/float_compare.hpp"
+#include "host/hls_controller_port.hpp"
+#include "host/vector_scenarios.hpp"
+#include "host/word_length_study.hpp"
 #include "identification/damping_fit.hpp"
 #include "identification/polyfit.hpp"
 #include "identification/spring_identification.hpp"
@@ -19,12 +24,7 @@
 #include "io/csv.hpp"
 #include "io/errors.hpp"
 #include "io/progress.hpp"
-#include "host/hls_controller_port.hpp"
-#include "host/float_compare.hpp"
-#include "host/vector_scenarios.hpp"
-#include "host/word_length_study.hpp"
 #include "scenarios/beta_source.hpp"
-#include "analysis/steady_state.hpp"
 #include "scenarios/scenario.hpp"
 #include "sim/closed_loop.hpp"
 
@@ -51,8 +51,8 @@ ojson result_json(const ScenarioResult& r) {
 }
 
 // Prints the text or collects the JSON; returns 1 if any result failed its targets.
-int report(const CommonOptions& c, const std::string& command, const std::vector<ScenarioResult>& rs,
-           const std::filesystem::path& report_file = {}) {
+int report(const CommonOptions& c, const std::string& command,
+           const std::vector<ScenarioResult>& rs, const std::filesystem::path& report_file = {}) {
   bool ok = true;
   ojson doc = {{"command", command}, {"results", ojson::array()}};
   std::ostringstream text;
@@ -76,7 +76,8 @@ ScenarioResult hls_attenuation(const ScenarioContext& ctx);
 
 int run_scenarios(const CommonOptions& c, const std::vector<std::string>& names) {
   if (names.size() == 1 && names[0] == "list") {
-    for (const auto& s : scenarios()) std::printf("  %-18s %s\n", s.name.c_str(), s.description.c_str());
+    for (const auto& s : scenarios())
+      std::printf("  %-18s %s\n", s.name.c_str(), s.description.c_str());
     return 0;
   }
   std::vector<const ScenarioInfo*> todo;
@@ -139,14 +140,16 @@ int run_frf(const CommonOptions& c, const FrfOptions& o) {
   std::optional<SampledLoopModel> loop;
   if (o.controlled_hz > 0) loop.emplace(s, o.controlled_hz);
   auto h = [&](const std::string& out, double f) {
-    return loop ? loop->response(out, f) : frequency_response(loop_plant(s, f), 0, p0.output_index(out), f);
+    return loop ? loop->response(out, f)
+                : frequency_response(loop_plant(s, f), 0, p0.output_index(out), f);
   };
   const std::string tag = o.plant + (o.controlled_hz > 0 ? "_controlled" : "_passive");
   const auto csv = ctx.out_dir / ("frf_" + tag + ".csv");
-  CsvWriter w(csv, {"f_hz", "x1_mag", "x1_phase_deg", "x2_mag", "x2_phase_deg", "a1_mag", "a2_mag",
-                    "transmissibility"},
-              {"Exact FRF per unit excitation (" + std::string(o.plant == "rig" ? "Vs [V]" : "F [N]") + "), " +
-               tag});
+  CsvWriter w(csv,
+              {"f_hz", "x1_mag", "x1_phase_deg", "x2_mag", "x2_phase_deg", "a1_mag", "a2_mag",
+               "transmissibility"},
+              {"Exact FRF per unit excitation (" +
+               std::string(o.plant == "rig" ? "Vs [V]" : "F [N]") + "), " + tag});
   for (int k = 0; k < o.points; ++k) {
     const double f = o.from_hz + (o.to_hz - o.from_hz) * k / (o.points - 1);
     const auto x1 = h("x1", f), x2 = h("x2", f);
@@ -179,20 +182,25 @@ int run_frf(const CommonOptions& c, const FrfOptions& o) {
 
 int run_identify_spring(const CommonOptions& c, const IdentifyOptions& o) {
   const CsvTable t = read_csv(o.csv, {"added_mass_kg", "frequency_hz"});
-  const SpringIdentification s = identify_spring(t.column("added_mass_kg"), t.column("frequency_hz"));
+  const SpringIdentification s =
+      identify_spring(t.column("added_mass_kg"), t.column("frequency_hz"));
   const double add = mass_to_add(s.stiffness, s.dynamic_mass, o.target_hz);
   ScenarioResult r;
   r.name = "identify_spring";
   std::ostringstream x;
   x << "Spring identification (eq. 8, Nelder-Mead) from " << t.rows() << " added masses\n"
     << "  stiffness k = " << s.stiffness << " N/m\n  dynamic mass m = " << s.dynamic_mass << " kg\n"
-    << "  bare resonance " << std::sqrt(s.stiffness / s.dynamic_mass) / (2 * M_PI) << " Hz, residual RMS "
-    << s.residual_rms_hz * 1e3 << " mHz, " << s.iterations << " iterations\n"
+    << "  bare resonance " << std::sqrt(s.stiffness / s.dynamic_mass) / (2 * M_PI)
+    << " Hz, residual RMS " << s.residual_rms_hz * 1e3 << " mHz, " << s.iterations
+    << " iterations\n"
     << "  mass to add for " << o.target_hz << " Hz tuning: " << add << " kg\n";
   r.text = x.str();
-  r.summary = {{"stiffness_n_per_m", s.stiffness}, {"dynamic_mass_kg", s.dynamic_mass},
-               {"residual_rms_hz", s.residual_rms_hz}, {"converged", s.converged},
-               {"mass_to_add_kg", add}, {"target_hz", o.target_hz}};
+  r.summary = {{"stiffness_n_per_m", s.stiffness},
+               {"dynamic_mass_kg", s.dynamic_mass},
+               {"residual_rms_hz", s.residual_rms_hz},
+               {"converged", s.converged},
+               {"mass_to_add_kg", add},
+               {"target_hz", o.target_hz}};
   r.passed = s.converged;
   return report(c, "identify spring", {r});
 }
@@ -210,11 +218,13 @@ int run_identify_damping(const CommonOptions& c, const IdentifyOptions& o) {
   r.name = "identify_damping";
   std::ostringstream x;
   x << "Damping reverse fit of the transmissibility (" << t.rows() << " points"
-    << (phase.empty() ? "" : ", with phase") << ")\n  damping c = " << d.damping << " Ns/m\n  stiffness k = "
-    << d.stiffness << " N/m" << (o.stiffness > 0 ? " (given)" : " (fitted)") << "\n  residual RMS "
-    << d.residual_rms_db << " dB\n";
+    << (phase.empty() ? "" : ", with phase") << ")\n  damping c = " << d.damping
+    << " Ns/m\n  stiffness k = " << d.stiffness << " N/m"
+    << (o.stiffness > 0 ? " (given)" : " (fitted)") << "\n  residual RMS " << d.residual_rms_db
+    << " dB\n";
   r.text = x.str();
-  r.summary = {{"damping_ns_per_m", d.damping}, {"stiffness_n_per_m", d.stiffness},
+  r.summary = {{"damping_ns_per_m", d.damping},
+               {"stiffness_n_per_m", d.stiffness},
                {"residual_rms_db", d.residual_rms_db}};
   return report(c, "identify damping", {r});
 }
@@ -231,10 +241,11 @@ int run_identify_beta(const CommonOptions& c, const IdentifyOptions& o) {
     x << (i ? ", " : "") << p.coefficients(i);
     coeffs.push_back(p.coefficients(i));
   }
-  x << "]  (paste into rig_controller)\n  residual RMS " << p.residual_rms << " Ns/m, max " << p.residual_max
-    << " Ns/m\n";
+  x << "]  (paste into rig_controller)\n  residual RMS " << p.residual_rms << " Ns/m, max "
+    << p.residual_max << " Ns/m\n";
   r.text = x.str();
-  r.summary = {{"beta_poly", coeffs}, {"beta_poly_center_hz", 50.0}, {"residual_rms", p.residual_rms}};
+  r.summary = {
+      {"beta_poly", coeffs}, {"beta_poly_center_hz", 50.0}, {"residual_rms", p.residual_rms}};
   return report(c, "identify beta-fit", {r});
 }
 
@@ -298,12 +309,8 @@ int run_bench(const CommonOptions& c, int repeats) {
     << " M periods/s (target: >= 10 M/s)\n"
     << "  ratio loop / core: " << ml / mh << "\n";
   r.text = x.str();
-  r.summary = {{"periods", n},
-               {"loop_median_s", ml},
-               {"loop_periods_per_s", n / ml},
-               {"hls_median_s", mh},
-               {"hls_periods_per_s", n / mh},
-               {"checksum", sink}};
+  r.summary = {{"periods", n},       {"loop_median_s", ml},         {"loop_periods_per_s", n / ml},
+               {"hls_median_s", mh}, {"hls_periods_per_s", n / mh}, {"checksum", sink}};
   r.passed = ml < 5.0 && n / mh >= 10e6;
   return report(c, "bench", {r});
 }
@@ -326,15 +333,17 @@ ScenarioResult hls_attenuation(const ScenarioContext& ctx) {
     sw.controller.measurement = m;
     const atmd_hls::CompareStats st = atmd_hls::compare_with_float(sw, 60.0);
     t << "  Fig. 20 sweep, " << to_string(m) << ": " << st.periods << " periods, DAC error RMS "
-      << st.dac_err_rms << " LSB, peak " << st.dac_err_peak << " LSB (active), frequency error peak "
-      << st.fe_err_peak << " Hz, math/overflow flags " << st.math_errors + st.saturations << "\n";
-    r.summary["bit_accuracy"].push_back({{"measurement", to_string(m)}, {"periods", st.periods},
+      << st.dac_err_rms << " LSB, peak " << st.dac_err_peak
+      << " LSB (active), frequency error peak " << st.fe_err_peak << " Hz, math/overflow flags "
+      << st.math_errors + st.saturations << "\n";
+    r.summary["bit_accuracy"].push_back({{"measurement", to_string(m)},
+                                         {"periods", st.periods},
                                          {"dac_err_rms_lsb", st.dac_err_rms},
                                          {"dac_err_peak_lsb", st.dac_err_peak},
                                          {"fe_err_peak_hz", st.fe_err_peak},
                                          {"flags", st.math_errors + st.saturations}});
-    r.passed = r.passed && st.dac_err_rms <= 0.5 && st.dac_err_peak <= 2 && st.fe_err_peak <= 1e-4 &&
-               st.math_errors + st.saturations == 0;
+    r.passed = r.passed && st.dac_err_rms <= 0.5 && st.dac_err_peak <= 2 &&
+               st.fe_err_peak <= 1e-4 && st.math_errors + st.saturations == 0;
   }
   // Closed loop with the core in the loop.
   const std::vector<double> freqs = frequency_grid(45.0, 55.0, 0.5);
@@ -346,11 +355,13 @@ ScenarioResult hls_attenuation(const ScenarioContext& ctx) {
     LoopSetup a = s;
     a.controller.measurement = m;
     ProgressBar bar(std::string("hls closed loop ") + to_string(m), 6 * freqs.size(), ctx.progress);
-    hls.push_back(attenuation_table(a, freqs, opt, [&](size_t d, size_t) { bar.update(d); },
-                                    [](const ControllerConfig& cc) {
-                                      return std::make_unique<atmd_hls::HlsControllerPort>(cc);
-                                    }));
-    flt.push_back(attenuation_table(a, freqs, opt, [&](size_t d, size_t) { bar.update(3 * freqs.size() + d); }));
+    hls.push_back(attenuation_table(
+        a, freqs, opt, [&](size_t d, size_t) { bar.update(d); },
+        [](const ControllerConfig& cc) {
+          return std::make_unique<atmd_hls::HlsControllerPort>(cc);
+        }));
+    flt.push_back(attenuation_table(a, freqs, opt,
+                                    [&](size_t d, size_t) { bar.update(3 * freqs.size() + d); }));
     bar.finish();
   }
   r.summary["closed_loop"] = ojson::array();
@@ -361,7 +372,8 @@ ScenarioResult hls_attenuation(const ScenarioContext& ctx) {
                   hls[0][i].att_db, flt[0][i].att_db, hls[1][i].att_db, flt[1][i].att_db);
     t << line;
     for (int m = 0; m < 2; ++m) {
-      worst_diff = std::max(worst_diff, std::abs(hls[static_cast<size_t>(m)][i].att_db - flt[static_cast<size_t>(m)][i].att_db));
+      worst_diff = std::max(worst_diff, std::abs(hls[static_cast<size_t>(m)][i].att_db -
+                                                 flt[static_cast<size_t>(m)][i].att_db));
       worst_att = std::min(worst_att, hls[static_cast<size_t>(m)][i].att_db);
     }
     r.summary["closed_loop"].push_back({{"fe_hz", freqs[i]},
@@ -370,8 +382,8 @@ ScenarioResult hls_attenuation(const ScenarioContext& ctx) {
                                         {"absolute_hls_db", hls[1][i].att_db},
                                         {"absolute_float_db", flt[1][i].att_db}});
   }
-  t << "  worst HLS attenuation " << worst_att << " dB (target >= 60), largest |HLS - float| " << worst_diff
-    << " dB (target <= 2)\n";
+  t << "  worst HLS attenuation " << worst_att << " dB (target >= 60), largest |HLS - float| "
+    << worst_diff << " dB (target <= 2)\n";
   r.passed = r.passed && worst_att >= 60.0 && worst_diff <= 2.0;
   r.text = t.str();
   return r;
@@ -382,11 +394,12 @@ int run_hls_attenuation(const CommonOptions& c) {
   return report(c, "hls", {hls_attenuation(ctx)});
 }
 
-int run_vectors(const CommonOptions& c, const std::string& action, const std::vector<std::string>& args,
-                std::uint64_t seed, long periods) {
+int run_vectors(const CommonOptions& c, const std::string& action,
+                const std::vector<std::string>& args, std::uint64_t seed, long periods) {
   if (action == "list") {
     for (const auto& v : atmd_hls::vector_scenarios())
-      std::printf("  %-16s %8ld periods  %s\n", v.name.c_str(), v.default_periods, v.description.c_str());
+      std::printf("  %-16s %8ld periods  %s\n", v.name.c_str(), v.default_periods,
+                  v.description.c_str());
     return 0;
   }
   if (action == "generate") {
@@ -405,10 +418,11 @@ int run_vectors(const CommonOptions& c, const std::string& action, const std::ve
     r.summary["files"] = ojson::array();
     for (const auto& n : names) {
       ProgressBar bar("vectors " + n, 1, ctx.progress);
-      const atmd_hls::VectorSet set = atmd_hls::generate_vectors(n, seed, periods, [&](long d, long tot) {
-        (void)d;
-        (void)tot;
-      });
+      const atmd_hls::VectorSet set =
+          atmd_hls::generate_vectors(n, seed, periods, [&](long d, long tot) {
+            (void)d;
+            (void)tot;
+          });
       bar.finish();
       const auto path = ctx.out_dir / (n + ".csv");
       atmd_hls::write_vectors(path, set);
@@ -416,7 +430,8 @@ int run_vectors(const CommonOptions& c, const std::string& action, const std::ve
       r.files.push_back(path.string());
       r.summary["files"].push_back({{"path", path.string()}, {"periods", set.rows.size()}});
     }
-    r.text = "Vector sets (format atmd-vectors " + std::to_string(atmd_hls::kVectorFormatVersion) + ")\n" + t.str();
+    r.text = "Vector sets (format atmd-vectors " + std::to_string(atmd_hls::kVectorFormatVersion) +
+             ")\n" + t.str();
     return report(c, "vectors generate", {r});
   }
   if (action == "check") {
@@ -431,10 +446,13 @@ int run_vectors(const CommonOptions& c, const std::string& action, const std::ve
       total += static_cast<long>(set.rows.size());
       if (mm) {
         r.passed = false;
-        t << "  " << f << ": MISMATCH at period " << mm->period << ", signal '" << mm->signal << "': expected "
-          << mm->expected << ", got " << mm->actual << "\n";
-        r.summary["mismatch"] = {{"file", f}, {"period", mm->period}, {"signal", mm->signal},
-                                 {"expected", mm->expected}, {"actual", mm->actual}};
+        t << "  " << f << ": MISMATCH at period " << mm->period << ", signal '" << mm->signal
+          << "': expected " << mm->expected << ", got " << mm->actual << "\n";
+        r.summary["mismatch"] = {{"file", f},
+                                 {"period", mm->period},
+                                 {"signal", mm->signal},
+                                 {"expected", mm->expected},
+                                 {"actual", mm->actual}};
       } else {
         t << "  " << f << ": " << set.rows.size() << " periods, 0 mismatches\n";
       }
@@ -463,9 +481,9 @@ int run_hls_study(const CommonOptions& c) {
   r.summary["rows"] = ojson::array();
   for (const auto& row : rows) {
     char line[256];
-    std::snprintf(line, sizeof line, "  %-10s  %10.4f  %5d  %4ld  %8.1f  %8.1f  %8.1f   ", row.name.c_str(),
-                  row.dac_rms_lsb, row.dac_peak_lsb, row.math_errors, row.att_45_db, row.att_50_db,
-                  row.att_55_db);
+    std::snprintf(line, sizeof line, "  %-10s  %10.4f  %5d  %4ld  %8.1f  %8.1f  %8.1f   ",
+                  row.name.c_str(), row.dac_rms_lsb, row.dac_peak_lsb, row.math_errors,
+                  row.att_45_db, row.att_50_db, row.att_55_db);
     x << line << row.formats << "\n";
     r.summary["rows"].push_back({{"variant", row.name},
                                  {"formats", row.formats},

@@ -41,7 +41,7 @@ int run_demo(const CommonOptions& c);
 int run_bench(const CommonOptions& c, int repeats);
 int run_hls_study(const CommonOptions& c);
 int run_hls_attenuation(const CommonOptions& c);
-int run_vectors(const CommonOptions& c, const std::string& action, const std::vector<std::string>& args,
-                std::uint64_t seed, long periods);
+int run_vectors(const CommonOptions& c, const std::string& action,
+                const std::vector<std::string>& args, std::uint64_t seed, long periods);
 
 }  // namespace atmd

@@ -19,74 +19,104 @@ int main(int argc, char** argv) {
   auto add_common = [&](CLI::App* sub) {
     sub->add_option("--config", common.config, "configuration file (JSON with comments)")
         ->check(CLI::ExistingFile);
-    sub->add_option("--out", common.out, "output folder for CSV, PNG and reports")->capture_default_str();
+    sub->add_option("--out", common.out, "output folder for CSV, PNG and reports")
+        ->capture_default_str();
     sub->add_flag("--json", common.json, "print one machine-readable JSON summary on stdout");
-    sub->add_option("--threads", common.threads, "worker threads")->capture_default_str()->check(CLI::Range(1, 64));
+    sub->add_option("--threads", common.threads, "worker threads")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 64));
     sub->add_flag("--no-progress", common.no_progress, "never draw progress bars");
   };
 
   std::vector<std::string> names;
-  auto* sc = app.add_subcommand("scenario", "run named experiments of the paper (or 'all'; 'list' lists them)");
+  auto* sc = app.add_subcommand("scenario",
+                                "run named experiments of the paper (or 'all'; 'list' lists them)");
   sc->add_option("names", names, "scenario names")->required();
   add_common(sc);
 
   FrfOptions frf;
-  auto* fr = app.add_subcommand("frf", "exact frequency response of a plant, passive or with control");
-  fr->add_option("--plant", frf.plant, "rig or engine")->check(CLI::IsMember({"rig", "engine"}))->capture_default_str();
-  fr->add_option("--controlled", frf.controlled_hz, "controller frozen at this design frequency [Hz]");
+  auto* fr =
+      app.add_subcommand("frf", "exact frequency response of a plant, passive or with control");
+  fr->add_option("--plant", frf.plant, "rig or engine")
+      ->check(CLI::IsMember({"rig", "engine"}))
+      ->capture_default_str();
+  fr->add_option("--controlled", frf.controlled_hz,
+                 "controller frozen at this design frequency [Hz]");
   fr->add_option("--from", frf.from_hz, "first frequency [Hz]")->capture_default_str();
   fr->add_option("--to", frf.to_hz, "last frequency [Hz]")->capture_default_str();
-  fr->add_option("--points", frf.points, "number of frequencies (linear)")->capture_default_str()->check(CLI::Range(2, 1000000));
+  fr->add_option("--points", frf.points, "number of frequencies (linear)")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 1000000));
   fr->add_flag("--coil-open", frf.coil_open, "rig: VCM coil open");
   add_common(fr);
 
   IdentifyOptions id;
-  auto* idn = app.add_subcommand("identify", "identification procedures on measured data (CSV in, result out)");
+  auto* idn = app.add_subcommand("identify",
+                                 "identification procedures on measured data (CSV in, result out)");
   idn->require_subcommand(1);
-  auto* sp = idn->add_subcommand("spring", "stiffness and dynamic mass from added-mass peak frequencies (eq. 8)");
-  sp->add_option("csv", id.csv, "CSV with columns added_mass_kg, frequency_hz")->required()->check(CLI::ExistingFile);
-  sp->add_option("--target-hz", id.target_hz, "tuning target for the mass to add")->capture_default_str();
+  auto* sp = idn->add_subcommand(
+      "spring", "stiffness and dynamic mass from added-mass peak frequencies (eq. 8)");
+  sp->add_option("csv", id.csv, "CSV with columns added_mass_kg, frequency_hz")
+      ->required()
+      ->check(CLI::ExistingFile);
+  sp->add_option("--target-hz", id.target_hz, "tuning target for the mass to add")
+      ->capture_default_str();
   add_common(sp);
   auto* dm = idn->add_subcommand("damping", "damping by reverse fit of the transmissibility");
   dm->add_option("csv", id.csv, "CSV with columns frequency_hz, transmissibility [, phase_rad]")
-      ->required()->check(CLI::ExistingFile);
+      ->required()
+      ->check(CLI::ExistingFile);
   dm->add_option("--mass", id.mass, "absorber dynamic mass [kg]")->required();
   dm->add_option("--stiffness", id.stiffness, "absorber stiffness [N/m]; omit to fit it too");
   add_common(dm);
   auto* bf = idn->add_subcommand("beta-fit", "eq. 9 polynomial fit of characterized beta(f)");
-  bf->add_option("csv", id.csv, "CSV with columns fe_hz, beta")->required()->check(CLI::ExistingFile);
-  bf->add_option("--degree", id.degree, "polynomial degree")->capture_default_str()->check(CLI::Range(0, 3));
+  bf->add_option("csv", id.csv, "CSV with columns fe_hz, beta")
+      ->required()
+      ->check(CLI::ExistingFile);
+  bf->add_option("--degree", id.degree, "polynomial degree")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 3));
   add_common(bf);
 
   bool print_default = false;
   std::string check_file;
-  auto* cf = app.add_subcommand("config", "print the commented default configuration, or check a file");
+  auto* cf =
+      app.add_subcommand("config", "print the commented default configuration, or check a file");
   cf->add_flag("--default", print_default, "print the commented default configuration");
   cf->add_option("--check", check_file, "validate a configuration file");
 
-  auto* demo = app.add_subcommand("demo", "the main job: every scenario, the tables, plots and a report");
+  auto* demo =
+      app.add_subcommand("demo", "the main job: every scenario, the tables, plots and a report");
   add_common(demo);
 
   int bench_repeats = 3;
-  auto* study = app.add_subcommand("hls-study", "word-length study of the HLS core's fixed-point formats");
+  auto* study =
+      app.add_subcommand("hls-study", "word-length study of the HLS core's fixed-point formats");
   add_common(study);
-  auto* hlsc = app.add_subcommand("hls", "HLS core vs float: bit accuracy on Fig. 20, closed-loop table");
+  auto* hlsc =
+      app.add_subcommand("hls", "HLS core vs float: bit accuracy on Fig. 20, closed-loop table");
   add_common(hlsc);
 
   std::string vec_action;
   std::vector<std::string> vec_args;
   std::uint64_t vec_seed = 1;
   long vec_periods = 0;
-  auto* vec = app.add_subcommand("vectors", "test vectors: list | generate SCENARIO... | check FILE...");
-  vec->add_option("action", vec_action, "list, generate or check")->required()->check(
-      CLI::IsMember({"list", "generate", "check"}));
+  auto* vec =
+      app.add_subcommand("vectors", "test vectors: list | generate SCENARIO... | check FILE...");
+  vec->add_option("action", vec_action, "list, generate or check")
+      ->required()
+      ->check(CLI::IsMember({"list", "generate", "check"}));
   vec->add_option("args", vec_args, "scenario names (or 'all') / vector files");
   vec->add_option("--seed", vec_seed, "noise seed")->capture_default_str();
-  vec->add_option("--periods", vec_periods, "periods (0: the scenario's length)")->capture_default_str();
+  vec->add_option("--periods", vec_periods, "periods (0: the scenario's length)")
+      ->capture_default_str();
   add_common(vec);
 
-  auto* bench = app.add_subcommand("bench", "benchmark: the 60 s Fig. 20 closed loop and the HLS core alone");
-  bench->add_option("--repeats", bench_repeats, "runs (median reported)")->capture_default_str()->check(CLI::Range(1, 100));
+  auto* bench =
+      app.add_subcommand("bench", "benchmark: the 60 s Fig. 20 closed loop and the HLS core alone");
+  bench->add_option("--repeats", bench_repeats, "runs (median reported)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100));
   add_common(bench);
 
   try {

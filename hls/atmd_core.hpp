@@ -36,10 +36,10 @@ struct CoefficientSet {
 };
 
 struct CoreInputs {
-  int32_t accel_table;     // 24-bit ADC codes (sign-extended)
+  int32_t accel_table;  // 24-bit ADC codes (sign-extended)
   int32_t accel_absorber;
   int32_t reference;
-  bool config_write;       // latch `config` this period
+  bool config_write;  // latch `config` this period
 };
 
 template <class F>
@@ -59,14 +59,14 @@ struct CoreTraceT {
 
 struct CoreOutputs {
   int16_t dac;
-  bool active;          // ramp > 0
-  bool limited;         // current limit clipped the command
+  bool active;   // ramp > 0
+  bool limited;  // current limit clipped the command
   bool dac_saturated;
-  bool adc_clip;        // an accelerometer code on a rail
+  bool adc_clip;  // an accelerometer code on a rail
   bool ref_lost;
   bool fe_valid;
-  bool config_rejected; // the last config write was invalid and not applied
-  bool math_error;      // the slow path saturated (flagged, never garbage)
+  bool config_rejected;  // the last config write was invalid and not applied
+  bool math_error;       // the slow path saturated (flagged, never garbage)
 };
 
 template <class F>
@@ -89,14 +89,14 @@ typedef CoreTraceT<DefaultFormats> CoreTrace;
 template <class F>
 bool config_valid(const CoreConfigT<F>& c) {
   typedef typename F::slow_t S;
-  return c.k2_n > 0 && c.m2_n > 0 && c.fa_hz > 0 && c.fa_inv2 > 0 && c.theta0 > 0 &&
-         c.fs_hz > 0 && c.period_average >= 1 && c.period_average <= 8 && c.period_min > 0 &&
+  return c.k2_n > 0 && c.m2_n > 0 && c.fa_hz > 0 && c.fa_inv2 > 0 && c.theta0 > 0 && c.fs_hz > 0 &&
+         c.period_average >= 1 && c.period_average <= 8 && c.period_min > 0 &&
          c.period_max > c.period_min && c.timeout_samples > 0 && c.timeout_samples < 32768 &&
          c.window_hi > c.window_lo && c.window_lo > 0 && c.window_edge_tol >= 0 &&
          c.window_hysteresis >= c.window_edge_tol && c.ramp_step > 0 && c.limit > 0 &&
          c.lpf_k_min > 0 && c.lpf_k_max > c.lpf_k_min && c.hpf_x > 0 && c.hpf_x < S(1) &&
-         c.m1_n > 0 && c.k1_n > 0 && c.c1_n >= 0 && c.c2_n >= 0 && c.sigma_n >= 0 &&
-         c.amp_dc > 0 && c.tau_n >= 0 && c.wac_n >= 0 && c.ref_hysteresis >= 0;
+         c.m1_n > 0 && c.k1_n > 0 && c.c1_n >= 0 && c.c2_n >= 0 && c.sigma_n >= 0 && c.amp_dc > 0 &&
+         c.tau_n >= 0 && c.wac_n >= 0 && c.ref_hysteresis >= 0;
 }
 
 template <class F>
@@ -174,8 +174,8 @@ CHANNELS:
   tr.g_p = c.gains.g_p;
   tr.g_v = c.gains.g_v;
 
-  const bool on = control_window(c.fe, st.meter.valid, c.gains.feasible && cfg.enable, cfg,
-                                 st.window_on);
+  const bool on =
+      control_window(c.fe, st.meter.valid, c.gains.feasible && cfg.enable, cfg, st.window_on);
   tr.window_on = on;
   tr.force_cmd = feedback_law<F>(cfg.relative, cfg.position_feedback, c.gains.g_p, c.gains.g_v,
                                  tr.table, tr.absorber);

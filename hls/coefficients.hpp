@@ -21,7 +21,8 @@ struct LowpassDesign {
 };
 
 template <class F>
-LowpassDesign<F> design_lowpass(const typename F::slow_t& w_n, const CoreConfigT<F>& cfg, bool* bad) {
+LowpassDesign<F> design_lowpass(const typename F::slow_t& w_n, const CoreConfigT<F>& cfg,
+                                bool* bad) {
 #pragma HLS INLINE
   typedef typename F::slow_t S;
   const S inv_w = reciprocal(w_n, bad);

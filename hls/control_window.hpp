@@ -14,9 +14,11 @@ bool control_window(const typename F::freq_t& fe, bool valid, bool feasible,
   if (!valid || !feasible) {
     on = false;
   } else if (on) {
-    on = fe >= Fq(cfg.window_lo - cfg.window_hysteresis) && fe <= Fq(cfg.window_hi + cfg.window_hysteresis);
+    on = fe >= Fq(cfg.window_lo - cfg.window_hysteresis) &&
+         fe <= Fq(cfg.window_hi + cfg.window_hysteresis);
   } else {
-    on = fe >= Fq(cfg.window_lo - cfg.window_edge_tol) && fe <= Fq(cfg.window_hi + cfg.window_edge_tol);
+    on = fe >= Fq(cfg.window_lo - cfg.window_edge_tol) &&
+         fe <= Fq(cfg.window_hi + cfg.window_edge_tol);
   }
   return on;
 }

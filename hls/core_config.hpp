@@ -15,17 +15,17 @@ namespace atmd_hls {
 template <class F>
 struct CoreConfigT {
   typedef typename F::slow_t slow_t;
-  bool enable;             // master enable: false holds the output ramped down
-  bool position_feedback;  // gamma (true) or alpha (false), with beta
-  bool relative;           // x2 - x1 (true) or x2
-  bool vcm;                // current amplifier + coil (true) or ideal force actuator
-  bool chain_compensation; // correct gains for the chain (false: literal law)
+  bool enable;              // master enable: false holds the output ramped down
+  bool position_feedback;   // gamma (true) or alpha (false), with beta
+  bool relative;            // x2 - x1 (true) or x2
+  bool vcm;                 // current amplifier + coil (true) or ideal force actuator
+  bool chain_compensation;  // correct gains for the chain (false: literal law)
 
   // Boundary and timing
-  slow_t theta0;      // w0 Ts [rad] (0.0062832 at 20 us)
-  slow_t fs_hz;       // 1 / Ts [Hz]
-  slow_t theta_lat;   // w0 t_latency [rad]
-  slow_t wac_n;       // AC-coupling corner / 50 Hz
+  slow_t theta0;     // w0 Ts [rad] (0.0062832 at 20 us)
+  slow_t fs_hz;      // 1 / Ts [Hz]
+  slow_t theta_lat;  // w0 t_latency [rad]
+  slow_t wac_n;      // AC-coupling corner / 50 Hz
   // Period measurement
   typename F::adc_t ref_hysteresis;  // hysteresis +- [ref FS]
   uint8_t period_average;            // 1..8 periods
@@ -34,19 +34,19 @@ struct CoreConfigT {
   typename F::period_t period_max;   // longest accepted period [samples]
   // Absorber design, normalized
   typename F::freq_t fa_hz;  // passive tuning [Hz]: coefficients until the first estimate
-  slow_t k2_n;         // k2 Cx
-  slow_t m2_n;         // m2 w0^2 Cx = k2_n (50 / fa)^2
-  slow_t fa_inv2;      // 1 / fa^2 [1/Hz^2]
-  slow_t beta_poly[4]; // b_i w0 Cx [per Hz^i], unused terms 0
-  slow_t beta_center;  // [Hz]
+  slow_t k2_n;               // k2 Cx
+  slow_t m2_n;               // m2 w0^2 Cx = k2_n (50 / fa)^2
+  slow_t fa_inv2;            // 1 / fa^2 [1/Hz^2]
+  slow_t beta_poly[4];       // b_i w0 Cx [per Hz^i], unused terms 0
+  slow_t beta_center;        // [Hz]
   // Actuator chain
-  slow_t amp_dc;   // Kp / (R + Kp)
-  slow_t tau_n;    // w0 L / (R + Kp)
-  slow_t bemf_n;   // w0 Kf^2 / (R + Kp) Cx
+  slow_t amp_dc;  // Kp / (R + Kp)
+  slow_t tau_n;   // w0 L / (R + Kp)
+  slow_t bemf_n;  // w0 Kf^2 / (R + Kp) Cx
   // Filters
-  slow_t hpf_x;       // 2 pi f_hp Ts (the integrator pole is exp(-hpf_x))
-  slow_t lpf_lead_n;  // lead / 50 Hz
-  slow_t lpf_lag_n;   // lag 50 Hz
+  slow_t hpf_x;                 // 2 pi f_hp Ts (the integrator pole is exp(-hpf_x))
+  slow_t lpf_lead_n;            // lead / 50 Hz
+  slow_t lpf_lag_n;             // lag 50 Hz
   slow_t lpf_k_min, lpf_k_max;  // tan(pi fc_min Ts), tan(pi fc_max Ts)
   // Control window [Hz] and ramp
   typename F::freq_t window_lo, window_hi, window_edge_tol, window_hysteresis;

@@ -42,7 +42,8 @@ OutputResult<F> output_stage(const typename F::force_t& u, bool on, const CoreCo
   const ap_fixed<16, 1, AP_RND, AP_SAT> code = r.command;
   // A limited command may sit on full scale (1 A = 32768 codes, one more than
   // the code range): that is the limit, not an overflow.
-  r.dac_saturated = !r.limited && (code_wide > ap_fixed<24, 9>(code) || code_wide < ap_fixed<24, 9>(code));
+  r.dac_saturated =
+      !r.limited && (code_wide > ap_fixed<24, 9>(code) || code_wide < ap_fixed<24, 9>(code));
   r.dac = static_cast<int16_t>(atmd_raw(code));
   return r;
 }

@@ -65,7 +65,8 @@ void period_meter(const typename F::adc_t& r, const CoreConfigT<F>& cfg, PeriodM
   // The crossing's division: r - prev can be one LSB (2^-23), so its
   // reciprocal needs 24 integer bits.
   typedef ap_fixed<64, 26, AP_RND, AP_SAT> div_t;
-  const uint8_t n_avg = cfg.period_average < 1 ? 1 : (cfg.period_average > 8 ? 8 : cfg.period_average);
+  const uint8_t n_avg =
+      cfg.period_average < 1 ? 1 : (cfg.period_average > 8 ? 8 : cfg.period_average);
   s.updated = false;
   if (s.have_crossing && s.since < cfg.timeout_samples) ++s.since;
   if (r < typename F::adc_t(-cfg.ref_hysteresis)) s.armed = true;

@@ -102,7 +102,8 @@ inline cplx<S> hold_gain(const S& x) {
   const S x2 = x * x;
   cplx<S> r;
   r.re = S(1) - S(x2 * ratio<S>(1, 6)) + S(S(x2 * x2) * ratio<S>(1, 120));
-  r.im = -(S(x * ratio<S>(1, 2)) - S(S(x2 * x) * ratio<S>(1, 24)) + S(S(S(x2 * x2) * x) * ratio<S>(1, 720)));
+  r.im = -(S(x * ratio<S>(1, 2)) - S(S(x2 * x) * ratio<S>(1, 24)) +
+           S(S(S(x2 * x2) * x) * ratio<S>(1, 720)));
   return r;
 }
 
@@ -121,7 +122,8 @@ template <class S>
 inline S exp_neg_small(const S& x) {
 #pragma HLS INLINE
   const S x2 = x * x;
-  return S(1) - x + S(x2 * ratio<S>(1, 2)) - S(S(x2 * x) * ratio<S>(1, 6)) + S(S(x2 * x2) * ratio<S>(1, 24));
+  return S(1) - x + S(x2 * ratio<S>(1, 2)) - S(S(x2 * x) * ratio<S>(1, 6)) +
+         S(S(x2 * x2) * ratio<S>(1, 24));
 }
 
 }  // namespace atmd_hls

@@ -1,5 +1,7 @@
 // Closed-loop acceptance figures of the golden model (issue: golden model).
 // These run real simulations (about a minute in all on two cores).
+#include "sim/closed_loop.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,7 +11,6 @@
 #include "analysis/steady_state.hpp"
 #include "identification/beta_characterization.hpp"
 #include "scenarios/scenario.hpp"
-#include "sim/closed_loop.hpp"
 
 namespace atmd {
 namespace {
@@ -81,7 +82,8 @@ TEST(ClosedLoopFrf, ExactLoopModelPredictsTheSimulation) {
   s.boundary.accel.noise_ug_per_rthz = 0.0;
   for (double fe : {46.0, 53.0}) {
     const SteadyStateMetrics m = measure_steady_state(s, fe, {});
-    const double model = s.rig.shaker_amplitude * std::abs(SampledLoopModel(s, fe).response("a1", fe));
+    const double model =
+        s.rig.shaker_amplitude * std::abs(SampledLoopModel(s, fe).response("a1", fe));
     EXPECT_NEAR(m.a1_amp / model, 1.0, 2e-3) << fe;
   }
 }

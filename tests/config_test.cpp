@@ -22,7 +22,8 @@ std::string error_of(const std::string& text) {
 
 TEST(Config, CommittedDefaultFileIsTheBuiltInDefault) {
   std::ifstream in(std::string(ATMD_SOURCE_DIR) + "/golden_model/config/default.jsonc");
-  ASSERT_TRUE(in) << "golden_model/config/default.jsonc missing: regenerate with `atmd config --default`";
+  ASSERT_TRUE(in)
+      << "golden_model/config/default.jsonc missing: regenerate with `atmd config --default`";
   std::stringstream ss;
   ss << in.rdbuf();
   EXPECT_EQ(ss.str(), commented_config(ProjectConfig{}))
@@ -56,16 +57,19 @@ TEST(Config, ErrorsNameFileLineAndKey) {
   EXPECT_EQ(error_of("{\n \"rig_controller\": {\n  \"window_lo_hz\": 56\n }\n}"),
             "cfg.jsonc:3: key 'rig_controller.window_hi_hz': must exceed window_lo_hz > 0 (window "
             "inverted?)");
-  EXPECT_EQ(error_of("{\"rig_controller\": {\"feedback\": \"velocity\"}}"),
-            "cfg.jsonc:1: key 'rig_controller.feedback': must be one of \"position\", \"acceleration\"");
+  EXPECT_EQ(
+      error_of("{\"rig_controller\": {\"feedback\": \"velocity\"}}"),
+      "cfg.jsonc:1: key 'rig_controller.feedback': must be one of \"position\", \"acceleration\"");
   EXPECT_NE(error_of("{\"rig\": {\"m1\": -1}}").find("rig.m1"), std::string::npos);
   EXPECT_NE(error_of("{\"rig_controller\": {\"k2\": -5}}").find("k2"), std::string::npos);
   EXPECT_NE(error_of("{\"rig\": {\"m1\": 1,, }}").find("not valid JSON"), std::string::npos);
   EXPECT_NE(error_of("[1, 2]").find("top level"), std::string::npos);
   EXPECT_NE(error_of("").find("not valid JSON"), std::string::npos);
   EXPECT_NE(error_of("{\"rig\": {\"m1\": 1e999}}").find("cfg.jsonc"), std::string::npos);
-  EXPECT_NE(error_of("{\"boundary\": {\"seed\": -1}}").find("non-negative integer"), std::string::npos);
-  EXPECT_NE(error_of("{\"rig_controller\": {\"beta_poly\": []}}").find("beta_poly"), std::string::npos);
+  EXPECT_NE(error_of("{\"boundary\": {\"seed\": -1}}").find("non-negative integer"),
+            std::string::npos);
+  EXPECT_NE(error_of("{\"rig_controller\": {\"beta_poly\": []}}").find("beta_poly"),
+            std::string::npos);
 }
 
 TEST(Config, MissingFileIsAnInputError) {

@@ -206,10 +206,10 @@ TEST(StabilityGuard, BetaBoundSeparatesStableFromUnstable) {
 TEST(ControlWindow, EdgesCountAsInsideAndHysteresisPreventsChatter) {
   const ControllerConfig cfg;
   ControlWindow w(cfg);
-  EXPECT_TRUE(w.update(45.0 - 0.01, true, true));  // on the edge, jittering low
-  EXPECT_TRUE(w.update(45.0 - 0.15, true, true));  // inside the hysteresis: stays on
-  EXPECT_FALSE(w.update(45.0 - 0.25, true, true)); // beyond it: off
-  EXPECT_FALSE(w.update(45.0 - 0.15, true, true)); // and does not come back until inside
+  EXPECT_TRUE(w.update(45.0 - 0.01, true, true));   // on the edge, jittering low
+  EXPECT_TRUE(w.update(45.0 - 0.15, true, true));   // inside the hysteresis: stays on
+  EXPECT_FALSE(w.update(45.0 - 0.25, true, true));  // beyond it: off
+  EXPECT_FALSE(w.update(45.0 - 0.15, true, true));  // and does not come back until inside
   EXPECT_TRUE(w.update(45.0, true, true));
   EXPECT_FALSE(w.update(50.0, false, true));  // reference lost
   EXPECT_FALSE(w.update(50.0, true, false));  // guard: no stable gains
@@ -220,7 +220,7 @@ TEST(OutputStage, RampIsBumplessAndLimitsHold) {
   OutputStage o(cfg);
   const double per_period = cfg.Ts / cfg.ramp_time_s;
   double prev = 0.0;
-  for (int k = 0; k < 10000; ++k) {  // 0.2 s on
+  for (int k = 0; k < 10000; ++k) {            // 0.2 s on
     const OutputResult r = o.step(4.0, true);  // 0.5 A command
     EXPECT_LE(r.ramp - prev, per_period + 1e-15);
     prev = r.ramp;

@@ -47,8 +47,10 @@ TEST(HlsLint, SynthesizableSourcesUseNoForbiddenConstructs) {
       {std::regex(R"(\bnew\b|\bdelete\b|\bmalloc\b|\bfree\s*\()"), "heap"},
       {std::regex(R"(\bthrow\b|\btry\b|\bcatch\b)"), "exceptions"},
       {std::regex(R"(\bwhile\s*\(|\bgoto\b)"), "unbounded loop"},
-      {std::regex(R"(std::(vector|string|map|list|function|unique_ptr|shared_ptr))"), "std container"},
-      {std::regex(R"(#include\s*<(iostream|cstdio|vector|string|memory|functional)>)"), "host header"},
+      {std::regex(R"(std::(vector|string|map|list|function|unique_ptr|shared_ptr))"),
+       "std container"},
+      {std::regex(R"(#include\s*<(iostream|cstdio|vector|string|memory|functional)>)"),
+       "host header"},
   };
   const auto files = synthesizable_sources();
   ASSERT_GE(files.size(), 10u);
@@ -73,8 +75,12 @@ TEST(HlsLint, NoFunctionCallsItself) {
     std::ifstream in(f);
     std::stringstream ss;
     ss << in.rdbuf();
-    const std::string code = "\n" + strip_comments(ss.str());
-    for (auto it = std::sregex_iterator(code.begin(), code.end(), def); it != std::sregex_iterator(); ++it) {
+    // A leading newline lets the definition pattern match on the first line
+    // (appended rather than concatenated: GCC 12 warns falsely on "\n" + s).
+    std::string code(1, '\n');
+    code += strip_comments(ss.str());
+    for (auto it = std::sregex_iterator(code.begin(), code.end(), def);
+         it != std::sregex_iterator(); ++it) {
       const std::string name = (*it)[1];
       if (name == "if" || name == "for" || name == "switch") continue;
       // Body: from the brace to its match.

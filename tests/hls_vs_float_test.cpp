@@ -26,8 +26,9 @@ void expect_within_budget(const atmd_hls::CompareStats& st, const char* what) {
   EXPECT_EQ(st.math_errors, 0) << what;
   EXPECT_EQ(st.saturations, 0) << what;
   EXPECT_EQ(st.window_mismatch, 0) << what;
-  std::printf("%s: %ld periods, %ld active, DAC error RMS %.4f LSB, peak %d LSB, fe error %.2e Hz\n",
-              what, st.periods, st.active_periods, st.dac_err_rms, st.dac_err_peak, st.fe_err_peak);
+  std::printf(
+      "%s: %ld periods, %ld active, DAC error RMS %.4f LSB, peak %d LSB, fe error %.2e Hz\n", what,
+      st.periods, st.active_periods, st.dac_err_rms, st.dac_err_peak, st.fe_err_peak);
 }
 
 TEST(HlsVsFloat, Fig20SweepRelative) {

@@ -43,7 +43,8 @@ INSTANTIATE_TEST_SUITE_P(Vectors, CommittedSet, ::testing::Values("smoke", "smok
 TEST(Vectors, ComparisonBitesAtTheExactPeriodAndSignal) {
   VectorSet set = generate_vectors("smoke", 1, 6000);
   ASSERT_FALSE(replay_hls(set).has_value());
-  for (const auto& [period, column] : {std::pair{4321L, kV2}, {17L, kFe}, {5999L, kDac}, {3000L, kRamp}}) {
+  for (const auto& [period, column] :
+       {std::pair{4321L, kV2}, {17L, kFe}, {5999L, kDac}, {3000L, kRamp}}) {
     VectorSet bad = set;
     bad.rows[static_cast<size_t>(period)].v[column] ^= 1;  // one bit of one expected value
     const auto mm = replay_hls(bad);
@@ -94,14 +95,16 @@ TEST(Vectors, MalformedFilesNameFileLineAndField) {
   EXPECT_NE(error_of(join(v)).find("no data rows"), std::string::npos);
   v = lines;
   v[first_row + 1] = v[first_row + 1].substr(0, v[first_row + 1].rfind(','));  // truncated
-  EXPECT_NE(error_of(join(v)).find("v.csv:" + std::to_string(first_row + 2) + ": truncated row: missing field 'float_dac'"),
+  EXPECT_NE(error_of(join(v)).find("v.csv:" + std::to_string(first_row + 2) +
+                                   ": truncated row: missing field 'float_dac'"),
             std::string::npos);
   v = lines;
   v[first_row] = "0,0,0,0,12x" + v[first_row].substr(v[first_row].find(',', 8));
   EXPECT_NE(error_of(join(v)).find("field 'accel_table': not an integer"), std::string::npos);
   v = lines;
   v[first_row] = "0,0,0,0,99999999" + v[first_row].substr(v[first_row].find(',', 8));
-  EXPECT_NE(error_of(join(v)).find("field 'accel_table': outside the 24-bit ADC range"), std::string::npos);
+  EXPECT_NE(error_of(join(v)).find("field 'accel_table': outside the 24-bit ADC range"),
+            std::string::npos);
   v = lines;
   v[first_row] += ",5";
   EXPECT_NE(error_of(join(v)).find("extra field"), std::string::npos);

@@ -29,7 +29,8 @@ SampledLoopModel::Loop SampledLoopModel::build(double f) const {
   const ControllerConfig& cfg = setup_.controller;
   const double T = cfg.Ts, lat = cfg.output_latency_s;
   Loop L;
-  L.plant = with_ac_coupling(loop_plant(setup_, f), {"a1", "a2"}, setup_.boundary.accel.ac_corner_hz);
+  L.plant =
+      with_ac_coupling(loop_plant(setup_, f), {"a1", "a2"}, setup_.boundary.accel.ac_corner_hz);
   const LinearPlant& P = L.plant;
   const int n = P.states();
   L.n_plant = n;
@@ -54,8 +55,8 @@ SampledLoopModel::Loop SampledLoopModel::build(double f) const {
   est.row(2) = T * est.row(1);
   est(2, 5) += p;
   Eigen::MatrixXd upd = Eigen::MatrixXd::Zero(6, 7);
-  upd(0, 6) = 1.0;      // a(n-1) <- a(n)
-  upd(1, 0) = 1.0;      // a(n-2) <- a(n-1)
+  upd(0, 6) = 1.0;  // a(n-1) <- a(n)
+  upd(1, 0) = 1.0;  // a(n-2) <- a(n-1)
   upd.row(2) = est.row(0);
   upd(3, 2) = 1.0;
   upd.row(4) = est.row(1);
@@ -65,7 +66,8 @@ SampledLoopModel::Loop SampledLoopModel::build(double f) const {
   const ScheduledGains& g = cs.gains;
   const double to_input = cfg.actuator == Actuator::VcmCurrentAmplifier ? 1.0 / cfg.Kf : 1.0;
   const int prow = cfg.feedback == Feedback::Position ? 2 : 0;
-  const Eigen::RowVectorXd law = -(g.g_primary * est.row(prow) + g.g_velocity * est.row(1)) * to_input;
+  const Eigen::RowVectorXd law =
+      -(g.g_primary * est.row(prow) + g.g_velocity * est.row(1)) * to_input;
   // Channel c uses loop-state columns of its own 6 states and its own input.
   const int nc = 12, N = n + 1 + nc;
   Eigen::MatrixXd Ku = Eigen::MatrixXd::Zero(1, nc + 2);  // over [s0, s1, a0, a1]
@@ -129,10 +131,9 @@ std::complex<double> SampledLoopModel::solve(double f, const std::string& output
   const cd z = std::exp(cd(0, w * T));
   // Exact sinusoidal excitation over one period.
   const Eigen::MatrixXcd In = Eigen::MatrixXcd::Identity(n, n);
-  const Eigen::VectorXcd E =
-      (cd(0, w) * In - L.Ap.cast<cd>())
-          .partialPivLu()
-          .solve((z * In - L.Phi.cast<cd>()) * L.Bp_e.cast<cd>());
+  const Eigen::VectorXcd E = (cd(0, w) * In - L.Ap.cast<cd>())
+                                 .partialPivLu()
+                                 .solve((z * In - L.Phi.cast<cd>()) * L.Bp_e.cast<cd>());
   Eigen::VectorXcd B = L.Dexc.topRows(N).cast<cd>();
   B.head(n) += E;
   const Eigen::VectorXcd xi =

@@ -14,17 +14,17 @@
 // 1/Kf), so the loop state's phasor is (e^{jw Ts} I - A_cl)^-1 B_cl and every
 // sampled output follows. This neglects only the DAC's quantization and the
 // aliases of the hold at k fs +- f, which the mechanics attenuate by >100 dB.
+#include <Eigen/Dense>
 #include <complex>
 #include <string>
-
-#include <Eigen/Dense>
 
 #include "plant/linear_plant.hpp"
 #include "sim/loop_setup.hpp"
 
 namespace atmd {
 
-std::complex<double> frequency_response(const LinearPlant& plant, int input, int output, double f_hz);
+std::complex<double> frequency_response(const LinearPlant& plant, int input, int output,
+                                        double f_hz);
 
 // The loop's physical plant (without AC coupling), evaluated for excitation
 // frequency f (the rig's damping depends on it quasi-statically).
@@ -48,11 +48,11 @@ class SampledLoopModel {
 
  private:
   struct Loop {
-    Eigen::MatrixXd A;   // closed-loop state matrix
-    Eigen::MatrixXd Ap;  // plant continuous A (for the excitation integral)
+    Eigen::MatrixXd A;          // closed-loop state matrix
+    Eigen::MatrixXd Ap;         // plant continuous A (for the excitation integral)
     Eigen::MatrixXd Bp_e, Phi;  // excitation input column, e^{A Ts}
-    Eigen::MatrixXd C;   // sampled outputs of the loop state
-    Eigen::MatrixXd Dexc;  // outputs' direct feed from the excitation
+    Eigen::MatrixXd C;          // sampled outputs of the loop state
+    Eigen::MatrixXd Dexc;       // outputs' direct feed from the excitation
     LinearPlant plant;
     int n_plant = 0;
   };

@@ -13,7 +13,8 @@ ControllerFactory float_controller_factory() {
   return [](const ControllerConfig& c) { return std::make_unique<FloatControllerPort>(c); };
 }
 
-SteadyStateMetrics measure_steady_state(const LoopSetup& s0, double fe, const SteadyStateOptions& opt,
+SteadyStateMetrics measure_steady_state(const LoopSetup& s0, double fe,
+                                        const SteadyStateOptions& opt,
                                         const ControllerFactory& make) {
   LoopSetup s = s0;
   s.fe_of_t = [fe](double) { return fe; };
@@ -51,7 +52,8 @@ SteadyStateMetrics measure_steady_state(const LoopSetup& s0, double fe, const St
   return m;
 }
 
-std::vector<AttenuationPoint> attenuation_table(const LoopSetup& active, const std::vector<double>& freqs,
+std::vector<AttenuationPoint> attenuation_table(const LoopSetup& active,
+                                                const std::vector<double>& freqs,
                                                 const SteadyStateOptions& opt,
                                                 const std::function<void(size_t, size_t)>& progress,
                                                 const ControllerFactory& make) {

@@ -24,17 +24,17 @@ struct SteadyStateOptions {
 };
 
 struct SteadyStateMetrics {
-  double a1_amp = 0;       // table acceleration at fe [m/s^2]
-  double a1_rms = 0;       // table acceleration, total RMS (noise, sidebands) [m/s^2]
-  double x1_amp = 0;       // primary displacement at fe [m]
+  double a1_amp = 0;             // table acceleration at fe [m/s^2]
+  double a1_rms = 0;             // table acceleration, total RMS (noise, sidebands) [m/s^2]
+  double x1_amp = 0;             // primary displacement at fe [m]
   double i_peak = 0, i_rms = 0;  // VCM current [A]
-  double force_amp = 0;    // actuator force at fe [N]
+  double force_amp = 0;          // actuator force at fe [N]
   double force_peak = 0;
-  double stroke_amp = 0;   // relative displacement x2 - x1 at fe [m]
-  double voltage_peak = 0; // VCM terminal voltage [V]
-  double power_mean = 0;   // electrical power into the VCM [W]
-  double fe_measured = 0;  // controller's estimate at the end
-  bool window_on = false;  // control window on over the whole measurement
+  double stroke_amp = 0;    // relative displacement x2 - x1 at fe [m]
+  double voltage_peak = 0;  // VCM terminal voltage [V]
+  double power_mean = 0;    // electrical power into the VCM [W]
+  double fe_measured = 0;   // controller's estimate at the end
+  bool window_on = false;   // control window on over the whole measurement
   long limited_periods = 0;
 };
 
@@ -45,8 +45,8 @@ SteadyStateMetrics measure_steady_state(const LoopSetup& setup, double fe_hz,
 struct AttenuationPoint {
   double fe_hz = 0;
   SteadyStateMetrics passive, zero_command, active;
-  double att_db = 0;         // passive (coil open) / active, at fe
-  double att_rms_db = 0;     // same, total RMS
+  double att_db = 0;      // passive (coil open) / active, at fe
+  double att_rms_db = 0;  // same, total RMS
   double att_vs_zero_cmd_db = 0;
 };
 

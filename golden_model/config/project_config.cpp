@@ -80,62 +80,80 @@ class Binder {
   }
 
   void num(const char* key, double& v, const char* doc) {
-    field(key, doc, [&](const json& j) {
-      if (!j.is_number()) fail_key(key, "must be a number");
-      v = j.get<double>();
-      if (!std::isfinite(v)) fail_key(key, "must be finite");
-    }, [&] { return ordered(v); });
+    field(
+        key, doc,
+        [&](const json& j) {
+          if (!j.is_number()) fail_key(key, "must be a number");
+          v = j.get<double>();
+          if (!std::isfinite(v)) fail_key(key, "must be finite");
+        },
+        [&] { return ordered(v); });
   }
   void integer(const char* key, int& v, const char* doc) {
-    field(key, doc, [&](const json& j) {
-      if (!j.is_number_integer()) fail_key(key, "must be an integer");
-      const auto x = j.get<long long>();
-      if (x < std::numeric_limits<int>::min() || x > std::numeric_limits<int>::max())
-        fail_key(key, "out of range");
-      v = static_cast<int>(x);
-    }, [&] { return ordered(v); });
+    field(
+        key, doc,
+        [&](const json& j) {
+          if (!j.is_number_integer()) fail_key(key, "must be an integer");
+          const auto x = j.get<long long>();
+          if (x < std::numeric_limits<int>::min() || x > std::numeric_limits<int>::max())
+            fail_key(key, "out of range");
+          v = static_cast<int>(x);
+        },
+        [&] { return ordered(v); });
   }
   void u64(const char* key, std::uint64_t& v, const char* doc) {
-    field(key, doc, [&](const json& j) {
-      if (!j.is_number_unsigned()) fail_key(key, "must be a non-negative integer");
-      v = j.get<std::uint64_t>();
-    }, [&] { return ordered(v); });
+    field(
+        key, doc,
+        [&](const json& j) {
+          if (!j.is_number_unsigned()) fail_key(key, "must be a non-negative integer");
+          v = j.get<std::uint64_t>();
+        },
+        [&] { return ordered(v); });
   }
   void boolean(const char* key, bool& v, const char* doc) {
-    field(key, doc, [&](const json& j) {
-      if (!j.is_boolean()) fail_key(key, "must be true or false");
-      v = j.get<bool>();
-    }, [&] { return ordered(v); });
+    field(
+        key, doc,
+        [&](const json& j) {
+          if (!j.is_boolean()) fail_key(key, "must be true or false");
+          v = j.get<bool>();
+        },
+        [&] { return ordered(v); });
   }
   void numbers(const char* key, std::vector<double>& v, const char* doc) {
-    field(key, doc, [&](const json& j) {
-      if (!j.is_array()) fail_key(key, "must be an array of numbers");
-      std::vector<double> out;
-      for (const auto& e : j) {
-        if (!e.is_number()) fail_key(key, "must be an array of numbers");
-        out.push_back(e.get<double>());
-      }
-      v = out;
-    }, [&] { return ordered(v); });
+    field(
+        key, doc,
+        [&](const json& j) {
+          if (!j.is_array()) fail_key(key, "must be an array of numbers");
+          std::vector<double> out;
+          for (const auto& e : j) {
+            if (!e.is_number()) fail_key(key, "must be an array of numbers");
+            out.push_back(e.get<double>());
+          }
+          v = out;
+        },
+        [&] { return ordered(v); });
   }
   template <typename E>
   void choice(const char* key, E& v, std::initializer_list<std::pair<const char*, E>> names,
               const char* doc) {
-    field(key, doc, [&](const json& j) {
-      std::string all;
-      for (const auto& [n, e] : names) {
-        if (j.is_string() && j.get<std::string>() == n) {
-          v = e;
-          return;
-        }
-        all += std::string(all.empty() ? "" : ", ") + '"' + n + '"';
-      }
-      fail_key(key, "must be one of " + all);
-    }, [&] {
-      for (const auto& [n, e] : names)
-        if (e == v) return ordered(n);
-      return ordered(nullptr);
-    });
+    field(
+        key, doc,
+        [&](const json& j) {
+          std::string all;
+          for (const auto& [n, e] : names) {
+            if (j.is_string() && j.get<std::string>() == n) {
+              v = e;
+              return;
+            }
+            all += std::string(all.empty() ? "" : ", ") + '"' + n + '"';
+          }
+          fail_key(key, "must be one of " + all);
+        },
+        [&] {
+          for (const auto& [n, e] : names)
+            if (e == v) return ordered(n);
+          return ordered(nullptr);
+        });
   }
 
   ordered saved;
@@ -273,7 +291,8 @@ void bind(Binder& b, const char* key, ControllerConfig& c, const char* doc) {
   b.num("ref_timeout_s", c.ref_timeout_s, "no crossing this long: reference lost [s]");
   b.num("f_valid_min_hz", c.f_valid_min_hz, "shortest accepted frequency [Hz]");
   b.num("f_valid_max_hz", c.f_valid_max_hz, "highest accepted frequency [Hz]");
-  b.choice("feedback", c.feedback, {{"position", Feedback::Position}, {"acceleration", Feedback::Acceleration}},
+  b.choice("feedback", c.feedback,
+           {{"position", Feedback::Position}, {"acceleration", Feedback::Acceleration}},
            "\"position\" (gamma) or \"acceleration\" (alpha), both with velocity (beta)");
   b.choice("measurement", c.measurement,
            {{"relative", Measurement::Relative}, {"absolute", Measurement::Absolute}},
@@ -368,15 +387,15 @@ ProjectConfig parse_config(const std::string& text, const std::string& name) {
     // not set; point at a sibling the message mentions that the file does set.
     const std::string parent = path.substr(0, path.rfind('.') + 1);
     for (size_t i = 0; line == 0 && i < msg.size();) {
-      const size_t b = msg.find_first_of("abcdefghijklmnopqrstuvwxyz", i);
-      if (b == std::string::npos) break;
-      size_t e = b;
-      while (e < msg.size() && (std::islower(static_cast<unsigned char>(msg[e])) ||
-                                std::isdigit(static_cast<unsigned char>(msg[e])) || msg[e] == '_'))
-        ++e;
-      const std::string word = msg.substr(b, e - b);
+      const size_t w0 = msg.find_first_of("abcdefghijklmnopqrstuvwxyz", i);
+      if (w0 == std::string::npos) break;
+      size_t w1 = w0;
+      while (w1 < msg.size() && (std::islower(static_cast<unsigned char>(msg[w1])) ||
+                                 std::isdigit(static_cast<unsigned char>(msg[w1])) || msg[w1] == '_'))
+        ++w1;
+      const std::string word = msg.substr(w0, w1 - w0);
       if (word.find('_') != std::string::npos) line = locate_line(text, parent + word);
-      i = e;
+      i = w1;
     }
     throw InputError(name + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": key '" +
                      path + "':" + msg.substr(path.size()));

@@ -34,6 +34,7 @@ std::string commented_config(const ProjectConfig& cfg);
 // One controller configuration as compact one-line JSON, and back (for the
 // headers of vector files). The parse validates like load_config.
 std::string controller_config_json(const ControllerConfig& c);
-ControllerConfig parse_controller_config_json(const std::string& text, const std::string& source_name);
+ControllerConfig parse_controller_config_json(const std::string& text,
+                                              const std::string& source_name);
 
 }  // namespace atmd

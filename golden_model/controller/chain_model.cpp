@@ -4,8 +4,8 @@
 
 namespace atmd {
 
-ChainResponse chain_response(const ControllerConfig& cfg, const LowpassCoefficients& c,
-                             double p, double f) {
+ChainResponse chain_response(const ControllerConfig& cfg, const LowpassCoefficients& c, double p,
+                             double f) {
   const double w = 2.0 * std::numbers::pi * f;
   const double T = cfg.Ts;
   const cplx j(0.0, 1.0);

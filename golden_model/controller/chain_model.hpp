@@ -20,8 +20,8 @@ using cplx = std::complex<double>;
 
 struct ChainResponse {
   cplx x_path, v_path, a_path;  // measured coordinate -> estimates
-  cplx output;    // force command -> force realized on the masses
-  cplx back_emf;  // force on m2 per unit x_rel from the coil's back-EMF (VCM only)
+  cplx output;                  // force command -> force realized on the masses
+  cplx back_emf;                // force on m2 per unit x_rel from the coil's back-EMF (VCM only)
 };
 
 ChainResponse chain_response(const ControllerConfig& cfg, const LowpassCoefficients& lpf,

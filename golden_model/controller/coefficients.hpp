@@ -29,7 +29,7 @@ namespace atmd {
 struct LowpassRule {
   double lead, lag;
 };
-LowpassRule lowpass_rule(const ControllerConfig& cfg);  // config values or derived
+LowpassRule lowpass_rule(const ControllerConfig& cfg);              // config values or derived
 double lowpass_tangent(const ControllerConfig& cfg, double fe_hz);  // K, clamped to fc limits
 double integrator_pole(const ControllerConfig& cfg);
 

@@ -7,9 +7,11 @@ bool ControlWindow::update(double fe, bool valid, bool feasible) {
   if (!valid || !feasible) {
     on_ = false;
   } else if (on_) {
-    on_ = fe >= c.window_lo_hz - c.window_hysteresis_hz && fe <= c.window_hi_hz + c.window_hysteresis_hz;
+    on_ = fe >= c.window_lo_hz - c.window_hysteresis_hz &&
+          fe <= c.window_hi_hz + c.window_hysteresis_hz;
   } else {
-    on_ = fe >= c.window_lo_hz - c.window_edge_tol_hz && fe <= c.window_hi_hz + c.window_edge_tol_hz;
+    on_ =
+        fe >= c.window_lo_hz - c.window_edge_tol_hz && fe <= c.window_hi_hz + c.window_edge_tol_hz;
   }
   return on_;
 }

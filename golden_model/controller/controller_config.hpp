@@ -29,9 +29,9 @@ struct ControllerConfig {
 
   // --- period measurement --------------------------------------------------
   double ref_hysteresis_v = 0.1;  // zero-crossing hysteresis band +-
-  int period_average = 1;         // periods averaged (1..8); 1 keeps a frequency step < 1 s to 40 dB
-  double ref_timeout_s = 0.1;     // no crossing for this long: reference lost
-  double f_valid_min_hz = 20.0;   // periods outside this range are rejected
+  int period_average = 1;        // periods averaged (1..8); 1 keeps a frequency step < 1 s to 40 dB
+  double ref_timeout_s = 0.1;    // no crossing for this long: reference lost
+  double f_valid_min_hz = 20.0;  // periods outside this range are rejected
   double f_valid_max_hz = 100.0;
 
   // --- absorber design ---------------------------------------------------
@@ -42,21 +42,21 @@ struct ControllerConfig {
   // fa is the absorber's own sqrt(k2/m2)/2pi, not the nominal 50 Hz: Table 2's
   // k2 = 40714 N/m with m2 = 0.4125 kg tunes to 50.0012 Hz, and that 1.2 mHz is
   // a 1.9 N/m stiffness error, which alone caps attenuation near 60 dB.
-  double k2 = 40714.0;       // [N/m]
-  double fa_hz = 50.001167;  // sqrt(40714 / 0.4125) / 2 pi
+  double k2 = 40714.0;                     // [N/m]
+  double fa_hz = 50.001167;                // sqrt(40714 / 0.4125) / 2 pi
   std::vector<double> beta_poly = {-7.0};  // eq. 9: beta = sum b_i (fe - center)^i [Ns/m]
   double beta_poly_center_hz = 50.0;
 
   // --- actuator chain the gains are corrected for --------------------------
   Actuator actuator = Actuator::VcmCurrentAmplifier;
-  double Kf = 8.0;               // VCM force constant [N/A]
-  double coil_L = 1.3e-3;        // [H]
-  double coil_R = 2.7;           // [Ohm]
-  double amp_Kp = 13.6;          // current-loop gain [V/A]
-  double amp_gain_a_per_v = 0.1; // amplifier command scale [A/V]
+  double Kf = 8.0;                     // VCM force constant [N/A]
+  double coil_L = 1.3e-3;              // [H]
+  double coil_R = 2.7;                 // [Ohm]
+  double amp_Kp = 13.6;                // current-loop gain [V/A]
+  double amp_gain_a_per_v = 0.1;       // amplifier command scale [A/V]
   double ideal_force_n_per_v = 100.0;  // IdealForce actuator scale [N/V]
   double force_limit_n = 1000.0;       // IdealForce command limit [N]
-  bool chain_compensation = true;  // false: literal i_ref = Fa / Kf (for comparison)
+  bool chain_compensation = true;      // false: literal i_ref = Fa / Kf (for comparison)
 
   // --- filters -----------------------------------------------------------
   double hpf_hz = 2.5;  // high-pass after each integration
@@ -77,14 +77,14 @@ struct ControllerConfig {
   // --- stability guard (Routh-Hurwitz on the eq. 5 denominator) ------------
   double guard_m1 = 1.96;
   double guard_k1 = 12300.0;
-  double guard_c1 = 103.7;  // table damping incl. shaker back-EMF Ks^2/Rs
-  double guard_c2 = 7.0;    // nominal absorber damping
-  double guard_sigma = 1.0; // required decay rate of every closed-loop pole [1/s]
+  double guard_c1 = 103.7;   // table damping incl. shaker back-EMF Ks^2/Rs
+  double guard_c2 = 7.0;     // nominal absorber damping
+  double guard_sigma = 1.0;  // required decay rate of every closed-loop pole [1/s]
 
   double i_limit_a = 1.0;  // current command limit [A]
 
   [[nodiscard]] double m2() const;  // k2 / (2 pi fa)^2
-  void validate() const;  // throws InputError naming the field
+  void validate() const;            // throws InputError naming the field
 };
 
 ControllerConfig rig_controller_defaults();

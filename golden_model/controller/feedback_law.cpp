@@ -2,8 +2,8 @@
 
 namespace atmd {
 
-double feedback_law(const ControllerConfig& cfg, const ScheduledGains& g,
-                    const ChannelEstimates& t, const ChannelEstimates& a) {
+double feedback_law(const ControllerConfig& cfg, const ScheduledGains& g, const ChannelEstimates& t,
+                    const ChannelEstimates& a) {
   const bool rel = cfg.measurement == Measurement::Relative;
   const double v = rel ? a.v - t.v : a.v;
   double p;

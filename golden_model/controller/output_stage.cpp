@@ -23,8 +23,7 @@ OutputResult OutputStage::step(double force_cmd, bool on) {
   ramp_ = on ? std::min(1.0, ramp_ + ramp_step_) : std::max(0.0, ramp_ - ramp_step_);
   r.ramp = ramp_;
   double cmd = c.actuator == Actuator::VcmCurrentAmplifier ? force_cmd / c.Kf : force_cmd;
-  const double limit =
-      c.actuator == Actuator::VcmCurrentAmplifier ? c.i_limit_a : c.force_limit_n;
+  const double limit = c.actuator == Actuator::VcmCurrentAmplifier ? c.i_limit_a : c.force_limit_n;
   if (std::abs(cmd) > limit) {
     cmd = std::copysign(limit, cmd);
     r.limited = true;

@@ -10,9 +10,9 @@
 namespace atmd {
 
 struct OutputResult {
-  double i_ref = 0.0;     // limited, ramped current command [A] (or force [N] for IdealForce)
-  double ramp = 0.0;      // 0..1
-  bool limited = false;   // the current limit clipped the command
+  double i_ref = 0.0;    // limited, ramped current command [A] (or force [N] for IdealForce)
+  double ramp = 0.0;     // 0..1
+  bool limited = false;  // the current limit clipped the command
   std::int32_t dac_code = 0;
   bool dac_saturated = false;
 };

@@ -46,8 +46,8 @@ class PeriodMeter {
   bool have_prev_ = false;
   bool have_crossing_ = false;
   double prev_ = 0.0;
-  long since_ = 0;           // samples since the sample that saw the last crossing
-  double offset_last_ = 0.0; // crossing instant relative to that sample, in (-1, 0]
+  long since_ = 0;            // samples since the sample that saw the last crossing
+  double offset_last_ = 0.0;  // crossing instant relative to that sample, in (-1, 0]
   std::array<double, kMaxAverage> periods_{};
   int head_ = 0, good_ = 0;
   PeriodEstimate est_;

@@ -28,7 +28,7 @@ struct ScheduledGains {
   double beta = 0.0;                // after the guard
   double beta_min = 0.0;
   bool beta_clamped = false;
-  bool feasible = false;  // guard found a stable beta
+  bool feasible = false;    // guard found a stable beta
   double g_primary = 0.0;   // applied to x (position) or a_f (acceleration) [N/m or N s^2/m]
   double g_velocity = 0.0;  // applied to v [N s/m]
 };

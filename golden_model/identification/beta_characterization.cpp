@@ -7,10 +7,10 @@
 
 #include "analysis/frf.hpp"
 #include "analysis/sine_fit.hpp"
-#include "identification/brent_minimize.hpp"
 #include "analysis/steady_state.hpp"
 #include "controller/scheduler.hpp"
 #include "controller/stability_guard.hpp"
+#include "identification/brent_minimize.hpp"
 #include "sim/closed_loop.hpp"
 
 namespace atmd {
@@ -52,7 +52,8 @@ void respect_bounds(BetaCharacterization& res) {
   res.fit_lift = lift;
 }
 
-BetaPoint characterize_at(const LoopSetup& base, double fe, const BetaCharacterizationOptions& opt) {
+BetaPoint characterize_at(const LoopSetup& base, double fe,
+                          const BetaCharacterizationOptions& opt) {
   LoopSetup s = base;
   s.fe_of_t = [fe](double) { return fe; };
   s.control = true;
@@ -123,7 +124,8 @@ BetaCharacterization characterize_beta_model(const LoopSetup& setup,
     LoopSetup s = setup;
     s.controller.feedback = Feedback::Position;
     const double r = fe / s.controller.fa_hz;
-    const GuardResult guard = stability_beta_min(s.controller, 0.0, s.controller.k2 * (r * r - 1.0));
+    const GuardResult guard =
+        stability_beta_min(s.controller, 0.0, s.controller.k2 * (r * r - 1.0));
     BetaPoint pt;
     pt.fe_hz = fe;
     pt.beta_min = guard.beta_min;
@@ -151,7 +153,8 @@ BetaCharacterization characterize_beta_model(const LoopSetup& setup,
   return res;
 }
 
-BetaCharacterization characterize_beta(const LoopSetup& setup, const BetaCharacterizationOptions& opt,
+BetaCharacterization characterize_beta(const LoopSetup& setup,
+                                       const BetaCharacterizationOptions& opt,
                                        const std::function<void(size_t, size_t)>& progress) {
   const std::vector<double> freqs = frequency_grid(opt.f_lo_hz, opt.f_hi_hz, opt.step_hz);
   BetaCharacterization res;

@@ -31,25 +31,26 @@ struct BetaCharacterizationOptions {
   // decay at least this fast [1/s]: the paper's "slight damping to ensure
   // stability", made explicit. The bound is found by bisection on beta.
   double min_decay_per_s = 0.1;
-  int degree = 2;           // eq. 9 polynomial degree
+  int degree = 2;  // eq. 9 polynomial degree
   int threads = 2;
 };
 
 struct BetaPoint {
   double fe_hz = 0, beta = 0, a1_amp = 0, beta_min = 0;
   int iterations = 0;
-  bool at_guard = false;  // the minimum lay beyond the guard's / stability bound
+  bool at_guard = false;   // the minimum lay beyond the guard's / stability bound
   double beta_stable = 0;  // smallest beta meeting min_decay_per_s
 };
 
 struct BetaCharacterization {
   std::vector<BetaPoint> points;
-  PolyFit fit;  // centered at the controller's beta_poly_center_hz
+  PolyFit fit;          // centered at the controller's beta_poly_center_hz
   double fit_lift = 0;  // added to the fit so it respects every point's bound
 };
 
 // On the time-domain rig (or engine) simulation, lock-in measurements.
-BetaCharacterization characterize_beta(const LoopSetup& setup, const BetaCharacterizationOptions& opt,
+BetaCharacterization characterize_beta(const LoopSetup& setup,
+                                       const BetaCharacterizationOptions& opt,
                                        const std::function<void(size_t, size_t)>& progress = {});
 
 // The same procedure on the exact steady-state loop model: minimize |a1| at fe

@@ -9,12 +9,12 @@
 namespace atmd {
 
 struct EngineParams {
-  double m1 = 50.0;         // engine case [kg] (assumed scale, notes 2.1)
-  double m2 = 10.0;         // absorber dynamic mass [kg], m2/m1 = 0.2 as the rig
-  double k1 = 9477.0;       // mounts [N/m]: low peak at 2.0 Hz
-  double c1 = 60.0;         // mounts [Ns/m] (assumed)
-  double k2 = 986960.0;     // absorber spring [N/m]: m2 (2 pi 50)^2
-  double c2 = 2.7;          // absorber damping [Ns/m] (paper, fitted)
+  double m1 = 50.0;                 // engine case [kg] (assumed scale, notes 2.1)
+  double m2 = 10.0;                 // absorber dynamic mass [kg], m2/m1 = 0.2 as the rig
+  double k1 = 9477.0;               // mounts [N/m]: low peak at 2.0 Hz
+  double c1 = 60.0;                 // mounts [Ns/m] (assumed)
+  double k2 = 986960.0;             // absorber spring [N/m]: m2 (2 pi 50)^2
+  double c2 = 2.7;                  // absorber damping [Ns/m] (paper, fitted)
   double force_amplitude = 1000.0;  // excitation [N] (paper)
 
   void validate() const;  // throws InputError on non-physical values

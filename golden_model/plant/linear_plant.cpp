@@ -9,7 +9,8 @@ namespace atmd {
 namespace {
 int find_name(const std::vector<std::string>& names, const std::string& name, const char* kind) {
   const auto it = std::find(names.begin(), names.end(), name);
-  if (it == names.end()) throw std::out_of_range(std::string("no ") + kind + " named '" + name + "'");
+  if (it == names.end())
+    throw std::out_of_range(std::string("no ") + kind + " named '" + name + "'");
   return static_cast<int>(it - names.begin());
 }
 }  // namespace

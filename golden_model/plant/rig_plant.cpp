@@ -109,8 +109,7 @@ Eigen::VectorXd rig_derivative(const RigParams& p, double c2, const Eigen::Vecto
   d(2) = (p.Ks * x(4) - p.k1 * x(0) - p.c1 * x(2) + p.k2 * x_rel + c2 * v_rel - kf * x(5)) / p.m1;
   d(3) = (-p.k2 * x_rel - c2 * v_rel + kf * x(5)) / p.m2;
   d(4) = (vs - p.Rs * x(4) - p.Ks * x(2)) / p.Ls;
-  d(5) = p.coil_open ? 0.0
-                     : (rig_amplifier_voltage(p, x, i_ref) - p.R * x(5) - p.Kf * v_rel) / p.L;
+  d(5) = p.coil_open ? 0.0 : (rig_amplifier_voltage(p, x, i_ref) - p.R * x(5) - p.Kf * v_rel) / p.L;
   return d;
 }
 

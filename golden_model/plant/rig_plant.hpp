@@ -21,16 +21,16 @@ struct RigParams {
   double c2 = 7.0;        // VCM eddy-current damping at 50 Hz [Ns/m] (fitted)
   double c2_slope = 0.3;  // dc2/dfe [Ns/m/Hz], quasi-static (assumed, notes 2.2)
   double c2_ref_hz = 50.0;
-  double k1 = 12300.0;  // [N/m]
-  double k2 = 40714.0;  // [N/m], 50.0 Hz with m2
+  double k1 = 12300.0;                      // [N/m]
+  double k2 = 40714.0;                      // [N/m], 50.0 Hz with m2
   double Ls = 1.8e-3, Rs = 1.2, Ks = 11.1;  // shaker coil [H, Ohm, N/A = Vs/m]
   double L = 1.3e-3, R = 2.7, Kf = 8.0;     // VCM coil [H, Ohm, N/A = Vs/m]
-  double Kp = 13.6;            // amplifier gain [V/A] (~2 kHz current loop, assumed)
-  double Vsup = 24.0;          // amplifier supply [V] (assumed)
-  double amp_gain = 0.1;       // amplifier command [A/V]: +-10 V <-> +-1 A
-  double amp_i_max = 1.0;      // amplifier current command limit [A] (2 A p-p)
-  double shaker_amplitude = 3.0;  // Vs amplitude [V] (Table 2)
-  bool coil_open = false;      // VCM terminals open: no current, no back-EMF force
+  double Kp = 13.6;                         // amplifier gain [V/A] (~2 kHz current loop, assumed)
+  double Vsup = 24.0;                       // amplifier supply [V] (assumed)
+  double amp_gain = 0.1;                    // amplifier command [A/V]: +-10 V <-> +-1 A
+  double amp_i_max = 1.0;                   // amplifier current command limit [A] (2 A p-p)
+  double shaker_amplitude = 3.0;            // Vs amplitude [V] (Table 2)
+  bool coil_open = false;                   // VCM terminals open: no current, no back-EMF force
 
   void validate() const;  // throws InputError on non-physical values
   // VCM damping at excitation frequency fe (never negative).

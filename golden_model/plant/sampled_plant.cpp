@@ -8,7 +8,10 @@ namespace atmd {
 
 SampledPlant::SampledPlant(LinearPlant plant, double Ts, double latency, std::vector<int> held,
                            std::vector<int> ramped, std::optional<AmplifierClamp> clamp)
-    : Ts_(Ts), latency_(latency), held_(std::move(held)), ramped_(std::move(ramped)),
+    : Ts_(Ts),
+      latency_(latency),
+      held_(std::move(held)),
+      ramped_(std::move(ramped)),
       clamp_(clamp) {
   if (!(Ts > 0) || !(latency >= 0 && latency <= Ts))
     throw std::invalid_argument("SampledPlant: need Ts > 0 and 0 <= latency <= Ts");
@@ -66,8 +69,7 @@ void SampledPlant::step(Eigen::VectorXd& x, const Eigen::VectorXd& held_old,
 }
 
 void SampledPlant::step_clamped(Eigen::VectorXd& x, const Eigen::VectorXd& held_old,
-                                const Eigen::VectorXd& held_new,
-                                const Eigen::VectorXd& ramp_start,
+                                const Eigen::VectorXd& held_new, const Eigen::VectorXd& ramp_start,
                                 const Eigen::VectorXd& ramp_end) const {
   // Linear right-hand side plus the correction the clamp makes to the linear
   // amplifier term Kp (i_ref - i) in the coil-current row.

@@ -21,10 +21,10 @@ struct ScenarioContext {
 
 struct ScenarioResult {
   std::string name;
-  std::string text;                 // human summary (printed)
-  nlohmann::ordered_json summary;   // machine summary (--json)
-  std::vector<std::string> files;   // written outputs
-  bool passed = true;               // the scenario's own acceptance figures hold
+  std::string text;                // human summary (printed)
+  nlohmann::ordered_json summary;  // machine summary (--json)
+  std::vector<std::string> files;  // written outputs
+  bool passed = true;              // the scenario's own acceptance figures hold
 };
 
 struct ScenarioInfo {

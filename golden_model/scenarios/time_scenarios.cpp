@@ -15,8 +15,8 @@ namespace atmd {
 
 namespace {
 
-constexpr int kLogStride = 25;      // CSV rows at 2 kHz: 36 per period at 55 Hz
-constexpr double kBlockS = 0.02;    // envelope blocks for settling and sweep plots
+constexpr int kLogStride = 25;    // CSV rows at 2 kHz: 36 per period at 55 Hz
+constexpr double kBlockS = 0.02;  // envelope blocks for settling and sweep plots
 
 std::unique_ptr<ClosedLoop> make_loop(const LoopSetup& s) {
   return std::make_unique<ClosedLoop>(s, std::make_unique<FloatControllerPort>(s.controller));
@@ -42,8 +42,8 @@ ScenarioResult run_stepped(const ScenarioContext& ctx, Feedback fb) {
   const long block = std::lround(kBlockS / Ts);
   const auto csv = ctx.out_dir / (r.name + "_stepped_time.csv");
   CsvWriter w(csv,
-              {"t_s", "fe_hz", "a1_passive", "a1_active", "force_n", "stroke_m", "voltage_v", "current_a",
-               "power_w", "fe_measured_hz", "ramp"},
+              {"t_s", "fe_hz", "a1_passive", "a1_active", "force_n", "stroke_m", "voltage_v",
+               "current_a", "power_w", "fe_measured_hz", "ramp"},
               {std::string("Rig, excitation stepped 45->55 Hz every 5 s, ") +
                    (pos ? "position" : "acceleration") + " + velocity feedback (paper Fig. " +
                    (pos ? "14" : "15") + ")",
@@ -79,8 +79,8 @@ ScenarioResult run_stepped(const ScenarioContext& ctx, Feedback fb) {
       blk.clear();
     }
     if (k % kLogStride == 0)
-      w.row(a.t, a.fe, p.a1, a.a1, a.force, a.x_rel, a.voltage, a.current, a.power, a.out.trace.fe_hz,
-            a.out.trace.out.ramp);
+      w.row(a.t, a.fe, p.a1, a.a1, a.force, a.x_rel, a.voltage, a.current, a.power,
+            a.out.trace.fe_hz, a.out.trace.out.ramp);
     bar.update(static_cast<std::uint64_t>(k));
   }
   bar.finish();
@@ -91,7 +91,11 @@ ScenarioResult run_stepped(const ScenarioContext& ctx, Feedback fb) {
                (pos ? "position" : "acceleration") + " + velocity feedback";
   spec.xlabel = "time [s]";
   spec.stride = 4;
-  spec.panels = {{"", "table accel [m/s^2]", "", false, false,
+  spec.panels = {{"",
+                  "table accel [m/s^2]",
+                  "",
+                  false,
+                  false,
                   {{"t_s", "a1_passive", "control off", 1}, {"t_s", "a1_active", "control on", 1}}},
                  {"", "force [N]", "", false, false, {{"t_s", "force_n", "actuator force", 1}}},
                  {"", "stroke [m]", "", false, false, {{"t_s", "stroke_m", "x2 - x1", 1}}},
@@ -101,9 +105,11 @@ ScenarioResult run_stepped(const ScenarioContext& ctx, Feedback fb) {
   add_plot(r, csv, ctx.out_dir / (r.name + "_stepped_time.png"), spec);
 
   std::ostringstream t;
-  t << "Fig. " << (pos ? "14" : "15") << " rig, stepped 45->55 Hz, " << (pos ? "position" : "acceleration")
+  t << "Fig. " << (pos ? "14" : "15") << " rig, stepped 45->55 Hz, "
+    << (pos ? "position" : "acceleration")
     << " + velocity feedback (steady state = last 2 s of each step)\n"
-    << "   fe[Hz]  passive[m/s2]  active[m/s2]  att[dB]  40dB-after[s]  force[N]  stroke[mm]  |V|pk  |i|pk[A]  P[W]\n";
+    << "   fe[Hz]  passive[m/s2]  active[m/s2]  att[dB]  40dB-after[s]  force[N]  stroke[mm]  "
+       "|V|pk  |i|pk[A]  P[W]\n";
   r.summary["steps"] = nlohmann::ordered_json::array();
   double worst_settle = 0;
   for (size_t si = 0; si < 11; ++si) {
@@ -122,23 +128,26 @@ ScenarioResult run_stepped(const ScenarioContext& ctx, Feedback fb) {
     if (settle >= step_s - 1e-9) settle = -1;  // never reached
     if (si > 0) worst_settle = settle < 0 ? 1e9 : std::max(worst_settle, settle);
     const double att = 20 * std::log10(ap / aa);
-    t << "   " << fmt(fe, 1) << "    " << fmt(ap, 4) << "        " << fmt(aa, 6) << "     " << fmt(att, 1)
-      << "     " << (settle < 0 ? std::string("never") : fmt(settle, 2)) << "         "
-      << fmt(std::abs(sg.force.amplitude()), 3) << "    " << fmt(std::abs(sg.stroke.amplitude()) * 1e3, 3)
-      << "     " << fmt(sg.v_peak, 2) << "   " << fmt(sg.i_peak, 3) << "    "
-      << fmt(sg.p_sum / static_cast<double>(std::max(1L, sg.p_n)), 3) << "\n";
-    r.summary["steps"].push_back({{"fe_hz", fe},
-                                  {"passive_mps2", ap},
-                                  {"active_mps2", aa},
-                                  {"attenuation_db", att},
-                                  {"time_to_40db_s", settle},
-                                  {"force_amp_n", std::abs(sg.force.amplitude())},
-                                  {"stroke_amp_m", std::abs(sg.stroke.amplitude())},
-                                  {"voltage_peak_v", sg.v_peak},
-                                  {"current_peak_a", sg.i_peak},
-                                  {"power_mean_w", sg.p_sum / static_cast<double>(std::max(1L, sg.p_n))}});
+    t << "   " << fmt(fe, 1) << "    " << fmt(ap, 4) << "        " << fmt(aa, 6) << "     "
+      << fmt(att, 1) << "     " << (settle < 0 ? std::string("never") : fmt(settle, 2))
+      << "         " << fmt(std::abs(sg.force.amplitude()), 3) << "    "
+      << fmt(std::abs(sg.stroke.amplitude()) * 1e3, 3) << "     " << fmt(sg.v_peak, 2) << "   "
+      << fmt(sg.i_peak, 3) << "    " << fmt(sg.p_sum / static_cast<double>(std::max(1L, sg.p_n)), 3)
+      << "\n";
+    r.summary["steps"].push_back(
+        {{"fe_hz", fe},
+         {"passive_mps2", ap},
+         {"active_mps2", aa},
+         {"attenuation_db", att},
+         {"time_to_40db_s", settle},
+         {"force_amp_n", std::abs(sg.force.amplitude())},
+         {"stroke_amp_m", std::abs(sg.stroke.amplitude())},
+         {"voltage_peak_v", sg.v_peak},
+         {"current_peak_a", sg.i_peak},
+         {"power_mean_w", sg.p_sum / static_cast<double>(std::max(1L, sg.p_n))}});
   }
-  t << "  slowest step to 40 dB: " << (worst_settle > 1e8 ? std::string("never") : fmt(worst_settle, 2) + " s")
+  t << "  slowest step to 40 dB: "
+    << (worst_settle > 1e8 ? std::string("never") : fmt(worst_settle, 2) + " s")
     << " (first segment is start-up, not a step)\n";
   r.summary["worst_step_time_to_40db_s"] = worst_settle;
   r.passed = worst_settle <= 1.0;
@@ -164,11 +173,14 @@ ScenarioResult run_fig20(const ScenarioContext& ctx) {
   const long n = std::lround(duration / Ts), block = std::lround(kBlockS / Ts);
   const auto csv = ctx.out_dir / "fig20_sweep_time.csv";
   const auto csv_f = ctx.out_dir / "fig20_sweep_amplitude.csv";
-  CsvWriter w(csv, {"t_s", "fe_hz", "a1_passive", "a1_relative", "a1_absolute", "current_relative_a",
-                    "current_absolute_a"},
-              {"Rig, linear sweep 40->60 Hz in 60 s, control active in the window only (paper Fig. 20)"});
-  CsvWriter wf(csv_f, {"fe_hz", "passive_mps2", "relative_mps2", "absolute_mps2"},
-               {"Table acceleration amplitude at the instantaneous excitation frequency, 20 ms blocks"});
+  CsvWriter w(
+      csv,
+      {"t_s", "fe_hz", "a1_passive", "a1_relative", "a1_absolute", "current_relative_a",
+       "current_absolute_a"},
+      {"Rig, linear sweep 40->60 Hz in 60 s, control active in the window only (paper Fig. 20)"});
+  CsvWriter wf(
+      csv_f, {"fe_hz", "passive_mps2", "relative_mps2", "absolute_mps2"},
+      {"Table acceleration amplitude at the instantaneous excitation frequency, 20 ms blocks"});
   SineFit bp, br, ba;
   struct Band {
     double min_att = 1e9, sum_att = 0;
@@ -185,8 +197,10 @@ ScenarioResult run_fig20(const ScenarioContext& ctx) {
     ba.add(y.phase, y.a1);
     i_peak = std::max({i_peak, std::abs(x.current), std::abs(y.current)});
     if ((k + 1) % block == 0) {
-      const double fe = rel.fe_of_t((static_cast<double>(k) + 0.5 - 0.5 * static_cast<double>(block)) * Ts);
-      const double ap = std::abs(bp.amplitude()), ar = std::abs(br.amplitude()), aa = std::abs(ba.amplitude());
+      const double fe =
+          rel.fe_of_t((static_cast<double>(k) + 0.5 - 0.5 * static_cast<double>(block)) * Ts);
+      const double ap = std::abs(bp.amplitude()), ar = std::abs(br.amplitude()),
+                   aa = std::abs(ba.amplitude());
       wf.row(fe, ap, ar, aa);
       if (fe >= 45.5 && fe <= 54.5) {
         const double dr = 20 * std::log10(ap / ar), da = 20 * std::log10(ap / aa);
@@ -213,8 +227,18 @@ ScenarioResult run_fig20(const ScenarioContext& ctx) {
   st.xlabel = "time [s]";
   st.stride = 4;
   st.panels = {{"", "passive [m/s^2]", "", false, false, {{"t_s", "a1_passive", "passive TMD", 1}}},
-               {"", "relative [m/s^2]", "", false, false, {{"t_s", "a1_relative", "relative measurement", 1}}},
-               {"", "absolute [m/s^2]", "", false, false, {{"t_s", "a1_absolute", "absolute measurement", 1}}}};
+               {"",
+                "relative [m/s^2]",
+                "",
+                false,
+                false,
+                {{"t_s", "a1_relative", "relative measurement", 1}}},
+               {"",
+                "absolute [m/s^2]",
+                "",
+                false,
+                false,
+                {{"t_s", "a1_absolute", "absolute measurement", 1}}}};
   add_plot(r, csv, ctx.out_dir / "fig20_sweep_time.png", st);
   PlotSpec sf;
   sf.title = "Fig. 20: table acceleration at the excitation frequency";
@@ -226,12 +250,13 @@ ScenarioResult run_fig20(const ScenarioContext& ctx) {
                {"fe_hz", "absolute_mps2", "absolute", 1}};
   add_plot(r, csv_f, ctx.out_dir / "fig20_sweep_amplitude.png", sf);
   std::ostringstream t;
-  t << "Fig. 20 rig sweep 40->60 Hz in 60 s (0.33 Hz/s), control window " << fmt(rel.controller.window_lo_hz, 1)
-    << "-" << fmt(rel.controller.window_hi_hz, 1) << " Hz\n"
+  t << "Fig. 20 rig sweep 40->60 Hz in 60 s (0.33 Hz/s), control window "
+    << fmt(rel.controller.window_lo_hz, 1) << "-" << fmt(rel.controller.window_hi_hz, 1) << " Hz\n"
     << "  attenuation while sweeping, 45.5-54.5 Hz (20 ms blocks): relative min "
     << fmt(in_rel.min_att, 1) << " dB, mean " << fmt(in_rel.sum_att / std::max(1L, in_rel.n), 1)
     << " dB; absolute min " << fmt(in_abs.min_att, 1) << " dB, mean "
-    << fmt(in_abs.sum_att / std::max(1L, in_abs.n), 1) << " dB; peak current " << fmt(i_peak, 3) << " A\n";
+    << fmt(in_abs.sum_att / std::max(1L, in_abs.n), 1) << " dB; peak current " << fmt(i_peak, 3)
+    << " A\n";
   r.text = t.str();
   r.summary["sweep_rate_hz_per_s"] = (f1 - f0) / duration;
   r.summary["relative"] = {{"min_attenuation_db", in_rel.min_att},

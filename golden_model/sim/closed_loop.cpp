@@ -17,7 +17,9 @@ constexpr double kQuasiStaticStepHz = 1e-3;
 }  // namespace
 
 ClosedLoop::ClosedLoop(const LoopSetup& setup, std::unique_ptr<ControllerPort> controller)
-    : setup_(setup), controller_(std::move(controller)), Ts_(setup.controller.Ts),
+    : setup_(setup),
+      controller_(std::move(controller)),
+      Ts_(setup.controller.Ts),
       rng_(setup.boundary.seed) {
   if (setup_.kind == PlantKind::Rig)
     setup_.rig.validate();
@@ -27,8 +29,8 @@ ClosedLoop::ClosedLoop(const LoopSetup& setup, std::unique_ptr<ControllerPort> c
   const LinearPlant p = build_plant(setup_, fe0);
   std::optional<AmplifierClamp> clamp;
   if (setup_.kind == PlantKind::Rig && !setup_.rig.coil_open)
-    clamp = AmplifierClamp{p.state_index("i"), p.input_index("i_ref"), setup_.rig.Kp,
-                           setup_.rig.L, setup_.rig.Vsup};
+    clamp = AmplifierClamp{p.state_index("i"), p.input_index("i_ref"), setup_.rig.Kp, setup_.rig.L,
+                           setup_.rig.Vsup};
   // Input 0 is the excitation (ramped), input 1 the DAC path (held).
   plant_ = std::make_unique<SampledPlant>(p, Ts_, setup_.controller.output_latency_s,
                                           std::vector<int>{1}, std::vector<int>{0}, clamp);
@@ -40,7 +42,8 @@ ClosedLoop::ClosedLoop(const LoopSetup& setup, std::unique_ptr<ControllerPort> c
     const double w = 2.0 * std::numbers::pi * fe0;
     const Eigen::MatrixXcd M =
         cd(0, w) * Eigen::MatrixXcd::Identity(p.states(), p.states()) - p.A.cast<cd>();
-    const Eigen::VectorXcd X = M.partialPivLu().solve(p.B.col(0).cast<cd>() * excitation_at(0.5 * std::numbers::pi));
+    const Eigen::VectorXcd X =
+        M.partialPivLu().solve(p.B.col(0).cast<cd>() * excitation_at(0.5 * std::numbers::pi));
     x_ = X.imag();
   }
   held_ = held_new_ = ramp0_ = ramp1_ = Eigen::VectorXd::Zero(1);
@@ -67,8 +70,8 @@ void ClosedLoop::update_quasi_static(double fe) {
 }
 
 double ClosedLoop::excitation_at(double phase) const {
-  const double amp = setup_.kind == PlantKind::Rig ? setup_.rig.shaker_amplitude
-                                                   : setup_.engine.force_amplitude;
+  const double amp =
+      setup_.kind == PlantKind::Rig ? setup_.rig.shaker_amplitude : setup_.engine.force_amplitude;
   return amp * std::sin(phase);
 }
 
@@ -97,9 +100,8 @@ const LoopSample& ClosedLoop::step() {
   const double n2 = noise_sigma_v_ > 0 ? noise_sigma_v_ * gauss_(rng_) : 0.0;
   s_.in.accel_table = b.accel_adc.convert(b.accel.volts(y(idx_a1_ac_)) + n1).code;
   s_.in.accel_absorber = b.accel_adc.convert(b.accel.volts(y(idx_a2_ac_)) + n2).code;
-  double ref_v = setup_.kind == PlantKind::Rig
-                     ? ramp0_(0)
-                     : b.engine_ref_amplitude_v * std::sin(phase_);
+  double ref_v =
+      setup_.kind == PlantKind::Rig ? ramp0_(0) : b.engine_ref_amplitude_v * std::sin(phase_);
   if (b.ref_noise_v > 0) ref_v += b.ref_noise_v * gauss_(rng_);
   s_.in.reference = b.ref_adc.convert(ref_v).code;
   if (setup_.input_fault)

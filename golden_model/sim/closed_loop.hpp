@@ -37,10 +37,10 @@ class FloatControllerPort final : public ControllerPort {
 struct LoopSample {
   double t = 0, fe = 0, phase = 0;
   double a1 = 0, a2 = 0, x1 = 0, x2 = 0, x_rel = 0;
-  double force = 0;    // actuator force on the masses [N] (Kf i, or Fa)
-  double current = 0;  // VCM current [A]
-  double voltage = 0;  // VCM terminal voltage [V]
-  double power = 0;    // electrical power into the VCM [W]
+  double force = 0;       // actuator force on the masses [N] (Kf i, or Fa)
+  double current = 0;     // VCM current [A]
+  double voltage = 0;     // VCM terminal voltage [V]
+  double power = 0;       // electrical power into the VCM [W]
   double excitation = 0;  // Vs [V] or F [N]
   ControllerInputs in;
   ControllerOutputs out;

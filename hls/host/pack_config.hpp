@@ -81,14 +81,12 @@ CoreConfigT<F> pack_config(const atmd::ControllerConfig& c, bool enable = true) 
   r.k1_n = c.guard_k1 * u.Cx;
   r.c2_n = c.guard_c2 * pack_detail::kW0 * u.Cx;
   r.sigma_n = c.guard_sigma / pack_detail::kW0;
-  const double limit =
-      c.actuator == atmd::Actuator::VcmCurrentAmplifier
-          ? c.i_limit_a / (c.amp_gain_a_per_v * c.dac_full_scale_v)
-          : c.force_limit_n / (c.ideal_force_n_per_v * c.dac_full_scale_v);
+  const double limit = c.actuator == atmd::Actuator::VcmCurrentAmplifier
+                           ? c.i_limit_a / (c.amp_gain_a_per_v * c.dac_full_scale_v)
+                           : c.force_limit_n / (c.ideal_force_n_per_v * c.dac_full_scale_v);
   r.limit = limit;
   if (!config_valid(r)) throw atmd::InputError("controller: values out of the HLS core's ranges");
   return r;
 }
-
 
 }  // namespace atmd_hls

@@ -11,11 +11,38 @@
 namespace atmd_hls {
 
 const std::vector<std::string>& vector_columns() {
-  static const std::vector<std::string> c = {
-      "n", "reset", "config_write", "config_id", "accel_table", "accel_absorber", "reference",
-      "dac", "active", "limited", "dac_saturated", "adc_clip", "ref_lost", "fe_valid",
-      "config_rejected", "math_error", "fe", "period", "a1", "v1", "x1", "a2", "v2", "x2",
-      "gamma", "beta", "g_p", "g_v", "force", "command", "ramp", "float_dac"};
+  static const std::vector<std::string> c = {"n",
+                                             "reset",
+                                             "config_write",
+                                             "config_id",
+                                             "accel_table",
+                                             "accel_absorber",
+                                             "reference",
+                                             "dac",
+                                             "active",
+                                             "limited",
+                                             "dac_saturated",
+                                             "adc_clip",
+                                             "ref_lost",
+                                             "fe_valid",
+                                             "config_rejected",
+                                             "math_error",
+                                             "fe",
+                                             "period",
+                                             "a1",
+                                             "v1",
+                                             "x1",
+                                             "a2",
+                                             "v2",
+                                             "x2",
+                                             "gamma",
+                                             "beta",
+                                             "g_p",
+                                             "g_v",
+                                             "force",
+                                             "command",
+                                             "ramp",
+                                             "float_dac"};
   return c;
 }
 
@@ -78,14 +105,17 @@ VectorSet parse_vectors(const std::string& text, const std::string& src) {
     return line.substr(p.size());
   };
   if (!next() || line.empty()) fail(src, 1, "empty file");
-  if (line.rfind("# atmd-vectors ", 0) != 0) fail(src, 1, "not an atmd vector file (no '# atmd-vectors' line)");
+  if (line.rfind("# atmd-vectors ", 0) != 0)
+    fail(src, 1, "not an atmd vector file (no '# atmd-vectors' line)");
   if (line != "# atmd-vectors " + std::to_string(kVectorFormatVersion))
-    fail(src, 1, "unsupported format version '" + line.substr(15) + "' (this reader: " +
-                     std::to_string(kVectorFormatVersion) + ")");
+    fail(src, 1,
+         "unsupported format version '" + line.substr(15) +
+             "' (this reader: " + std::to_string(kVectorFormatVersion) + ")");
   s.scenario = header_value("scenario");
   const std::string seed = header_value("seed");
   const auto sr = std::from_chars(seed.data(), seed.data() + seed.size(), s.seed);
-  if (sr.ec != std::errc() || sr.ptr != seed.data() + seed.size()) fail(src, ln, "seed: not an unsigned integer");
+  if (sr.ec != std::errc() || sr.ptr != seed.data() + seed.size())
+    fail(src, ln, "seed: not an unsigned integer");
   s.generator = header_value("generator");
   header_value("formats");
   while (true) {
@@ -101,7 +131,8 @@ VectorSet parse_vectors(const std::string& text, const std::string& src) {
     std::string expect;
     const auto& cols = vector_columns();
     for (size_t c = 0; c < cols.size(); ++c) expect += (c ? "," : "") + cols[c];
-    if (line != expect) fail(src, ln, "column header differs from format 1: expected '" + expect + "'");
+    if (line != expect)
+      fail(src, ln, "column header differs from format 1: expected '" + expect + "'");
   }
   const auto& cols = vector_columns();
   while (next()) {
@@ -117,9 +148,12 @@ VectorSet parse_vectors(const std::string& text, const std::string& src) {
       if (res.ec == std::errc::result_out_of_range)
         fail(src, ln, "field '" + cols[static_cast<size_t>(c)] + "': out of range");
       if (res.ec != std::errc() || res.ptr != p)
-        fail(src, ln, "field '" + cols[static_cast<size_t>(c)] + "': not an integer: \"" + std::string(f, p) + "\"");
+        fail(src, ln,
+             "field '" + cols[static_cast<size_t>(c)] + "': not an integer: \"" +
+                 std::string(f, p) + "\"");
       if (c + 1 < kColumnCount) {
-        if (p == end) fail(src, ln, "truncated row: missing field '" + cols[static_cast<size_t>(c + 1)] + "'");
+        if (p == end)
+          fail(src, ln, "truncated row: missing field '" + cols[static_cast<size_t>(c + 1)] + "'");
         ++p;
       }
     }
@@ -133,9 +167,10 @@ VectorSet parse_vectors(const std::string& text, const std::string& src) {
     for (int c : {kDac, kFloatDac})
       if (r.v[c] < -32768 || r.v[c] > 32767)
         fail(src, ln, "field '" + cols[static_cast<size_t>(c)] + "': outside the 16-bit DAC range");
-    for (int c : {kReset, kConfigWrite, kActive, kLimited, kDacSaturated, kAdcClip, kRefLost, kFeValid,
-                  kConfigRejected, kMathError})
-      if (r.v[c] != 0 && r.v[c] != 1) fail(src, ln, "field '" + cols[static_cast<size_t>(c)] + "': not 0 or 1");
+    for (int c : {kReset, kConfigWrite, kActive, kLimited, kDacSaturated, kAdcClip, kRefLost,
+                  kFeValid, kConfigRejected, kMathError})
+      if (r.v[c] != 0 && r.v[c] != 1)
+        fail(src, ln, "field '" + cols[static_cast<size_t>(c)] + "': not 0 or 1");
     if (r.v[kConfigId] < 0 || r.v[kConfigId] >= static_cast<std::int64_t>(s.configs.size()))
       fail(src, ln, "field 'config_id': no such config");
     s.rows.push_back(r);

@@ -43,11 +43,38 @@ struct VectorSet {
 
 // Indices of the columns, for readable code.
 enum VectorColumn : int {
-  kN, kReset, kConfigWrite, kConfigId, kAccelTable, kAccelAbsorber, kReference,  // inputs
-  kDac, kActive, kLimited, kDacSaturated, kAdcClip, kRefLost, kFeValid, kConfigRejected,
-  kMathError,                                                                     // outputs
-  kFe, kPeriod, kA1, kV1, kX1, kA2, kV2, kX2, kGamma, kBeta, kGp, kGv, kForce, kCommand,
-  kRamp, kFloatDac,                                                               // trace
+  kN,
+  kReset,
+  kConfigWrite,
+  kConfigId,
+  kAccelTable,
+  kAccelAbsorber,
+  kReference,  // inputs
+  kDac,
+  kActive,
+  kLimited,
+  kDacSaturated,
+  kAdcClip,
+  kRefLost,
+  kFeValid,
+  kConfigRejected,
+  kMathError,  // outputs
+  kFe,
+  kPeriod,
+  kA1,
+  kV1,
+  kX1,
+  kA2,
+  kV2,
+  kX2,
+  kGamma,
+  kBeta,
+  kGp,
+  kGv,
+  kForce,
+  kCommand,
+  kRamp,
+  kFloatDac,  // trace
   kColumnCount
 };
 

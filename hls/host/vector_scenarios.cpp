@@ -56,8 +56,8 @@ Plan plan_for(const std::string& name) {
   } else if (name == "reference-loss") {
     s.fe_of_t = [](double) { return 50.0; };
     s.input_fault = [](double t, std::int32_t&, std::int32_t&, std::int32_t& ref) {
-      if (t >= 1.0 && t < 1.5) ref = 0;                  // flat
-      if (t >= 2.5 && t < 3.0) ref = (1 << 23) - 1;      // stuck at the rail
+      if (t >= 1.0 && t < 1.5) ref = 0;              // flat
+      if (t >= 2.5 && t < 3.0) ref = (1 << 23) - 1;  // stuck at the rail
     };
     p.seconds = 4.0;
   } else if (name == "noisy-reference") {
@@ -69,7 +69,8 @@ Plan plan_for(const std::string& name) {
     s.input_fault = [](double t, std::int32_t& a1, std::int32_t& a2, std::int32_t&) {
       if (t >= 1.0 && t < 1.2) {
         const std::int32_t rail = (1 << 23) - 1, clip = 1 << 18;
-        a1 = std::clamp(a1 * 64, -rail - 1, rail);  // a gain fault drives table channel into the rails
+        a1 = std::clamp(a1 * 64, -rail - 1,
+                        rail);  // a gain fault drives table channel into the rails
         a2 = std::clamp(a2, -clip, clip);
       }
     };
@@ -248,7 +249,8 @@ std::optional<VectorMismatch> replay_hls(const VectorSet& set) {
     fill_outputs(got, hls);
     for (int c = kDac; c < kFloatDac; ++c)
       if (got.v[c] != r.v[c])
-        return VectorMismatch{static_cast<long>(r.v[kN]), cols[static_cast<size_t>(c)], r.v[c], got.v[c]};
+        return VectorMismatch{static_cast<long>(r.v[kN]), cols[static_cast<size_t>(c)], r.v[c],
+                              got.v[c]};
   }
   return std::nullopt;
 }
