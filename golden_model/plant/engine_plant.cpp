@@ -3,17 +3,16 @@
 #include <cmath>
 
 #include "io/errors.hpp"
+#include "io/require.hpp"
 
 namespace atmd {
 
 void EngineParams::validate() const {
   auto positive = [](double v, const char* name) {
-    if (!(std::isfinite(v) && v > 0.0))
-      throw InputError(std::string("engine.") + name + " must be a positive finite number");
+    require_positive(v, std::string("engine.") + name);
   };
   auto nonneg = [](double v, const char* name) {
-    if (!(std::isfinite(v) && v >= 0.0))
-      throw InputError(std::string("engine.") + name + " must be a non-negative finite number");
+    require_nonnegative(v, std::string("engine.") + name);
   };
   positive(m1, "m1");
   positive(m2, "m2");

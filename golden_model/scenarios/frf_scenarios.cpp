@@ -17,27 +17,17 @@ namespace {
 
 double deg(std::complex<double> z) { return std::arg(z) * 180.0 / std::numbers::pi; }
 
-LoopSetup engine_setup(const ProjectConfig& c) {
-  LoopSetup s;
-  s.kind = PlantKind::Engine;
-  s.engine = c.engine;
-  s.boundary = c.boundary;
-  s.controller = c.engine_controller;
-  return s;
-}
-
 }  // namespace
 
-LoopSetup rig_setup(const ProjectConfig& c) {
+LoopSetup loop_setup(const ProjectConfig& c, PlantKind kind) {
   LoopSetup s;
-  s.kind = PlantKind::Rig;
+  s.kind = kind;
   s.rig = c.rig;
+  s.engine = c.engine;
   s.boundary = c.boundary;
-  s.controller = c.rig_controller;
+  s.controller = kind == PlantKind::Rig ? c.rig_controller : c.engine_controller;
   return s;
 }
-
-LoopSetup engine_loop_setup(const ProjectConfig& c) { return engine_setup(c); }
 
 ScenarioResult run_fig2(const ScenarioContext& ctx) {
   ScenarioResult r;
@@ -105,7 +95,7 @@ ScenarioResult run_fig2(const ScenarioContext& ctx) {
 ScenarioResult run_fig9(const ScenarioContext& ctx) {
   ScenarioResult r;
   r.name = "fig9";
-  LoopSetup s = engine_setup(ctx.cfg);
+  LoopSetup s = loop_setup(ctx.cfg, PlantKind::Engine);
   s.controller.beta_poly = characterized_engine_beta_poly(ctx);
   const LinearPlant p = engine_plant(ctx.cfg.engine);
   const int ix1 = p.output_index("x1");
@@ -166,7 +156,7 @@ ScenarioResult run_fig9(const ScenarioContext& ctx) {
 ScenarioResult run_fig13(const ScenarioContext& ctx) {
   ScenarioResult r;
   r.name = "fig13";
-  LoopSetup s = rig_setup(ctx.cfg);
+  LoopSetup s = loop_setup(ctx.cfg, PlantKind::Rig);
   s.rig.coil_open = true;
   const LinearPlant p0 = loop_plant(s, 50.0);
   const int ix1 = p0.output_index("x1"), ix2 = p0.output_index("x2"), iis = p0.output_index("is");

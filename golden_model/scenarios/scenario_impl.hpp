@@ -15,8 +15,8 @@ inline std::string fmt(double v, int decimals) {
   return b;
 }
 
-LoopSetup rig_setup(const ProjectConfig& c);
-LoopSetup engine_loop_setup(const ProjectConfig& c);
+// The closed loop of one plant with the configuration's parameters.
+LoopSetup loop_setup(const ProjectConfig& c, PlantKind kind);
 
 ScenarioResult run_fig2(const ScenarioContext& ctx);
 ScenarioResult run_fig9(const ScenarioContext& ctx);

@@ -41,7 +41,7 @@ ScenarioResult run_attenuation(const ScenarioContext& ctx, double lo, double hi,
                                const std::string& name) {
   ScenarioResult r;
   r.name = name;
-  LoopSetup base = rig_setup(ctx.cfg);
+  LoopSetup base = loop_setup(ctx.cfg, PlantKind::Rig);
   base.controller.window_lo_hz = lo;
   base.controller.window_hi_hz = hi;
   base.controller.beta_poly = characterized_beta_poly(ctx);
@@ -186,7 +186,7 @@ ScenarioResult run_beta_characterization(const ScenarioContext& ctx) {
 ScenarioResult run_engine_grid(const ScenarioContext& ctx) {
   ScenarioResult r;
   r.name = "engine";
-  LoopSetup s = engine_loop_setup(ctx.cfg);
+  LoopSetup s = loop_setup(ctx.cfg, PlantKind::Engine);
   s.controller.beta_poly = characterized_engine_beta_poly(ctx);
   const double F = ctx.cfg.engine.force_amplitude;
   const std::vector<double> freqs = frequency_grid(47.0, 53.0, 0.5);

@@ -28,7 +28,7 @@ ScenarioResult run_stepped(const ScenarioContext& ctx, Feedback fb) {
   ScenarioResult r;
   const bool pos = fb == Feedback::Position;
   r.name = pos ? "fig14" : "fig15";
-  LoopSetup act = rig_setup(ctx.cfg);
+  LoopSetup act = loop_setup(ctx.cfg, PlantKind::Rig);
   act.controller.feedback = fb;
   act.controller.beta_poly = characterized_beta_poly(ctx);
   const double step_s = 5.0, duration = 60.0;
@@ -158,7 +158,7 @@ ScenarioResult run_stepped(const ScenarioContext& ctx, Feedback fb) {
 ScenarioResult run_fig20(const ScenarioContext& ctx) {
   ScenarioResult r;
   r.name = "fig20";
-  LoopSetup rel = rig_setup(ctx.cfg);
+  LoopSetup rel = loop_setup(ctx.cfg, PlantKind::Rig);
   rel.controller.beta_poly = characterized_beta_poly(ctx);
   rel.controller.measurement = Measurement::Relative;
   const double f0 = 40.0, f1 = 60.0, duration = 60.0;
