@@ -1,0 +1,15 @@
+# Verilator benches: each RTL block against the HLS model, bit for bit.
+find_package(verilator REQUIRED HINTS $ENV{VERILATOR_ROOT} /usr/share/verilator)
+
+add_executable(rtl_blocks_test rtl_blocks_test.cpp)
+target_link_libraries(rtl_blocks_test PRIVATE atmd_hls_host GTest::gtest_main)
+set(ATMD_VERILATOR_ARGS -Wall -Wno-fatal --x-assign unique --x-initial unique)
+verilate(rtl_blocks_test SOURCES ${CMAKE_SOURCE_DIR}/rtl/atmd_lowpass.sv
+         TOP_MODULE atmd_lowpass PREFIX Vatmd_lowpass VERILATOR_ARGS ${ATMD_VERILATOR_ARGS})
+verilate(rtl_blocks_test SOURCES ${CMAKE_SOURCE_DIR}/rtl/atmd_integrator.sv
+         TOP_MODULE atmd_integrator PREFIX Vatmd_integrator_a
+         VERILATOR_ARGS ${ATMD_VERILATOR_ARGS} -GIN_W=48 -GIN_F=44)
+verilate(rtl_blocks_test SOURCES ${CMAKE_SOURCE_DIR}/rtl/atmd_integrator.sv
+         TOP_MODULE atmd_integrator PREFIX Vatmd_integrator_v
+         VERILATOR_ARGS ${ATMD_VERILATOR_ARGS} -GIN_W=56 -GIN_F=46)
+gtest_discover_tests(rtl_blocks_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl)

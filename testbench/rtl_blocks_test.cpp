@@ -1,0 +1,176 @@
+// RTL blocks against the HLS model, bit for bit, on random stimuli that cover
+// the formats' full ranges (saturation included) and on realistic signals.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <random>
+
+#include "Vatmd_integrator_a.h"
+#include "Vatmd_integrator_v.h"
+#include "Vatmd_lowpass.h"
+#include "atmd_core.hpp"
+#include "host/pack_config.hpp"
+#include "verilated.h"
+
+namespace {
+
+using F = atmd_hls::DefaultFormats;
+
+std::int64_t sext(std::uint64_t v, int w) {
+  const std::uint64_t m = std::uint64_t(1) << (w - 1);
+  v &= (w == 64) ? ~std::uint64_t(0) : ((std::uint64_t(1) << w) - 1);
+  return static_cast<std::int64_t>((v ^ m) - m);
+}
+
+template <class T>
+std::uint64_t bits(const T& x) {
+  return static_cast<std::uint64_t>(atmd_raw(x));
+}
+
+template <class M>
+void clock(M& m) {
+  m.clk_i = 0;
+  m.eval();
+  m.clk_i = 1;
+  m.eval();
+}
+
+template <class M>
+void reset(M& m) {
+  m.rst_ni = 0;
+  m.clk_i = 0;
+  m.strobe_i = 0;
+  m.eval();
+  m.rst_ni = 1;
+  m.eval();
+}
+
+// Realistic coefficient sets from the core's own slow path over 20-100 Hz.
+atmd_hls::LowpassCoefs<F> coefs_for(double fe) {
+  const auto cfg = atmd_hls::pack_config<F>(atmd::rig_controller_defaults());
+  return atmd_hls::compute_coefficients(F::freq_t(fe), cfg).lpf;
+}
+
+TEST(RtlBlocks, LowpassMatchesHlsEveryPeriod) {
+  auto ctx = std::make_unique<VerilatedContext>();
+  Vatmd_lowpass rtl(ctx.get());
+  reset(rtl);
+  std::mt19937_64 rng(1);
+  atmd_hls::LowpassState<F> st;
+  atmd_hls::lowpass_reset(st);
+  long mismatches = 0;
+  const long n = 400000;
+  atmd_hls::LowpassCoefs<F> c = coefs_for(50.0);
+  for (long k = 0; k < n; ++k) {
+    if (k % 20000 == 0) c = coefs_for(20.0 + 80.0 * static_cast<double>(rng() % 1000) / 1000.0);
+    // Mostly a sine with noise; every 1000th period a full-scale extreme.
+    std::int32_t code = static_cast<std::int32_t>(4e6 * std::sin(0.003 * k)) +
+                        static_cast<std::int32_t>(rng() % 20001) - 10000;
+    if (k % 1000 == 0) code = (k / 1000) % 2 ? (1 << 23) - 1 : -(1 << 23);
+    const F::adc_t x = atmd_from_raw<F::adc_t>(code);
+    const F::lpf_state_t y = atmd_hls::lowpass(x, c, st);
+    rtl.x_i = static_cast<std::uint32_t>(code) & 0xFFFFFF;
+    rtl.b0_i = bits(c.b0);
+    rtl.a1_i = bits(c.a1);
+    rtl.a2_i = bits(c.a2);
+    rtl.strobe_i = 1;
+    rtl.eval();
+    if (sext(rtl.y_o, 48) != atmd_raw(y)) ++mismatches;
+    clock(rtl);
+  }
+  EXPECT_EQ(mismatches, 0);
+}
+
+TEST(RtlBlocks, LowpassSaturatesLikeHls) {
+  // An unstable coefficient set (a1 = -2, a2 = 1 + eps) drives the output to
+  // the rails: both must clamp, never wrap, identically.
+  auto ctx = std::make_unique<VerilatedContext>();
+  Vatmd_lowpass rtl(ctx.get());
+  reset(rtl);
+  atmd_hls::LowpassState<F> st;
+  atmd_hls::lowpass_reset(st);
+  atmd_hls::LowpassCoefs<F> c;
+  c.b0 = 0.25;
+  c.b1 = 0.5;
+  c.b2 = 0.25;
+  c.a1 = -1.999;
+  c.a2 = 0.9999;
+  long mismatches = 0, at_rail = 0;
+  for (long k = 0; k < 20000; ++k) {
+    const std::int32_t code = (k / 50) % 2 ? (1 << 23) - 1 : -(1 << 23);
+    const F::lpf_state_t y = atmd_hls::lowpass(atmd_from_raw<F::adc_t>(code), c, st);
+    rtl.x_i = static_cast<std::uint32_t>(code) & 0xFFFFFF;
+    rtl.b0_i = bits(c.b0);
+    rtl.a1_i = bits(c.a1);
+    rtl.a2_i = bits(c.a2);
+    rtl.strobe_i = 1;
+    rtl.eval();
+    if (sext(rtl.y_o, 48) != atmd_raw(y)) ++mismatches;
+    if (std::abs(y.to_double()) > 7.999) ++at_rail;
+    clock(rtl);
+  }
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_GT(at_rail, 0);  // the test reached saturation
+}
+
+template <class M, class In>
+long run_integrator(M& rtl, int in_w, const std::function<In(long)>& input, long n, long* at_rail) {
+  reset(rtl);
+  const F::pole_t p = atmd_hls::exp_neg_small(F::slow_t(2 * 3.14159265358979 * 2.5 * 20e-6));
+  const F::pole_t g = F::slow_t(2 * 3.14159265358979 * 50 * 20e-6);
+  F::integ_t y = 0;
+  long mismatches = 0;
+  for (long k = 0; k < n; ++k) {
+    const In x = input(k);
+    const F::integ_t out = atmd_hls::integrate<F>(x, p, g, y);
+    rtl.x_i = bits(x) & ((in_w == 64) ? ~0ull : ((1ull << in_w) - 1));
+    rtl.pole_i = bits(p) & ((1ull << 48) - 1);
+    rtl.gain_i = bits(g) & ((1ull << 48) - 1);
+    rtl.strobe_i = 1;
+    rtl.eval();
+    if (sext(rtl.y_o, 56) != atmd_raw(out)) ++mismatches;
+    if (std::abs(out.to_double()) > 511.99) ++*at_rail;
+    clock(rtl);
+  }
+  return mismatches;
+}
+
+TEST(RtlBlocks, IntegratorsMatchHlsIncludingSaturation) {
+  auto ctx = std::make_unique<VerilatedContext>();
+  std::mt19937_64 rng(2);
+  {
+    Vatmd_integrator_a rtl(ctx.get());
+    long rail = 0;
+    // Random a_f over the whole Q4.44 range, then the worst in-range input,
+    // a constant just under 8 FS: the first stage's DC gain of 20 holds it at
+    // 160 FS, inside Q10.46's +-512, so it never saturates.
+    const long m = run_integrator<Vatmd_integrator_a, F::lpf_state_t>(
+        rtl, 48,
+        [&](long k) {
+          if (k > 200000) return F::lpf_state_t(7.99);
+          return atmd_from_raw<F::lpf_state_t>(sext(rng(), 48));
+        },
+        300000, &rail);
+    EXPECT_EQ(m, 0);
+    EXPECT_EQ(rail, 0);
+  }
+  {
+    Vatmd_integrator_v rtl(ctx.get());
+    long rail = 0;
+    // The second stage does saturate on a large constant input: both clamp.
+    const long m = run_integrator<Vatmd_integrator_v, F::integ_t>(
+        rtl, 56,
+        [&](long k) {
+          if (k > 200000) return F::integ_t(-300.0);
+          return atmd_from_raw<F::integ_t>(sext(rng(), 56));
+        },
+        300000, &rail);
+    EXPECT_EQ(m, 0);
+    EXPECT_GT(rail, 0);
+  }
+}
+
+}  // namespace
