@@ -13,3 +13,12 @@ verilate(rtl_blocks_test SOURCES ${CMAKE_SOURCE_DIR}/rtl/atmd_integrator.sv
          TOP_MODULE atmd_integrator PREFIX Vatmd_integrator_v
          VERILATOR_ARGS ${ATMD_VERILATOR_ARGS} -GIN_W=56 -GIN_F=46)
 gtest_discover_tests(rtl_blocks_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl)
+
+add_executable(rtl_fast_path_test rtl_fast_path_test.cpp)
+target_link_libraries(rtl_fast_path_test PRIVATE atmd_hls_host GTest::gtest_main)
+verilate(rtl_fast_path_test
+         SOURCES ${CMAKE_SOURCE_DIR}/rtl/atmd_lowpass.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_integrator.sv
+                 ${CMAKE_SOURCE_DIR}/rtl/atmd_feedback_law.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_control_window.sv
+                 ${CMAKE_SOURCE_DIR}/rtl/atmd_output_stage.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_fast_path.sv
+         TOP_MODULE atmd_fast_path PREFIX Vatmd_fast_path VERILATOR_ARGS ${ATMD_VERILATOR_ARGS})
+gtest_discover_tests(rtl_fast_path_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl TIMEOUT 900)

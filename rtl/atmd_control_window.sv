@@ -1,0 +1,51 @@
+// Control window with hysteresis, bit-exact to hls/control_window.hpp. The
+// decision for this period is on_o; it is kept on strobe_i.
+//   off -> on  when lo - edge_tol <= fe <= hi + edge_tol
+//   on  -> off when fe < lo - hysteresis or fe > hi + hysteresis
+//   off whenever the estimate is invalid or no stable gains exist
+// Frequencies Q8.32 Hz (40 b); the bounds are formed exactly in 41 bits.
+`default_nettype none
+
+module atmd_control_window (
+  input  logic               clk_i,
+  input  logic               rst_ni,
+  input  logic               strobe_i,
+  input  logic signed [39:0] fe_i,
+  input  logic               valid_i,
+  input  logic               feasible_i,  // stable gains and master enable
+  input  logic signed [39:0] lo_i,
+  input  logic signed [39:0] hi_i,
+  input  logic signed [39:0] edge_tol_i,
+  input  logic signed [39:0] hysteresis_i,
+  output logic               on_o
+);
+
+  logic on_q;
+  logic signed [40:0] fe, lo_in, hi_in, lo_out, hi_out;
+
+  always_comb begin
+    fe = {fe_i[39], fe_i};
+    lo_in = {lo_i[39], lo_i} - {edge_tol_i[39], edge_tol_i};
+    hi_in = {hi_i[39], hi_i} + {edge_tol_i[39], edge_tol_i};
+    lo_out = {lo_i[39], lo_i} - {hysteresis_i[39], hysteresis_i};
+    hi_out = {hi_i[39], hi_i} + {hysteresis_i[39], hysteresis_i};
+    if (!valid_i || !feasible_i) begin
+      on_o = 1'b0;
+    end else if (on_q) begin
+      on_o = fe >= lo_out && fe <= hi_out;
+    end else begin
+      on_o = fe >= lo_in && fe <= hi_in;
+    end
+  end
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      on_q <= 1'b0;
+    end else if (strobe_i) begin
+      on_q <= on_o;
+    end
+  end
+
+endmodule
+
+`default_nettype wire
