@@ -12,6 +12,12 @@ verilate(rtl_blocks_test SOURCES ${CMAKE_SOURCE_DIR}/rtl/atmd_integrator.sv
 verilate(rtl_blocks_test SOURCES ${CMAKE_SOURCE_DIR}/rtl/atmd_integrator.sv
          TOP_MODULE atmd_integrator PREFIX Vatmd_integrator_v
          VERILATOR_ARGS ${ATMD_VERILATOR_ARGS} -GIN_W=56 -GIN_F=46)
+verilate(rtl_blocks_test SOURCES ${CMAKE_SOURCE_DIR}/rtl/atmd_reciprocal.sv
+         TOP_MODULE atmd_reciprocal PREFIX Vatmd_reciprocal_slow
+         VERILATOR_ARGS ${ATMD_VERILATOR_ARGS} -GW=64 -GF=44)
+verilate(rtl_blocks_test SOURCES ${CMAKE_SOURCE_DIR}/rtl/atmd_reciprocal.sv
+         TOP_MODULE atmd_reciprocal PREFIX Vatmd_reciprocal_div
+         VERILATOR_ARGS ${ATMD_VERILATOR_ARGS} -GW=64 -GF=38)
 gtest_discover_tests(rtl_blocks_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl)
 
 add_executable(rtl_fast_path_test rtl_fast_path_test.cpp)

@@ -11,6 +11,8 @@
 #include "Vatmd_integrator_a.h"
 #include "Vatmd_integrator_v.h"
 #include "Vatmd_lowpass.h"
+#include "Vatmd_reciprocal_div.h"
+#include "Vatmd_reciprocal_slow.h"
 #include "atmd_core.hpp"
 #include "host/pack_config.hpp"
 #include "verilated.h"
@@ -171,6 +173,61 @@ TEST(RtlBlocks, IntegratorsMatchHlsIncludingSaturation) {
     EXPECT_EQ(m, 0);
     EXPECT_GT(rail, 0);
   }
+}
+
+}  // namespace
+
+namespace {
+
+// The reciprocal for the two formats the core uses it in, against the HLS
+// routine: random magnitudes over the whole range, powers of two, all-ones
+// mantissas (rounding carries), the smallest values (saturation) and x <= 0.
+template <class M, class T>
+long reciprocal_mismatches(M& rtl, std::mt19937_64& rng, long n) {
+  long bad_count = 0, mismatches = 0;
+  for (long k = 0; k < n; ++k) {
+    std::int64_t raw;
+    switch (k % 6) {
+      case 0:
+        raw = static_cast<std::int64_t>(rng() >> (1 + rng() % 63));
+        break;
+      case 1:
+        raw = std::int64_t(1) << (rng() % 63);
+        break;
+      case 2:
+        raw = static_cast<std::int64_t>((std::uint64_t(1) << (1 + rng() % 62)) - 1);
+        break;
+      case 3:
+        raw = 1 + static_cast<std::int64_t>(rng() % 64);
+        break;
+      case 4:
+        raw = -static_cast<std::int64_t>(rng() >> 2);
+        break;
+      default:
+        raw = static_cast<std::int64_t>(rng() >> 1);
+        break;
+    }
+    const T x = atmd_from_raw<T>(raw);
+    bool bad = false;
+    const T y = atmd_hls::reciprocal(x, &bad);
+    rtl.x_i = static_cast<std::uint64_t>(raw);
+    rtl.eval();
+    if (static_cast<std::int64_t>(rtl.y_o) != atmd_raw(y) || static_cast<bool>(rtl.bad_o) != bad)
+      ++mismatches;
+    bad_count += bad;
+  }
+  EXPECT_GT(bad_count, 0);  // the edge cases were reached
+  return mismatches;
+}
+
+TEST(RtlBlocks, ReciprocalMatchesHlsInBothFormats) {
+  auto ctx = std::make_unique<VerilatedContext>();
+  std::mt19937_64 rng(3);
+  Vatmd_reciprocal_slow slow(ctx.get());
+  EXPECT_EQ((reciprocal_mismatches<Vatmd_reciprocal_slow, F::slow_t>(slow, rng, 300000)), 0);
+  Vatmd_reciprocal_div div(ctx.get());
+  typedef ap_fixed<64, 26, AP_RND, AP_SAT> div_t;  // the period meter's
+  EXPECT_EQ((reciprocal_mismatches<Vatmd_reciprocal_div, div_t>(div, rng, 300000)), 0);
 }
 
 }  // namespace
