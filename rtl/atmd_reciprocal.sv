@@ -10,9 +10,6 @@
 // x <= 0 gives the largest value and bad_o.
 `default_nettype none
 
-// Not instantiated yet: the period meter and the coefficient engine that use
-// it are the next blocks; until then it is a second top in rtl/.
-/* verilator lint_off MULTITOP */
 module atmd_reciprocal #(
   parameter int unsigned W = 64,
   parameter int unsigned F = 44
@@ -189,6 +186,5 @@ module atmd_reciprocal #(
   end
 
 endmodule
-/* verilator lint_on MULTITOP */
 
 `default_nettype wire

@@ -28,3 +28,10 @@ verilate(rtl_fast_path_test
                  ${CMAKE_SOURCE_DIR}/rtl/atmd_output_stage.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_fast_path.sv
          TOP_MODULE atmd_fast_path PREFIX Vatmd_fast_path VERILATOR_ARGS ${ATMD_VERILATOR_ARGS})
 gtest_discover_tests(rtl_fast_path_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl TIMEOUT 900)
+
+add_executable(rtl_period_meter_test rtl_period_meter_test.cpp)
+target_link_libraries(rtl_period_meter_test PRIVATE atmd_hls_host GTest::gtest_main)
+verilate(rtl_period_meter_test
+         SOURCES ${CMAKE_SOURCE_DIR}/rtl/atmd_reciprocal.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_period_meter.sv
+         TOP_MODULE atmd_period_meter PREFIX Vatmd_period_meter VERILATOR_ARGS ${ATMD_VERILATOR_ARGS})
+gtest_discover_tests(rtl_period_meter_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl TIMEOUT 900)

@@ -42,9 +42,11 @@ void clock(M& m) {
 
 template <class M>
 void reset(M& m) {
-  m.rst_ni = 0;
   m.clk_i = 0;
   m.strobe_i = 0;
+  m.rst_ni = 1;
+  m.eval();
+  m.rst_ni = 0;  // a real falling edge: the asynchronous reset fires
   m.eval();
   m.rst_ni = 1;
   m.eval();

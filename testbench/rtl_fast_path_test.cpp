@@ -39,9 +39,11 @@ Mismatch run(const atmd::LoopSetup& setup, double seconds) {
   auto& hls = static_cast<atmd_hls::HlsControllerPort&>(loop.controller());
   auto ctx = std::make_unique<VerilatedContext>();
   Vatmd_fast_path rtl(ctx.get());
-  rtl.rst_ni = 0;
   rtl.clk_i = 0;
   rtl.strobe_i = 0;
+  rtl.rst_ni = 1;
+  rtl.eval();
+  rtl.rst_ni = 0;  // a real falling edge: the asynchronous reset fires
   rtl.eval();
   rtl.rst_ni = 1;
   rtl.eval();
