@@ -417,12 +417,13 @@ int run_vectors(const CommonOptions& c, const std::string& action,
     std::ostringstream t;
     r.summary["files"] = ojson::array();
     for (const auto& n : names) {
-      ProgressBar bar("vectors " + n, 1, ctx.progress);
-      const atmd_hls::VectorSet set =
-          atmd_hls::generate_vectors(n, seed, periods, [&](long d, long tot) {
-            (void)d;
-            (void)tot;
-          });
+      long total = periods;
+      for (const auto& v : atmd_hls::vector_scenarios())
+        if (v.name == n && total <= 0) total = v.default_periods;
+      ProgressBar bar("vectors " + n, static_cast<std::uint64_t>(std::max(total, 1L)),
+                      ctx.progress);
+      const atmd_hls::VectorSet set = atmd_hls::generate_vectors(
+          n, seed, periods, [&](long d, long) { bar.update(static_cast<std::uint64_t>(d)); });
       bar.finish();
       const auto path = ctx.out_dir / (n + ".csv");
       atmd_hls::write_vectors(path, set);

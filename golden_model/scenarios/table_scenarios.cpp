@@ -191,8 +191,7 @@ ScenarioResult run_engine_grid(const ScenarioContext& ctx) {
   const double F = ctx.cfg.engine.force_amplitude;
   const std::vector<double> freqs = frequency_grid(47.0, 53.0, 0.5);
   const LinearPlant plant = engine_plant(ctx.cfg.engine);
-  const int ix1 = plant.output_index("x1"), ifa = plant.output_index("x_rel");
-  (void)ifa;
+  const int ix1 = plant.output_index("x1");
   // Exact steady state (sampled-data loop model); time-domain check at three
   // frequencies, started from the passive steady state and let settle 60 s:
   // the mounts leave the coupled modes decaying at only ~0.1-0.3 1/s.
