@@ -3,6 +3,7 @@ find_package(verilator REQUIRED HINTS $ENV{VERILATOR_ROOT} /usr/share/verilator)
 
 add_executable(rtl_blocks_test rtl_blocks_test.cpp)
 target_link_libraries(rtl_blocks_test PRIVATE atmd_hls_host GTest::gtest_main)
+target_include_directories(rtl_blocks_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 set(ATMD_VERILATOR_ARGS -Wall -Wno-fatal --x-assign unique --x-initial unique)
 verilate(rtl_blocks_test SOURCES ${CMAKE_SOURCE_DIR}/rtl/atmd_lowpass.sv
          TOP_MODULE atmd_lowpass PREFIX Vatmd_lowpass VERILATOR_ARGS ${ATMD_VERILATOR_ARGS})

@@ -16,41 +16,15 @@
 #include "atmd_core.hpp"
 #include "host/pack_config.hpp"
 #include "verilated.h"
+#include "verilator_harness.hpp"
 
 namespace {
 
+using atmd_tb::bits;
+using atmd_tb::clock;
+using atmd_tb::reset;
+using atmd_tb::sext;
 using F = atmd_hls::DefaultFormats;
-
-std::int64_t sext(std::uint64_t v, int w) {
-  const std::uint64_t m = std::uint64_t(1) << (w - 1);
-  v &= (w == 64) ? ~std::uint64_t(0) : ((std::uint64_t(1) << w) - 1);
-  return static_cast<std::int64_t>((v ^ m) - m);
-}
-
-template <class T>
-std::uint64_t bits(const T& x) {
-  return static_cast<std::uint64_t>(atmd_raw(x));
-}
-
-template <class M>
-void clock(M& m) {
-  m.clk_i = 0;
-  m.eval();
-  m.clk_i = 1;
-  m.eval();
-}
-
-template <class M>
-void reset(M& m) {
-  m.clk_i = 0;
-  m.strobe_i = 0;
-  m.rst_ni = 1;
-  m.eval();
-  m.rst_ni = 0;  // a real falling edge: the asynchronous reset fires
-  m.eval();
-  m.rst_ni = 1;
-  m.eval();
-}
 
 // Realistic coefficient sets from the core's own slow path over 20-100 Hz.
 atmd_hls::LowpassCoefs<F> coefs_for(double fe) {

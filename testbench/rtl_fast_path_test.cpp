@@ -13,20 +13,15 @@
 #include "host/hls_controller_port.hpp"
 #include "sim/closed_loop.hpp"
 #include "verilated.h"
+#include "verilator_harness.hpp"
 
 namespace {
 
+using atmd_tb::bits;
+using atmd_tb::clock;
+using atmd_tb::reset;
+using atmd_tb::sext;
 using F = atmd_hls::DefaultFormats;
-
-std::int64_t sext(std::uint64_t v, int w) {
-  const std::uint64_t m = std::uint64_t(1) << (w - 1);
-  v &= (w == 64) ? ~std::uint64_t(0) : ((std::uint64_t(1) << w) - 1);
-  return static_cast<std::int64_t>((v ^ m) - m);
-}
-template <class T>
-std::uint64_t bits(const T& x) {
-  return static_cast<std::uint64_t>(atmd_raw(x));
-}
 
 struct Mismatch {
   long period = -1;
@@ -39,14 +34,7 @@ Mismatch run(const atmd::LoopSetup& setup, double seconds) {
   auto& hls = static_cast<atmd_hls::HlsControllerPort&>(loop.controller());
   auto ctx = std::make_unique<VerilatedContext>();
   Vatmd_fast_path rtl(ctx.get());
-  rtl.clk_i = 0;
-  rtl.strobe_i = 0;
-  rtl.rst_ni = 1;
-  rtl.eval();
-  rtl.rst_ni = 0;  // a real falling edge: the asynchronous reset fires
-  rtl.eval();
-  rtl.rst_ni = 1;
-  rtl.eval();
+  reset(rtl);
   const long n = std::lround(seconds / setup.controller.Ts);
   for (long k = 0; k < n; ++k) {
     const atmd::LoopSample& x = loop.step();
@@ -98,10 +86,7 @@ Mismatch run(const atmd::LoopSetup& setup, double seconds) {
     };
     for (const auto& m : cmp)
       if (m.expected != m.actual) return Mismatch{k, m.name, m.expected, m.actual};
-    rtl.clk_i = 0;
-    rtl.eval();
-    rtl.clk_i = 1;
-    rtl.eval();
+    clock(rtl);
   }
   return Mismatch{};
 }

@@ -12,16 +12,15 @@
 #include "host/pack_config.hpp"
 #include "period_meter.hpp"
 #include "verilated.h"
+#include "verilator_harness.hpp"
 
 namespace {
 
+using atmd_tb::bits;
+using atmd_tb::clock;
+using atmd_tb::reset;
+using atmd_tb::sext;
 using F = atmd_hls::DefaultFormats;
-
-std::int64_t sext(std::uint64_t v, int w) {
-  const std::uint64_t m = std::uint64_t(1) << (w - 1);
-  v &= (w == 64) ? ~std::uint64_t(0) : ((std::uint64_t(1) << w) - 1);
-  return static_cast<std::int64_t>((v ^ m) - m);
-}
 
 struct Result {
   long period = -1;
@@ -38,13 +37,7 @@ Result run(int average, const std::function<std::int32_t(long)>& ref, long n) {
   atmd_hls::period_meter_reset(st);
   auto ctx = std::make_unique<VerilatedContext>();
   Vatmd_period_meter rtl(ctx.get());
-  rtl.clk_i = 0;
-  rtl.strobe_i = 0;
-  rtl.rst_ni = 1;
-  rtl.eval();
-  rtl.rst_ni = 0;  // a real falling edge: the asynchronous reset fires
-  rtl.eval();
-  rtl.rst_ni = 1;
+  reset(rtl);
   rtl.hysteresis_i = static_cast<std::uint32_t>(atmd_raw(cfg.ref_hysteresis)) & 0xFFFFFF;
   rtl.average_i = cfg.period_average;
   rtl.timeout_i = cfg.timeout_samples;
@@ -80,10 +73,7 @@ Result run(int average, const std::function<std::int32_t(long)>& ref, long n) {
     res.crossings += st.updated;
     res.invalid += !st.valid;
     res.lost += st.ref_lost;
-    rtl.clk_i = 0;
-    rtl.eval();
-    rtl.clk_i = 1;
-    rtl.eval();
+    clock(rtl);
   }
   return res;
 }
