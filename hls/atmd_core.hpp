@@ -57,9 +57,14 @@ struct CoreTraceT {
   bool window_on;
 };
 
+// The sample port: what the DAC gets every period.
 struct CoreOutputs {
   int16_t dac;
-  bool active;   // ramp > 0
+  bool active;  // ramp > 0
+};
+
+// Status, read over the AXI4-Lite bundle with the configuration.
+struct CoreStatus {
   bool limited;  // current limit clipped the command
   bool dac_saturated;
   bool adc_clip;  // an accelerometer code on a rail
@@ -136,7 +141,7 @@ void core_reset(const CoreConfigT<F>& cfg, CoreStateT<F>& st) {
 
 template <class F>
 void core_step(const CoreInputs& in, const CoreConfigT<F>& cfg_in, CoreOutputs& out,
-               CoreTraceT<F>& tr, CoreStateT<F>& st) {
+               CoreStatus& status, CoreTraceT<F>& tr, CoreStateT<F>& st) {
 #pragma HLS INLINE
   typedef typename F::adc_t A;
   // Swap at the period boundary, before any sample of this period is used.
@@ -147,8 +152,8 @@ void core_step(const CoreInputs& in, const CoreConfigT<F>& cfg_in, CoreOutputs& 
   const A a2 = atmd_from_raw<A>(in.accel_absorber);
   const A r = atmd_from_raw<A>(in.reference);
   const int32_t rail_hi = (1 << 23) - 1, rail_lo = -(1 << 23);
-  out.adc_clip = in.accel_table >= rail_hi || in.accel_table <= rail_lo ||
-                 in.accel_absorber >= rail_hi || in.accel_absorber <= rail_lo;
+  status.adc_clip = in.accel_table >= rail_hi || in.accel_table <= rail_lo ||
+                    in.accel_absorber >= rail_hi || in.accel_absorber <= rail_lo;
 
   const CoefficientSet<F>& c = st.active;
 CHANNELS:
@@ -184,11 +189,11 @@ CHANNELS:
   tr.command = o.command;
   out.dac = o.dac;
   out.active = st.ramp > 0;
-  out.limited = o.limited;
-  out.dac_saturated = o.dac_saturated;
-  out.ref_lost = st.meter.ref_lost;
-  out.fe_valid = st.meter.valid;
-  out.math_error = c.math_error || st.meter.math_error;
+  status.limited = o.limited;
+  status.dac_saturated = o.dac_saturated;
+  status.ref_lost = st.meter.ref_lost;
+  status.fe_valid = st.meter.valid;
+  status.math_error = c.math_error || st.meter.math_error;
   // A configuration write is latched after this period's outputs: it acts
   // from the next period on, and never half-way through one.
   if (in.config_write) {
@@ -202,12 +207,12 @@ CHANNELS:
       st.config_rejected = true;
     }
   }
-  out.config_rejected = st.config_rejected;
+  status.config_rejected = st.config_rejected;
 }
 
 // The synthesis top: one call per period; state in `state` (the
 // testbench can run many cores side by side).
-void atmd_core(const CoreInputs& in, const CoreConfig& config, CoreOutputs& out, CoreTrace& trace,
-               CoreState& state);
+void atmd_core(const CoreInputs& in, const CoreConfig& config, CoreOutputs& out, CoreStatus& status,
+               CoreTrace& trace, CoreState& state);
 
 }  // namespace atmd_hls

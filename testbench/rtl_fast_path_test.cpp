@@ -81,8 +81,8 @@ Mismatch run(const atmd::LoopSetup& setup, double seconds) {
          static_cast<std::int64_t>(rtl.ramp_o)},
         {"window_on", tr.window_on, rtl.window_on_o},
         {"dac", out.dac, sext(static_cast<std::uint16_t>(rtl.dac_o), 16)},
-        {"limited", out.limited, rtl.limited_o},
-        {"dac_saturated", out.dac_saturated, rtl.dac_saturated_o},
+        {"limited", hls.status().limited, rtl.limited_o},
+        {"dac_saturated", hls.status().dac_saturated, rtl.dac_saturated_o},
     };
     for (const auto& m : cmp)
       if (m.expected != m.actual) return Mismatch{k, m.name, m.expected, m.actual};

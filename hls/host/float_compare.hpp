@@ -53,8 +53,8 @@ CompareStats compare_with_float_t(const atmd::LoopSetup& setup, double seconds, 
       ++st.fe_compared;
     }
     if (h.trace.window_on != x.out.trace.window_on) ++st.window_mismatch;
-    if (hls.outputs().math_error) ++st.math_errors;
-    if (hls.outputs().dac_saturated || x.out.trace.out.dac_saturated) ++st.saturations;
+    if (hls.status().math_error) ++st.math_errors;
+    if (hls.status().dac_saturated || x.out.trace.out.dac_saturated) ++st.saturations;
     if (progress && (k & 0xFFFF) == 0) progress(k, n);
   }
   st.periods = n;

@@ -41,16 +41,17 @@ class HlsControllerPortT final : public atmd::ControllerPort {
     t.ref_lost = trace_.ref_lost;
     t.window_on = trace_.window_on;
     t.out.ramp = trace_.ramp.to_double();
-    t.out.limited = out_.limited;
-    t.out.dac_saturated = out_.dac_saturated;
+    t.out.limited = status_.limited;
+    t.out.dac_saturated = status_.dac_saturated;
     t.out.dac_code = out_.dac;
-    t.adc_clip = out_.adc_clip;
+    t.adc_clip = status_.adc_clip;
     t.force_cmd = trace_.force_cmd.to_double();
     return o;
   }
   // One raw core call (benchmarks, vectors).
   void step_core(const CoreInputs& in);
   [[nodiscard]] const CoreOutputs& outputs() const { return out_; }
+  [[nodiscard]] const CoreStatus& status() const { return status_; }
   [[nodiscard]] const CoreTraceT<F>& trace() const { return trace_; }
   [[nodiscard]] const CoreStateT<F>& state() const { return *state_; }
 
@@ -58,6 +59,7 @@ class HlsControllerPortT final : public atmd::ControllerPort {
   std::unique_ptr<CoreStateT<F> > state_;
   CoreConfigT<F> config_;
   CoreOutputs out_{};
+  CoreStatus status_{};
   CoreTraceT<F> trace_{};
   bool write_ = false;
 };
@@ -65,11 +67,11 @@ class HlsControllerPortT final : public atmd::ControllerPort {
 // The default formats go through the synthesis top itself.
 template <>
 inline void HlsControllerPortT<DefaultFormats>::step_core(const CoreInputs& in) {
-  atmd_core(in, config_, out_, trace_, *state_);
+  atmd_core(in, config_, out_, status_, trace_, *state_);
 }
 template <class F>
 void HlsControllerPortT<F>::step_core(const CoreInputs& in) {
-  core_step(in, config_, out_, trace_, *state_);
+  core_step(in, config_, out_, status_, trace_, *state_);
 }
 
 typedef HlsControllerPortT<DefaultFormats> HlsControllerPort;

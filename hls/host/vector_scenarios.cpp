@@ -116,16 +116,17 @@ std::int64_t raw(const auto& x) { return static_cast<std::int64_t>(atmd_raw(x));
 
 void fill_outputs(VectorRow& r, const HlsControllerPort& h) {
   const CoreOutputs& o = h.outputs();
+  const CoreStatus& st = h.status();
   const CoreTrace& t = h.trace();
   r.v[kDac] = o.dac;
   r.v[kActive] = o.active;
-  r.v[kLimited] = o.limited;
-  r.v[kDacSaturated] = o.dac_saturated;
-  r.v[kAdcClip] = o.adc_clip;
-  r.v[kRefLost] = o.ref_lost;
-  r.v[kFeValid] = o.fe_valid;
-  r.v[kConfigRejected] = o.config_rejected;
-  r.v[kMathError] = o.math_error;
+  r.v[kLimited] = st.limited;
+  r.v[kDacSaturated] = st.dac_saturated;
+  r.v[kAdcClip] = st.adc_clip;
+  r.v[kRefLost] = st.ref_lost;
+  r.v[kFeValid] = st.fe_valid;
+  r.v[kConfigRejected] = st.config_rejected;
+  r.v[kMathError] = st.math_error;
   r.v[kFe] = raw(t.fe);
   r.v[kPeriod] = raw(t.period);
   r.v[kA1] = raw(t.table.a);
