@@ -70,6 +70,19 @@ int report(const CommonOptions& c, const std::string& command,
   return ok ? 0 : 1;
 }
 
+// The identification routines check their data but know no file: name it.
+template <class Fit>
+auto fit_from_file(const std::filesystem::path& file, Fit fit) {
+  try {
+    return fit();
+  } catch (const InputError& e) {
+    throw InputError(file.string() + ": " + e.what());
+  }
+}
+
+const auto positive = [](double v) { return v > 0; };
+const auto nonnegative = [](double v) { return v >= 0; };
+
 }  // namespace
 
 ScenarioResult hls_attenuation(const ScenarioContext& ctx);
@@ -182,8 +195,10 @@ int run_frf(const CommonOptions& c, const FrfOptions& o) {
 
 int run_identify_spring(const CommonOptions& c, const IdentifyOptions& o) {
   const CsvTable t = read_csv(o.csv, {"added_mass_kg", "frequency_hz"});
-  const SpringIdentification s =
-      identify_spring(t.column("added_mass_kg"), t.column("frequency_hz"));
+  t.check_column("added_mass_kg", nonnegative, "must be >= 0 kg");
+  t.check_column("frequency_hz", positive, "must be > 0 Hz");
+  const SpringIdentification s = fit_from_file(
+      o.csv, [&] { return identify_spring(t.column("added_mass_kg"), t.column("frequency_hz")); });
   const double add = mass_to_add(s.stiffness, s.dynamic_mass, o.target_hz);
   ScenarioResult r;
   r.name = "identify_spring";
@@ -206,14 +221,20 @@ int run_identify_spring(const CommonOptions& c, const IdentifyOptions& o) {
 }
 
 int run_identify_damping(const CommonOptions& c, const IdentifyOptions& o) {
+  if (!(std::isfinite(o.mass) && o.mass > 0)) throw InputError("--mass: must be > 0 kg");
+  if (!(std::isfinite(o.stiffness) && o.stiffness >= 0))
+    throw InputError("--stiffness: must be > 0 N/m (omit it to fit the stiffness)");
   const CsvTable t = read_csv(o.csv, {"frequency_hz", "transmissibility"});
   std::vector<double> phase;
   if (t.has_column("phase_rad")) phase = t.column("phase_rad");
-  const DampingFit d = o.stiffness > 0
-                           ? fit_damping(o.stiffness, o.mass, t.column("frequency_hz"),
+  t.check_column("frequency_hz", positive, "must be > 0 Hz");
+  t.check_column("transmissibility", positive, "must be > 0 (a linear ratio, not dB)");
+  const DampingFit d = fit_from_file(o.csv, [&] {
+    return o.stiffness > 0 ? fit_damping(o.stiffness, o.mass, t.column("frequency_hz"),
                                          t.column("transmissibility"), phase)
                            : fit_damping_and_stiffness(o.mass, t.column("frequency_hz"),
                                                        t.column("transmissibility"), phase);
+  });
   ScenarioResult r;
   r.name = "identify_damping";
   std::ostringstream x;
@@ -231,7 +252,9 @@ int run_identify_damping(const CommonOptions& c, const IdentifyOptions& o) {
 
 int run_identify_beta(const CommonOptions& c, const IdentifyOptions& o) {
   const CsvTable t = read_csv(o.csv, {"fe_hz", "beta"});
-  const PolyFit p = polyfit(t.column("fe_hz"), t.column("beta"), o.degree, 50.0);
+  t.check_column("fe_hz", positive, "must be > 0 Hz");
+  const PolyFit p =
+      fit_from_file(o.csv, [&] { return polyfit(t.column("fe_hz"), t.column("beta"), o.degree); });
   ScenarioResult r;
   r.name = "identify_beta";
   std::ostringstream x;
@@ -404,7 +427,6 @@ int run_vectors(const CommonOptions& c, const std::string& action,
   }
   if (action == "generate") {
     if (args.empty()) throw InputError("vectors generate: name at least one scenario (or 'all')");
-    const ScenarioContext ctx = make_context(c);
     std::vector<std::string> names;
     for (const auto& a : args) {
       if (a == "all")
@@ -412,6 +434,18 @@ int run_vectors(const CommonOptions& c, const std::string& action,
       else
         names.push_back(a);
     }
+    // Every name is checked before the first file is written: a typo in the
+    // last name must not leave the earlier sets behind as if the run had worked.
+    for (const auto& n : names) {
+      const auto& all = atmd_hls::vector_scenarios();
+      if (std::none_of(all.begin(), all.end(), [&](const auto& v) { return v.name == n; })) {
+        std::string known;
+        for (const auto& v : all) known += " " + v.name;
+        throw InputError("vectors generate: unknown scenario '" + n + "' (known:" + known +
+                         ", all)");
+      }
+    }
+    const ScenarioContext ctx = make_context(c);
     ScenarioResult r;
     r.name = "vectors";
     std::ostringstream t;

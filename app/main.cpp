@@ -122,7 +122,9 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // CLI11 has its own code per error kind (105: a missing file, ...); a
+    // usage error is bad input like any other: 2, as documented.
+    return app.exit(e) == 0 ? 0 : 2;
   }
   try {
     if (sc->parsed()) return run_scenarios(common, names);

@@ -39,3 +39,9 @@ if(TARGET fixed_point_test)
   atmd_fixed_point_compile_fail(
     FloatArithmetic 4 "no match for [^ ]+operator[*]|invalid operands to binary expression")
 endif()
+
+if(TARGET bad_input_test)
+  # The CLI cases run the real atmd binary: build it first and pass its path.
+  add_dependencies(bad_input_test atmd)
+  target_compile_definitions(bad_input_test PRIVATE ATMD_BINARY="$<TARGET_FILE:atmd>")
+endif()

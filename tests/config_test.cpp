@@ -64,7 +64,7 @@ TEST(Config, ErrorsNameFileLineAndKey) {
   EXPECT_NE(error_of("{\"rig_controller\": {\"k2\": -5}}").find("k2"), std::string::npos);
   EXPECT_NE(error_of("{\"rig\": {\"m1\": 1,, }}").find("not valid JSON"), std::string::npos);
   EXPECT_NE(error_of("[1, 2]").find("top level"), std::string::npos);
-  EXPECT_NE(error_of("").find("not valid JSON"), std::string::npos);
+  EXPECT_NE(error_of("").find("cfg.jsonc:1: empty file"), std::string::npos);
   EXPECT_NE(error_of("{\"rig\": {\"m1\": 1e999}}").find("cfg.jsonc"), std::string::npos);
   EXPECT_NE(error_of("{\"boundary\": {\"seed\": -1}}").find("non-negative integer"),
             std::string::npos);

@@ -18,22 +18,96 @@ namespace {
 using nlohmann::json;
 using ordered = nlohmann::ordered_json;
 
-// Finds the line of a key path in the source text: the first occurrence of
-// each quoted key after its parent's. Only used to point error messages at a
-// line; a miss falls back to naming the key alone.
-int locate_line(const std::string& text, const std::string& path) {
+int line_of(const std::string& text, size_t pos) {
+  int line = 1;
+  for (size_t i = 0; i < pos && i < text.size(); ++i)
+    if (text[i] == '\n') ++line;
+  return line;
+}
+
+// Finds a key path in the source text: the first occurrence of each quoted
+// key after its parent's; returns the position just after the last key, or
+// npos. Only used to point error messages at a line; a miss falls back to
+// naming the key alone.
+size_t locate_key(const std::string& text, const std::string& path) {
   size_t pos = 0;
   std::stringstream ss(path);
   std::string part;
   while (std::getline(ss, part, '.')) {
     const size_t p = text.find('"' + part + '"', pos);
-    if (p == std::string::npos) return 0;
+    if (p == std::string::npos) return std::string::npos;
     pos = p + part.size() + 2;
   }
-  int line = 1;
-  for (size_t i = 0; i < pos && i < text.size(); ++i)
-    if (text[i] == '\n') ++line;
-  return line;
+  return pos;
+}
+
+int locate_line(const std::string& text, const std::string& path) {
+  const size_t pos = locate_key(text, path);
+  return pos == std::string::npos ? 0 : line_of(text, pos);
+}
+
+// nlohmann::json parsing with the errors a user can act on: the line of a
+// syntax error in the "file:line:" form, the key of a number beyond double
+// range, and duplicate keys (legal JSON, but nlohmann silently keeps the
+// last: in a config file a key set twice is an editing mistake).
+// `name_has_line`: the name already ends in ":<line>" (one line of a vector
+// file), so no line within the text is added.
+json parse_json_strictly(const std::string& text, const std::string& name, const char* subject,
+                         bool comments, bool name_has_line) {
+  const auto at_line = [&](size_t pos) {
+    return name_has_line || pos == std::string::npos
+               ? name
+               : name + ":" + std::to_string(line_of(text, pos));
+  };
+  struct Duplicate {
+    std::string path;
+  };
+  // Per open object: its current key and the keys seen so far.
+  std::vector<std::pair<std::string, std::set<std::string>>> objects;
+  std::string path;  // key path of the value being parsed
+  const json::parser_callback_t track = [&](int, json::parse_event_t event, json& parsed) {
+    if (event == json::parse_event_t::object_start) {
+      objects.emplace_back();
+    } else if (event == json::parse_event_t::object_end) {
+      if (!objects.empty()) objects.pop_back();
+    } else if (event == json::parse_event_t::key && !objects.empty()) {
+      objects.back().first = parsed.get<std::string>();
+      path.clear();
+      for (const auto& o : objects) path += (path.empty() ? "" : ".") + o.first;
+      if (!objects.back().second.insert(objects.back().first).second) throw Duplicate{path};
+    }
+    return true;
+  };
+  try {
+    return json::parse(text, track, true, comments);
+  } catch (const Duplicate& d) {
+    // Point at the second occurrence: the first one is where locate_key stops.
+    const size_t first = locate_key(text, d.path);
+    const std::string key = d.path.substr(d.path.rfind('.') + 1);
+    const size_t second = first == std::string::npos ? first : text.find('"' + key + '"', first);
+    throw InputError(at_line(second) + ": key '" + d.path + "': set twice");
+  } catch (const json::parse_error& e) {
+    // e.byte is 1-based; the message already says "at line L, column C: ",
+    // which is rewritten as the usual "file:line:" prefix.
+    const size_t at = e.byte > 0 ? e.byte - 1 : 0;
+    const size_t line_start = text.rfind('\n', at == 0 ? 0 : at - 1);
+    const size_t column = at - (line_start == std::string::npos ? 0 : line_start + 1) + 1;
+    std::string detail = e.what();
+    const size_t c = detail.find("column ");
+    if (c != std::string::npos && detail.find(": ", c) != std::string::npos)
+      detail = detail.substr(detail.find(": ", c) + 2);
+    // "last read: '...'" quotes the whole token: an unclosed comment or string quotes the file.
+    if (detail.size() > 200) detail = detail.substr(0, 200) + "...";
+    throw InputError(at_line(at) + ": " + subject + "not valid JSON (column " +
+                     std::to_string(column) + "): " + detail);
+  } catch (const json::exception& e) {  // number overflow: beyond double range
+    const size_t pos = path.empty() ? std::string::npos : locate_key(text, path);
+    std::string detail = e.what();  // "[json.exception.out_of_range.406] number overflow ..."
+    if (detail.rfind('[', 0) == 0 && detail.find("] ") != std::string::npos)
+      detail = detail.substr(detail.find("] ") + 2);
+    throw InputError(at_line(pos) + (path.empty() ? std::string() : ": key '" + path + "'") + ": " +
+                     subject + "not valid JSON: " + detail);
+  }
 }
 
 // One list of fields serves three uses: load from JSON, save to JSON, and
@@ -94,6 +168,10 @@ class Binder {
         key, doc,
         [&](const json& j) {
           if (!j.is_number_integer()) fail_key(key, "must be an integer");
+          // An unsigned beyond INT64_MAX would wrap through long long.
+          if (j.is_number_unsigned() &&
+              j.get<std::uint64_t>() > static_cast<std::uint64_t>(std::numeric_limits<int>::max()))
+            fail_key(key, "out of range");
           const auto x = j.get<long long>();
           if (x < std::numeric_limits<int>::min() || x > std::numeric_limits<int>::max())
             fail_key(key, "out of range");
@@ -363,12 +441,9 @@ void ProjectConfig::validate() const {
 }
 
 ProjectConfig parse_config(const std::string& text, const std::string& name) {
-  json root;
-  try {
-    root = json::parse(text, nullptr, true, /*ignore_comments=*/true);
-  } catch (const json::exception& e) {  // parse errors, and numbers beyond double range
-    throw InputError(name + ": not valid JSON: " + e.what());
-  }
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw InputError(name + ":1: empty file (expected a JSON object, e.g. {})");
+  json root = parse_json_strictly(text, name, "", /*comments=*/true, /*name_has_line=*/false);
   if (!root.is_object()) throw InputError(name + ": the top level must be a JSON object");
   ProjectConfig cfg;
   Binder b(Binder::Mode::Load, &text, &name);
@@ -390,8 +465,9 @@ ProjectConfig parse_config(const std::string& text, const std::string& name) {
       const size_t w0 = msg.find_first_of("abcdefghijklmnopqrstuvwxyz", i);
       if (w0 == std::string::npos) break;
       size_t w1 = w0;
-      while (w1 < msg.size() && (std::islower(static_cast<unsigned char>(msg[w1])) ||
-                                 std::isdigit(static_cast<unsigned char>(msg[w1])) || msg[w1] == '_'))
+      while (w1 < msg.size() &&
+             (std::islower(static_cast<unsigned char>(msg[w1])) ||
+              std::isdigit(static_cast<unsigned char>(msg[w1])) || msg[w1] == '_'))
         ++w1;
       const std::string word = msg.substr(w0, w1 - w0);
       if (word.find('_') != std::string::npos) line = locate_line(text, parent + word);
@@ -404,10 +480,14 @@ ProjectConfig parse_config(const std::string& text, const std::string& name) {
 }
 
 ProjectConfig load_config(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path.string() + ": cannot read config file: it is a directory");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot open config file");
+  if (!in) throw InputError(path.string() + ": cannot open config file (missing or not readable)");
   std::stringstream ss;
   ss << in.rdbuf();
+  if (in.bad()) throw InputError(path.string() + ": read error");
   return parse_config(ss.str(), path.string());
 }
 
@@ -456,12 +536,8 @@ std::string controller_config_json(const ControllerConfig& c) {
 }
 
 ControllerConfig parse_controller_config_json(const std::string& text, const std::string& name) {
-  json obj;
-  try {
-    obj = json::parse(text);
-  } catch (const json::exception& e) {
-    throw InputError(name + ": controller configuration is not valid JSON: " + e.what());
-  }
+  const json obj = parse_json_strictly(text, name, "controller configuration is ",
+                                       /*comments=*/false, /*name_has_line=*/true);
   if (!obj.is_object()) throw InputError(name + ": controller configuration must be a JSON object");
   json root = json::object();
   root["controller"] = obj;

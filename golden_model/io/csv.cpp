@@ -153,6 +153,19 @@ const std::vector<double>& CsvTable::column(std::string_view name) const {
   return data.at(column_index(name));
 }
 
+void CsvTable::check_column(std::string_view name, const std::function<bool(double)>& ok,
+                            std::string_view requirement) const {
+  const std::vector<double>& values = column(name);
+  for (std::size_t r = 0; r < values.size(); ++r) {
+    if (ok(values[r])) continue;
+    char buf[32];
+    const auto res = std::to_chars(buf, buf + sizeof buf, values[r]);
+    throw InputError(where(source, r < row_lines.size() ? row_lines[r] : header_line) + "field '" +
+                     std::string(name) + "': " + std::string(buf, res.ptr) + " " +
+                     std::string(requirement));
+  }
+}
+
 namespace {
 
 void throw_missing(const CsvTable& t, const std::vector<std::string_view>& missing) {
@@ -302,6 +315,7 @@ CsvTable parse_csv(std::string_view text, std::string source_name) {
   // One reservation instead of log2(rows) reallocations for multi-million-row files.
   const auto approx_rows = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
   for (auto& c : t.data) c.reserve(approx_rows);
+  t.row_lines.reserve(approx_rows);
 
   std::size_t blank_run_start = 0;  // first line of a run of blank lines, 0 if none
   while (lines.next(line)) {
@@ -341,6 +355,7 @@ CsvTable parse_csv(std::string_view text, std::string source_name) {
                        " fields, got " + std::to_string(field) + " (missing field '" +
                        t.header[field] + "')");
     }
+    t.row_lines.push_back(lineno);
   }
   if (t.rows() == 0) {
     throw InputError(where(t.source, t.header_line) + "no data rows after the header");

@@ -8,6 +8,7 @@
 // "file:line: field 'name': ..." instead of silently producing wrong data.
 #include <cstddef>
 #include <filesystem>
+#include <functional>
 #include <initializer_list>
 #include <span>
 #include <string>
@@ -68,6 +69,7 @@ struct CsvTable {
   std::vector<std::string> header;        // column names, in file order
   std::size_t header_line = 0;            // 1-based line number of the header
   std::vector<std::vector<double>> data;  // data[column][row]
+  std::vector<std::size_t> row_lines;     // 1-based file line of each data row
 
   std::size_t rows() const { return data.empty() ? 0 : data.front().size(); }
   bool has_column(std::string_view name) const;
@@ -77,6 +79,12 @@ struct CsvTable {
   // Checks all names at once so the message lists every missing column.
   void required_columns(std::initializer_list<std::string_view> names) const;
   void required_columns(std::span<const std::string> names) const;
+  // Domain checks belong to the caller (a frequency must be > 0), but the
+  // message must still point into the file: InputError
+  // "<source>:<line>: field 'name': <value> <requirement>" for the first row
+  // where ok(value) is false, e.g. requirement "must be > 0 Hz".
+  void check_column(std::string_view name, const std::function<bool(double)>& ok,
+                    std::string_view requirement) const;
 };
 
 // Reads and parses a file (see parse_csv); `required` is checked with

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "config/project_config.hpp"
+#include "host/pack_config.hpp"
 #include "io/atomic_file.hpp"
 #include "io/errors.hpp"
 
@@ -55,6 +56,33 @@ const char* kFormats =
 
 [[noreturn]] void fail(const std::string& src, size_t line, const std::string& what) {
   throw atmd::InputError(src + ":" + std::to_string(line) + ": " + what);
+}
+
+struct RawRange {
+  int column;
+  std::int64_t lo, hi;
+};
+
+// Every trace format saturates, so the extremes of a raw field are those of a
+// saturated huge value; a field beyond them cannot have come from the core.
+template <class T>
+RawRange raw_range(int column) {
+  return {column, static_cast<std::int64_t>(atmd_raw(T(-1e300))),
+          static_cast<std::int64_t>(atmd_raw(T(1e300)))};
+}
+
+const std::vector<RawRange>& trace_ranges() {
+  typedef DefaultFormats F;
+  static const std::vector<RawRange> r = {
+      raw_range<F::freq_t>(kFe),      raw_range<F::period_t>(kPeriod),
+      raw_range<F::lpf_state_t>(kA1), raw_range<F::integ_t>(kV1),
+      raw_range<F::integ_t>(kX1),     raw_range<F::lpf_state_t>(kA2),
+      raw_range<F::integ_t>(kV2),     raw_range<F::integ_t>(kX2),
+      raw_range<F::slow_t>(kGamma),   raw_range<F::slow_t>(kBeta),
+      raw_range<F::gain_t>(kGp),      raw_range<F::gain_t>(kGv),
+      raw_range<F::force_t>(kForce),  raw_range<F::force_t>(kCommand),
+      raw_range<F::ramp_t>(kRamp)};
+  return r;
 }
 
 }  // namespace
@@ -123,8 +151,16 @@ VectorSet parse_vectors(const std::string& text, const std::string& src) {
     const std::string p = "# config " + std::to_string(s.configs.size()) + ": ";
     if (line.rfind("# config ", 0) != 0) break;
     if (line.rfind(p, 0) != 0) fail(src, ln, "config lines must be numbered 0, 1, ... in order");
-    s.configs.push_back(
-        atmd::parse_controller_config_json(line.substr(p.size()), src + ":" + std::to_string(ln)));
+    const std::string where = src + ":" + std::to_string(ln);
+    s.configs.push_back(atmd::parse_controller_config_json(line.substr(p.size()), where));
+    // A valid float configuration may still not fit the core's registers;
+    // replay would fail on it later without naming the line.
+    try {
+      pack_config<DefaultFormats>(s.configs.back());
+    } catch (const atmd::InputError& e) {
+      throw atmd::InputError(where + ": config " + std::to_string(s.configs.size() - 1) + ": " +
+                             e.what());
+    }
   }
   if (s.configs.empty()) fail(src, ln, "no '# config 0: {...}' line");
   {
@@ -143,6 +179,8 @@ VectorSet parse_vectors(const std::string& text, const std::string& src) {
     for (int c = 0; c < kColumnCount; ++c) {
       const char* f = p;
       while (p < end && *p != ',') ++p;
+      if (f == p && p == end)  // the row stops after a comma: cut off, not just one blank field
+        fail(src, ln, "truncated row: missing field '" + cols[static_cast<size_t>(c)] + "'");
       if (f == p) fail(src, ln, "field '" + cols[static_cast<size_t>(c)] + "': empty");
       const auto res = std::from_chars(f, p, r.v[c]);
       if (res.ec == std::errc::result_out_of_range)
@@ -173,6 +211,11 @@ VectorSet parse_vectors(const std::string& text, const std::string& src) {
         fail(src, ln, "field '" + cols[static_cast<size_t>(c)] + "': not 0 or 1");
     if (r.v[kConfigId] < 0 || r.v[kConfigId] >= static_cast<std::int64_t>(s.configs.size()))
       fail(src, ln, "field 'config_id': no such config");
+    for (const RawRange& f : trace_ranges())
+      if (r.v[f.column] < f.lo || r.v[f.column] > f.hi)
+        fail(src, ln,
+             "field '" + cols[static_cast<size_t>(f.column)] + "': outside its format (raw " +
+                 std::to_string(f.lo) + ".." + std::to_string(f.hi) + ")");
     s.rows.push_back(r);
   }
   if (s.rows.empty()) fail(src, ln, "no data rows");
@@ -180,10 +223,15 @@ VectorSet parse_vectors(const std::string& text, const std::string& src) {
 }
 
 VectorSet read_vectors(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw atmd::InputError(path.string() + ": cannot read vector file: it is a directory");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw atmd::InputError(path.string() + ": cannot open vector file");
+  if (!in)
+    throw atmd::InputError(path.string() + ": cannot open vector file (missing or not readable)");
   std::stringstream ss;
   ss << in.rdbuf();
+  if (in.bad()) throw atmd::InputError(path.string() + ": read error");
   return parse_vectors(ss.str(), path.string());
 }
 
