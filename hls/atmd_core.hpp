@@ -5,12 +5,16 @@
 //
 //   in.accel_* (24 bit) -> lowpass -> integrate -> integrate   per channel
 //   in.reference -> period_meter -> fe ---------+
-//            slow path on each new fe or config: coefficients, chain_model,
-//            stability_guard, scheduler -> pending set, swapped in whole
-//            kCoefficientLatency periods later (the RTL engine's budget)
+//            slow path on each new fe or config: the coefficient engine
+//            (coefficient_engine.hpp) runs the program of coefficients,
+//            chain_model, stability_guard, scheduler -> pending set, swapped
+//            in whole kCoefficientLatency periods later (the RTL engine's
+//            budget). After a reset the safe set (zero gains, window off) is
+//            in force until the first computed set lands.
 //   feedback_law -> output_stage (limit, window ramp) -> dac (16 bit)
 #include <stdint.h>
 
+#include "coefficient_engine.hpp"
 #include "coefficients.hpp"
 #include "control_window.hpp"
 #include "core_config.hpp"
@@ -24,16 +28,6 @@
 namespace atmd_hls {
 
 const int kCoefficientLatency = 4;  // periods, as the float model
-
-template <class F>
-struct CoefficientSet {
-  typename F::freq_t fe;
-  typename F::slow_t K;
-  LowpassCoefs<F> lpf;
-  typename F::pole_t pole, gain;
-  Gains<F> gains;
-  bool math_error;  // a reciprocal saw a non-positive input or saturated
-};
 
 struct CoreInputs {
   int32_t accel_table;  // 24-bit ADC codes (sign-extended)
@@ -104,8 +98,11 @@ bool config_valid(const CoreConfigT<F>& c) {
          c.tau_n >= 0 && c.wac_n >= 0 && c.ref_hysteresis >= 0;
 }
 
+// The slow path as structured code: the specification the engine's program
+// is written from (tests require the same bits from both).
 template <class F>
-CoefficientSet<F> compute_coefficients(const typename F::freq_t& fe, const CoreConfigT<F>& cfg) {
+CoefficientSet<F> compute_coefficients_structured(const typename F::freq_t& fe,
+                                                  const CoreConfigT<F>& cfg) {
   typedef typename F::slow_t S;
   bool bad = false;
   CoefficientSet<F> s;
@@ -123,6 +120,12 @@ CoefficientSet<F> compute_coefficients(const typename F::freq_t& fe, const CoreC
 }
 
 template <class F>
+CoefficientSet<F> compute_coefficients(const typename F::freq_t& fe, const CoreConfigT<F>& cfg) {
+#pragma HLS INLINE
+  return run_coefficient_engine<F>(fe, cfg);
+}
+
+template <class F>
 void core_reset(const CoreConfigT<F>& cfg, CoreStateT<F>& st) {
   st.cfg = cfg;
   period_meter_reset(st.meter);
@@ -133,9 +136,9 @@ void core_reset(const CoreConfigT<F>& cfg, CoreStateT<F>& st) {
   }
   st.window_on = false;
   st.ramp = 0;
-  st.active = compute_coefficients(cfg.fa_hz, cfg);
-  st.pending = st.active;
-  st.countdown = 0;
+  st.active = safe_coefficients<F>(cfg.fa_hz);
+  st.pending = compute_coefficients(cfg.fa_hz, cfg);
+  st.countdown = kCoefficientLatency;
   st.config_rejected = false;
 }
 

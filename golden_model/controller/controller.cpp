@@ -26,9 +26,13 @@ void Controller::reset() {
   }
   window_.reset();
   output_.reset();
-  active_ = compute_coefficients(cfg_, cfg_.fa_hz);  // until the first estimate
-  pending_ = active_;
-  pending_countdown_ = 0;
+  // The safe set (zero filter and gains, infeasible: window off) until the
+  // first computed set lands, as the fixed-point core's engine needs the time.
+  active_ = CoefficientSet{};
+  active_.fe_hz = cfg_.fa_hz;
+  active_.gains.fe_hz = cfg_.fa_hz;
+  pending_ = compute_coefficients(cfg_, cfg_.fa_hz);
+  pending_countdown_ = kCoefficientLatency;
 }
 
 void Controller::reconfigure(const ControllerConfig& cfg) {

@@ -1,0 +1,139 @@
+// The coefficient engine's program against the structured slow path it was
+// written from: the same bits in every field, for the rig and engine
+// configurations, both feedbacks and measurements, with and without the VCM
+// and chain compensation, over the frequency range and over randomly
+// perturbed (also unstable and out-of-range) configurations. The program
+// must halt within the RTL's clock budget and never read a scratch register
+// before writing it (the RTL does not reset them).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <random>
+
+#include "atmd_core.hpp"
+#include "host/pack_config.hpp"
+#include "sim/loop_setup.hpp"
+
+namespace atmd_hls {
+namespace {
+
+typedef DefaultFormats F;
+typedef F::slow_t S;
+
+int g_max_cycles = 0;
+
+void expect_same(const CoefficientSet<F>& e, const CoefficientSet<F>& r, const char* what) {
+#define ATMD_SAME(field) EXPECT_EQ(atmd_raw(e.field), atmd_raw(r.field)) << what << ": " #field
+  ATMD_SAME(fe);
+  ATMD_SAME(K);
+  ATMD_SAME(lpf.b0);
+  ATMD_SAME(lpf.b1);
+  ATMD_SAME(lpf.b2);
+  ATMD_SAME(lpf.a1);
+  ATMD_SAME(lpf.a2);
+  ATMD_SAME(pole);
+  ATMD_SAME(gain);
+  ATMD_SAME(gains.gamma_n);
+  ATMD_SAME(gains.alpha_n);
+  ATMD_SAME(gains.beta_req_n);
+  ATMD_SAME(gains.beta_n);
+  ATMD_SAME(gains.beta_min_n);
+  ATMD_SAME(gains.g_p);
+  ATMD_SAME(gains.g_v);
+#undef ATMD_SAME
+  EXPECT_EQ(e.gains.clamped, r.gains.clamped) << what;
+  EXPECT_EQ(e.gains.feasible, r.gains.feasible) << what;
+  EXPECT_EQ(e.math_error, r.math_error) << what;
+}
+
+void check(const F::freq_t& fe, const CoreConfigT<F>& cfg, const char* what) {
+  EngineRun run{};
+  const CoefficientSet<F> e = run_coefficient_engine<F>(fe, cfg, &run);
+  const CoefficientSet<F> r = compute_coefficients_structured<F>(fe, cfg);
+  EXPECT_TRUE(run.halted) << what;
+  EXPECT_FALSE(run.read_unwritten) << what;
+  EXPECT_LE(run.cycles, kEngineMaxCycles) << what;
+  g_max_cycles = std::max(g_max_cycles, run.cycles);
+  expect_same(e, r, what);
+}
+
+std::vector<atmd::ControllerConfig> variants() {
+  std::vector<atmd::ControllerConfig> v;
+  atmd::LoopSetup rig;
+  rig.controller.beta_poly = {-7.0, -0.3};
+  for (auto fb : {atmd::Feedback::Position, atmd::Feedback::Acceleration})
+    for (auto m : {atmd::Measurement::Relative, atmd::Measurement::Absolute}) {
+      atmd::ControllerConfig c = rig.controller;
+      c.feedback = fb;
+      c.measurement = m;
+      v.push_back(c);
+    }
+  atmd::ControllerConfig literal = rig.controller;
+  literal.chain_compensation = false;
+  v.push_back(literal);
+  v.push_back(atmd::engine_controller_defaults());
+  return v;
+}
+
+TEST(CoefficientEngine, SameBitsAsStructuredOverFrequency) {
+  for (const auto& c : variants()) {
+    const CoreConfigT<F> cfg = pack_config<F>(c);
+    for (double f = 40.0; f <= 60.0; f += 0.0625) check(F::freq_t(f), cfg, "sweep");
+    check(cfg.fa_hz, cfg, "fa");
+  }
+  std::printf("engine: %d instructions, at most %d clocks of %d\n", engine::kProgram.size,
+              g_max_cycles, kEngineMaxCycles);
+}
+
+// Each slow-format field scaled by a random factor in [-2, 3] or replaced by
+// a random raw value: unstable plants, clamped and infeasible guards,
+// saturating reciprocals. The two must still agree bit for bit.
+TEST(CoefficientEngine, SameBitsOnPerturbedConfigurations) {
+  std::mt19937_64 rng(20261213);
+  std::uniform_real_distribution<double> scale(-2.0, 3.0), freq(1.0, 120.0);
+  std::uniform_int_distribution<int> pick(0, 9);
+  const auto base = variants();
+  S* fields[25] = {};
+  int clamped = 0, infeasible = 0, bad = 0;
+  for (int it = 0; it < 4000; ++it) {
+    CoreConfigT<F> cfg = pack_config<F>(base[it % base.size()]);
+    S* f[] = {&cfg.theta0,       &cfg.theta_lat,    &cfg.wac_n,        &cfg.k2_n,
+              &cfg.m2_n,         &cfg.fa_inv2,      &cfg.beta_poly[0], &cfg.beta_poly[1],
+              &cfg.beta_poly[2], &cfg.beta_poly[3], &cfg.beta_center,  &cfg.amp_dc,
+              &cfg.tau_n,        &cfg.bemf_n,       &cfg.hpf_x,        &cfg.lpf_lead_n,
+              &cfg.lpf_lag_n,    &cfg.lpf_k_min,    &cfg.lpf_k_max,    &cfg.m1_n,
+              &cfg.c1_n,         &cfg.k1_n,         &cfg.c2_n,         &cfg.sigma_n};
+    std::copy(std::begin(f), std::end(f), fields);
+    const int n = 1 + it % 3;
+    for (int k = 0; k < n; ++k) {
+      S& x = *fields[rng() % 24];
+      if (pick(rng) == 0)
+        x = atmd_from_raw<S>(static_cast<std::int64_t>(rng()));
+      else
+        x = S(x.to_double() * scale(rng));
+    }
+    cfg.position_feedback = (rng() & 1) != 0;
+    cfg.relative = (rng() & 1) != 0;
+    cfg.vcm = (rng() & 3) != 0;
+    cfg.chain_compensation = (rng() & 7) != 0;
+    const F::freq_t fe = F::freq_t(freq(rng));
+    char what[96];
+    std::snprintf(what, sizeof what, "perturbed #%d pos %d rel %d vcm %d chain %d", it,
+                  cfg.position_feedback, cfg.relative, cfg.vcm, cfg.chain_compensation);
+    check(fe, cfg, what);
+    const CoefficientSet<F> e = run_coefficient_engine<F>(fe, cfg);
+    clamped += e.gains.clamped;
+    infeasible += !e.gains.feasible;
+    bad += e.math_error;
+  }
+  // The perturbations must reach the program's branches, or the test proves little.
+  EXPECT_GT(clamped, 100);
+  EXPECT_GT(infeasible, 100);
+  EXPECT_GT(bad, 10);
+  std::printf("perturbed: %d clamped, %d infeasible, %d math errors; at most %d clocks\n", clamped,
+              infeasible, bad, g_max_cycles);
+}
+
+}  // namespace
+}  // namespace atmd_hls
