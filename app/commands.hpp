@@ -41,6 +41,9 @@ int run_demo(const CommonOptions& c);
 int run_bench(const CommonOptions& c, int repeats);
 int run_hls_study(const CommonOptions& c);
 int run_hls_attenuation(const CommonOptions& c);
+int run_rtl_generate(const std::string& root);
+// The README with its register table replaced by the generated one.
+std::string readme_with_regmap(const std::string& readme, const std::string& path);
 int run_vectors(const CommonOptions& c, const std::string& action,
                 const std::vector<std::string>& args, std::uint64_t seed, long periods);
 

@@ -112,6 +112,11 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   add_common(vec);
 
+  std::string gen_root = ".";
+  auto* gen = app.add_subcommand(
+      "rtl-generate", "write rtl/generated/ (ROM, register map, C header) and the README table");
+  gen->add_option("--root", gen_root, "project root")->capture_default_str();
+
   auto* bench =
       app.add_subcommand("bench", "benchmark: the 60 s Fig. 20 closed loop and the HLS core alone");
   bench->add_option("--repeats", bench_repeats, "runs (median reported)")
@@ -137,6 +142,7 @@ int main(int argc, char** argv) {
     if (bench->parsed()) return run_bench(common, bench_repeats);
     if (study->parsed()) return run_hls_study(common);
     if (hlsc->parsed()) return run_hls_attenuation(common);
+    if (gen->parsed()) return run_rtl_generate(gen_root);
     if (vec->parsed()) return run_vectors(common, vec_action, vec_args, vec_seed, vec_periods);
   } catch (const InputError& e) {
     std::fprintf(stderr, "atmd: error: %s\n", e.what());

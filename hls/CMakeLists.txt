@@ -21,6 +21,7 @@ target_compile_options(atmd_hls PUBLIC -Wno-unused-label -Wno-unknown-pragmas)
 # core behind the closed loop's controller port.
 add_library(atmd_hls_host STATIC host/pack_config.cpp
                           host/float_compare.cpp host/word_length_study.cpp
-                          host/vector_format.cpp host/vector_scenarios.cpp)
+                          host/vector_format.cpp host/vector_scenarios.cpp
+                          host/register_map.cpp)
 target_include_directories(atmd_hls_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(atmd_hls_host PUBLIC atmd_hls atmd_golden PRIVATE atmd_warnings)

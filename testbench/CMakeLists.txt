@@ -36,3 +36,13 @@ verilate(rtl_period_meter_test
          SOURCES ${CMAKE_SOURCE_DIR}/rtl/atmd_reciprocal.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_period_meter.sv
          TOP_MODULE atmd_period_meter PREFIX Vatmd_period_meter VERILATOR_ARGS ${ATMD_VERILATOR_ARGS})
 gtest_discover_tests(rtl_period_meter_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl TIMEOUT 900)
+
+set(ATMD_RTL_INCLUDE -I${CMAKE_SOURCE_DIR}/rtl/generated ${CMAKE_SOURCE_DIR}/rtl/lint_waivers.vlt)
+
+add_executable(rtl_coefficient_engine_test rtl_coefficient_engine_test.cpp)
+target_link_libraries(rtl_coefficient_engine_test PRIVATE atmd_hls_host GTest::gtest_main)
+verilate(rtl_coefficient_engine_test
+         SOURCES ${CMAKE_SOURCE_DIR}/rtl/atmd_reciprocal.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_coefficient_engine.sv
+         TOP_MODULE atmd_coefficient_engine PREFIX Vatmd_coefficient_engine
+         VERILATOR_ARGS ${ATMD_VERILATOR_ARGS} ${ATMD_RTL_INCLUDE})
+gtest_discover_tests(rtl_coefficient_engine_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl TIMEOUT 900)

@@ -12,6 +12,7 @@
 #include <random>
 
 #include "atmd_core.hpp"
+#include "host/config_perturbation.hpp"
 #include "host/pack_config.hpp"
 #include "sim/loop_setup.hpp"
 
@@ -91,32 +92,12 @@ TEST(CoefficientEngine, SameBitsAsStructuredOverFrequency) {
 // saturating reciprocals. The two must still agree bit for bit.
 TEST(CoefficientEngine, SameBitsOnPerturbedConfigurations) {
   std::mt19937_64 rng(20261213);
-  std::uniform_real_distribution<double> scale(-2.0, 3.0), freq(1.0, 120.0);
-  std::uniform_int_distribution<int> pick(0, 9);
+  std::uniform_real_distribution<double> freq(1.0, 120.0);
   const auto base = variants();
-  S* fields[25] = {};
   int clamped = 0, infeasible = 0, bad = 0;
   for (int it = 0; it < 4000; ++it) {
-    CoreConfigT<F> cfg = pack_config<F>(base[it % base.size()]);
-    S* f[] = {&cfg.theta0,       &cfg.theta_lat,    &cfg.wac_n,        &cfg.k2_n,
-              &cfg.m2_n,         &cfg.fa_inv2,      &cfg.beta_poly[0], &cfg.beta_poly[1],
-              &cfg.beta_poly[2], &cfg.beta_poly[3], &cfg.beta_center,  &cfg.amp_dc,
-              &cfg.tau_n,        &cfg.bemf_n,       &cfg.hpf_x,        &cfg.lpf_lead_n,
-              &cfg.lpf_lag_n,    &cfg.lpf_k_min,    &cfg.lpf_k_max,    &cfg.m1_n,
-              &cfg.c1_n,         &cfg.k1_n,         &cfg.c2_n,         &cfg.sigma_n};
-    std::copy(std::begin(f), std::end(f), fields);
-    const int n = 1 + it % 3;
-    for (int k = 0; k < n; ++k) {
-      S& x = *fields[rng() % 24];
-      if (pick(rng) == 0)
-        x = atmd_from_raw<S>(static_cast<std::int64_t>(rng()));
-      else
-        x = S(x.to_double() * scale(rng));
-    }
-    cfg.position_feedback = (rng() & 1) != 0;
-    cfg.relative = (rng() & 1) != 0;
-    cfg.vcm = (rng() & 3) != 0;
-    cfg.chain_compensation = (rng() & 7) != 0;
+    const CoreConfigT<F> cfg =
+        perturb_config(pack_config<F>(base[it % base.size()]), rng, 1 + it % 3);
     const F::freq_t fe = F::freq_t(freq(rng));
     char what[96];
     std::snprintf(what, sizeof what, "perturbed #%d pos %d rel %d vcm %d chain %d", it,

@@ -1,0 +1,389 @@
+#include "host/register_map.hpp"
+
+#include <cctype>
+#include <cstdio>
+#include <sstream>
+
+#include "coefficient_engine.hpp"
+#include "controller/controller_config.hpp"
+#include "host/pack_config.hpp"
+
+namespace atmd_hls {
+namespace {
+
+std::uint64_t low_bits(std::int64_t v, int w) {
+  const std::uint64_t u = static_cast<std::uint64_t>(v);
+  return w >= 64 ? u : (u & ((std::uint64_t(1) << w) - 1));
+}
+
+#define ATMD_FIELD(name, w, s, fmt, doc)                                               \
+  ConfigField {                                                                        \
+#name, w, s, fmt, doc,                                                             \
+        [](const CoreConfig&                                                           \
+               c) { return low_bits(static_cast<std::int64_t>(atmd_raw(c.name)), w); } \
+  }
+#define ATMD_FLAG(name, doc)                                                                       \
+  ConfigField {                                                                                    \
+#name, 1, false, "bit", doc, [](const CoreConfig& c) { return std::uint64_t(c.name ? 1 : 0); } \
+  }
+#define ATMD_UINT(name, w, doc)                                                             \
+  ConfigField {                                                                             \
+#name, w, false, "uint", doc, [](const CoreConfig& c) { return std::uint64_t(c.name); } \
+  }
+#define ATMD_BETA(i)                                                                       \
+  ConfigField {                                                                            \
+    "beta_poly" #i, 64, true, "Q20.44", "eq. 9 coefficient b" #i " w0 Cx [per Hz^" #i "]", \
+        [](const CoreConfig& c) {                                                          \
+          return low_bits(static_cast<std::int64_t>(atmd_raw(c.beta_poly[i])), 64);        \
+        }                                                                                  \
+  }
+
+std::vector<ConfigField> layout() {
+  std::vector<ConfigField> f = {
+      ATMD_FLAG(enable, "master enable; 0 ramps the output down"),
+      ATMD_FLAG(position_feedback, "1: gamma (position) feedback, 0: alpha (acceleration)"),
+      ATMD_FLAG(relative, "1: relative x2 - x1, 0: absolute x2"),
+      ATMD_FLAG(vcm, "1: current amplifier and coil, 0: ideal force actuator"),
+      ATMD_FLAG(chain_compensation, "1: gains corrected for the chain, 0: the literal law"),
+      ATMD_FIELD(theta0, 64, true, "Q20.44", "w0 Ts [rad]"),
+      ATMD_FIELD(fs_hz, 64, true, "Q20.44", "sample rate 1/Ts [Hz]"),
+      ATMD_FIELD(theta_lat, 64, true, "Q20.44", "w0 t_latency [rad]"),
+      ATMD_FIELD(wac_n, 64, true, "Q20.44", "accelerometer AC corner / 50 Hz"),
+      ATMD_FIELD(ref_hysteresis, 24, true, "Q1.23", "reference hysteresis [ref FS]"),
+      ATMD_UINT(period_average, 8, "periods averaged, 1..8"),
+      ATMD_UINT(timeout_samples, 32, "no crossing this long: reference lost [samples], < 32768"),
+      ATMD_FIELD(period_min, 48, true, "Q16.32", "shortest accepted period [samples]"),
+      ATMD_FIELD(period_max, 48, true, "Q16.32", "longest accepted period [samples]"),
+      ATMD_FIELD(fa_hz, 40, true, "Q8.32", "passive tuning fa [Hz]"),
+      ATMD_FIELD(k2_n, 64, true, "Q20.44", "k2 Cx"),
+      ATMD_FIELD(m2_n, 64, true, "Q20.44", "m2 w0^2 Cx"),
+      ATMD_FIELD(fa_inv2, 64, true, "Q20.44", "1 / fa^2 [1/Hz^2]"),
+      ATMD_BETA(0),
+      ATMD_BETA(1),
+      ATMD_BETA(2),
+      ATMD_BETA(3),
+      ATMD_FIELD(beta_center, 64, true, "Q20.44", "eq. 9 centre frequency [Hz]"),
+      ATMD_FIELD(amp_dc, 64, true, "Q20.44", "Kp / (R + Kp)"),
+      ATMD_FIELD(tau_n, 64, true, "Q20.44", "w0 L / (R + Kp)"),
+      ATMD_FIELD(bemf_n, 64, true, "Q20.44", "w0 Kf^2 / (R + Kp) Cx"),
+      ATMD_FIELD(hpf_x, 64, true, "Q20.44", "2 pi f_hp Ts, in (0, 1)"),
+      ATMD_FIELD(lpf_lead_n, 64, true, "Q20.44", "low-pass rule lead / 50 Hz"),
+      ATMD_FIELD(lpf_lag_n, 64, true, "Q20.44", "low-pass rule lag 50 Hz"),
+      ATMD_FIELD(lpf_k_min, 64, true, "Q20.44", "tan(pi fc_min Ts)"),
+      ATMD_FIELD(lpf_k_max, 64, true, "Q20.44", "tan(pi fc_max Ts)"),
+      ATMD_FIELD(window_lo, 40, true, "Q8.32", "control window low edge [Hz]"),
+      ATMD_FIELD(window_hi, 40, true, "Q8.32", "control window high edge [Hz]"),
+      ATMD_FIELD(window_edge_tol, 40, true, "Q8.32", "edge tolerance [Hz]"),
+      ATMD_FIELD(window_hysteresis, 40, true, "Q8.32", "window hysteresis [Hz], >= edge tolerance"),
+      ATMD_FIELD(ramp_step, 32, false, "UQ1.31", "Ts / ramp_time"),
+      ATMD_FIELD(m1_n, 64, true, "Q20.44", "guard m1 w0^2 Cx"),
+      ATMD_FIELD(c1_n, 64, true, "Q20.44", "guard c1 w0 Cx"),
+      ATMD_FIELD(k1_n, 64, true, "Q20.44", "guard k1 Cx"),
+      ATMD_FIELD(c2_n, 64, true, "Q20.44", "guard c2 w0 Cx"),
+      ATMD_FIELD(sigma_n, 64, true, "Q20.44", "guard decay margin sigma / w0"),
+      ATMD_FIELD(limit, 48, true, "Q8.40", "command limit [DAC FS]"),
+  };
+  int word = 0;
+  for (ConfigField& x : f) {
+    x.address = kRegConfigBase + 4u * static_cast<std::uint32_t>(word);
+    x.lsb = 32 * word;
+    word += (x.width + 31) / 32;
+  }
+  return f;
+}
+
+#undef ATMD_FIELD
+#undef ATMD_FLAG
+#undef ATMD_UINT
+#undef ATMD_BETA
+
+// snake_case -> CamelCase, the RTL's parameter style.
+std::string camel(const std::string& s) {
+  std::string r;
+  bool up = true;
+  for (char ch : s) {
+    if (ch == '_') {
+      up = true;
+      continue;
+    }
+    r += up ? static_cast<char>(std::toupper(static_cast<unsigned char>(ch))) : ch;
+    up = false;
+  }
+  return r;
+}
+
+std::string upper(const std::string& s) {
+  std::string r;
+  for (char ch : s) r += static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+  return r;
+}
+
+std::string hex(std::uint64_t v, int digits) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%0*llx", digits, static_cast<unsigned long long>(v));
+  return b;
+}
+
+// A flat vector constant, written as 32-bit words from the top.
+std::string words_literal(const std::vector<std::uint32_t>& w) {
+  std::ostringstream o;
+  o << "{\n";
+  for (int k = static_cast<int>(w.size()) - 1; k >= 0; --k)
+    o << "    32'h" << hex(w[static_cast<size_t>(k)], 8) << (k > 0 ? "," : "") << "  // word " << k
+      << "\n";
+  o << "  }";
+  return o.str();
+}
+
+const char* kGeneratedNote = "Generated by `atmd rtl-generate` from hls/host/register_map.cpp";
+
+}  // namespace
+
+const std::vector<ConfigField>& config_fields() {
+  static const std::vector<ConfigField> f = layout();
+  return f;
+}
+
+int config_word_count() {
+  const ConfigField& last = config_fields().back();
+  return last.lsb / 32 + (last.width + 31) / 32;
+}
+
+std::vector<std::uint32_t> config_words(const CoreConfig& c) {
+  std::vector<std::uint32_t> w(static_cast<size_t>(config_word_count()), 0);
+  for (const ConfigField& f : config_fields()) {
+    const std::uint64_t v = f.get(c);
+    const size_t k = static_cast<size_t>(f.lsb / 32);
+    w[k] = static_cast<std::uint32_t>(v);
+    if (f.width > 32) w[k + 1] = static_cast<std::uint32_t>(v >> 32);
+  }
+  return w;
+}
+
+const CoreConfig& reset_config() {
+  static const CoreConfig c = pack_config<DefaultFormats>(atmd::rig_controller_defaults());
+  return c;
+}
+
+const std::vector<StatusRegister>& status_registers() {
+  static const std::vector<StatusRegister> r = {
+      {"id", kRegId, 32, "uint", "0x41544D44 ('ATMD')"},
+      {"version", kRegVersion, 32, "uint", "register map version"},
+      {"ctrl", kRegCtrl, 3, "bits",
+       "write 1: bit 0 COMMIT, bit 1 RESTART, bit 2 LOAD (with RESTART); reads 0"},
+      {"status", kRegStatus, 12, "bits", "flags, see below"},
+      {"fe", 0x010, 40, "Q8.32", "measured frequency [Hz] (low word, then high word at +4)"},
+      {"period", 0x018, 48, "Q16.32", "averaged period [samples]"},
+      {"g_p", 0x020, 48, "Q8.40", "realized primary gain in force"},
+      {"g_v", 0x028, 48, "Q8.40", "realized velocity gain in force"},
+      {"beta", 0x030, 64, "Q20.44", "beta after the guard, in force"},
+      {"engine_cycles", 0x038, 16, "uint", "clocks the coefficient engine took last"},
+      {"periods", 0x03C, 32, "uint", "control periods since reset (wraps)"},
+  };
+  return r;
+}
+
+const std::vector<std::pair<const char*, const char*> >& status_bits() {
+  static const std::vector<std::pair<const char*, const char*> > b = {
+      {"active", "output ramp > 0"},
+      {"limited", "the current limit clipped the command"},
+      {"dac_saturated", "the DAC code saturated"},
+      {"adc_clip", "an accelerometer code on a rail"},
+      {"ref_lost", "no reference crossing within the timeout"},
+      {"fe_valid", "the frequency estimate is valid"},
+      {"config_rejected", "the last COMMIT or LOAD was invalid and not applied"},
+      {"math_error", "the slow path saturated or divided by a non-positive value"},
+      {"window_on", "the control window is on"},
+      {"engine_busy", "the coefficient engine is running"},
+      {"commit_pending", "a COMMIT waits for the next period"},
+      {"swap_pending", "a computed set waits for its period boundary"},
+  };
+  return b;
+}
+
+std::string regmap_svh() {
+  std::ostringstream o;
+  o << "// " << kGeneratedNote << "; do not edit.\n"
+    << "// Included inside modules (after atmd_regmap_defines.svh at file scope).\n"
+    << "// The configuration is one flat vector of 32-bit words (word k at address\n"
+    << "// 0x" << hex(kRegConfigBase, 3)
+    << " + 4 k); each field starts a word, at bit Cfg<Name>Lsb.\n\n";
+  o << "// A module uses only some of the map's names.\n/* verilator lint_off UNUSEDPARAM */\n";
+  o << "localparam int unsigned RegmapVersion = " << kRegmapVersion << ";\n";
+  o << "localparam logic [31:0] RegIdValue = 32'h" << hex(kIdValue, 8) << ";\n";
+  for (const StatusRegister& r : status_registers())
+    o << "localparam logic [11:0] Reg" << camel(r.name) << "Addr = 12'h" << hex(r.address, 3)
+      << ";\n";
+  o << "localparam logic [11:0] RegConfigBase = 12'h" << hex(kRegConfigBase, 3) << ";\n";
+  o << "localparam int unsigned CfgWords = " << config_word_count() << ";\n";
+  o << "localparam int unsigned CfgBits = 32 * CfgWords;\n\n";
+  for (const ConfigField& f : config_fields())
+    o << "localparam int unsigned Cfg" << camel(f.name) << "Lsb = " << f.lsb << ";  // " << f.width
+      << " b " << f.format << ": " << f.doc << "\n";
+  // Writable bits per word (the rest read as 0) and the reset values.
+  std::vector<std::uint32_t> mask(static_cast<size_t>(config_word_count()), 0);
+  for (const ConfigField& f : config_fields()) {
+    const size_t k = static_cast<size_t>(f.lsb / 32);
+    mask[k] = f.width >= 32 ? 0xffffffffu : ((1u << f.width) - 1);
+    if (f.width > 32) mask[k + 1] = f.width >= 64 ? 0xffffffffu : ((1u << (f.width - 32)) - 1);
+  }
+  o << "\n// Bits that exist, per word.\nlocalparam logic [CfgBits-1:0] CfgMask = "
+    << words_literal(mask) << ";\n";
+  o << "\n// Reset: the packed default rig configuration (atmd config --default).\n"
+    << "localparam logic [CfgBits-1:0] CfgReset = " << words_literal(config_words(reset_config()))
+    << ";\n/* verilator lint_on UNUSEDPARAM */\n";
+  return o.str();
+}
+
+std::string regmap_defines_svh() {
+  std::ostringstream o;
+  o << "// " << kGeneratedNote << "; do not edit.\n"
+    << "// The configuration vector's width, for port declarations (a macro: Yosys\n"
+    << "// 0.23 takes neither packages nor localparams outside a module).\n"
+    << "`ifndef ATMD_REGMAP_DEFINES_SVH\n`define ATMD_REGMAP_DEFINES_SVH\n"
+    << "`define ATMD_CFG_BITS " << 32 * config_word_count() << "\n`endif\n";
+  return o.str();
+}
+
+std::string regmap_c_header() {
+  std::ostringstream o;
+  o << "/* " << kGeneratedNote << "; do not edit. */\n"
+    << "/* AXI4-Lite register map of the ATMD controller core: byte addresses. */\n"
+    << "#ifndef ATMD_REGS_H\n#define ATMD_REGS_H\n\n";
+  o << "#define ATMD_REGMAP_VERSION " << kRegmapVersion << "u\n";
+  o << "#define ATMD_ID_VALUE 0x" << hex(kIdValue, 8) << "u\n\n";
+  for (const StatusRegister& r : status_registers())
+    o << "#define ATMD_REG_" << upper(r.name) << " 0x" << hex(r.address, 3) << "u /* " << r.doc
+      << " */\n";
+  o << "\n#define ATMD_CTRL_COMMIT 0x1u\n#define ATMD_CTRL_RESTART 0x2u\n#define ATMD_CTRL_LOAD "
+       "0x4u\n\n";
+  int bit = 0;
+  for (const auto& b : status_bits())
+    o << "#define ATMD_STATUS_" << upper(b.first) << " (1u << " << bit++ << ") /* " << b.second
+      << " */\n";
+  o << "\n#define ATMD_CONFIG_BASE 0x" << hex(kRegConfigBase, 3) << "u\n";
+  o << "#define ATMD_CONFIG_WORDS " << config_word_count() << "u\n";
+  o << "/* Configuration fields: address, stored bits, format. Fields wider than 32 bits\n"
+    << "   take the low word at the address and the high word at address + 4. */\n";
+  for (const ConfigField& f : config_fields())
+    o << "#define ATMD_CFG_" << upper(f.name) << " 0x" << hex(f.address, 3) << "u /* " << f.width
+      << " b " << f.format << ": " << f.doc << " */\n";
+  o << "\n#endif /* ATMD_REGS_H */\n";
+  return o.str();
+}
+
+std::string regmap_markdown() {
+  std::ostringstream o;
+  o << "| address | name | bits | format | meaning |\n|---|---|---|---|---|\n";
+  for (const StatusRegister& r : status_registers())
+    o << "| 0x" << hex(r.address, 3) << " | `" << r.name << "` | " << r.width << " | " << r.format
+      << " | " << r.doc << " |\n";
+  for (const ConfigField& f : config_fields())
+    o << "| 0x" << hex(f.address, 3) << " | `" << f.name << "` | " << f.width << " | " << f.format
+      << " | " << f.doc << " |\n";
+  o << "\nSTATUS bits: ";
+  int bit = 0;
+  for (const auto& b : status_bits()) {
+    o << (bit ? ", " : "") << bit << " `" << b.first << "`";
+    ++bit;
+  }
+  o << ".\n";
+  return o.str();
+}
+
+namespace {
+
+const char* op_name(int op) {
+  static const char* n[] = {"mul",       "recip",      "recip_signed", "quant", "branch_gt",
+                            "branch_le", "branch_cfg", "jump",         "halt"};
+  return op >= 0 && op <= 8 ? n[op] : "?";
+}
+
+// The config field behind each engine input, for the generated operand mux.
+struct EngineInputField {
+  int index;
+  const char* field;
+};
+const EngineInputField kEngineInputs[] = {{engine::kTheta0, "theta0"},
+                                          {engine::kThetaLat, "theta_lat"},
+                                          {engine::kWac, "wac_n"},
+                                          {engine::kK2, "k2_n"},
+                                          {engine::kM2, "m2_n"},
+                                          {engine::kFaInv2, "fa_inv2"},
+                                          {engine::kBeta0, "beta_poly0"},
+                                          {engine::kBeta1, "beta_poly1"},
+                                          {engine::kBeta2, "beta_poly2"},
+                                          {engine::kBeta3, "beta_poly3"},
+                                          {engine::kBetaCenter, "beta_center"},
+                                          {engine::kAmpDc, "amp_dc"},
+                                          {engine::kTau, "tau_n"},
+                                          {engine::kBemf, "bemf_n"},
+                                          {engine::kHpfX, "hpf_x"},
+                                          {engine::kLead, "lpf_lead_n"},
+                                          {engine::kLag, "lpf_lag_n"},
+                                          {engine::kKMin, "lpf_k_min"},
+                                          {engine::kKMax, "lpf_k_max"},
+                                          {engine::kM1, "m1_n"},
+                                          {engine::kC1, "c1_n"},
+                                          {engine::kK1, "k1_n"},
+                                          {engine::kC2, "c2_n"},
+                                          {engine::kSigma, "sigma_n"}};
+const char* kCfgBitFields[] = {"position_feedback", "relative", "vcm", "chain_compensation"};
+
+}  // namespace
+
+std::string coefficient_rom_sv() {
+  typedef DefaultFormats::slow_t S;
+  std::ostringstream o;
+  o << "// Generated by `atmd rtl-generate` from hls/coefficient_program.hpp; do not edit.\n"
+    << "// Included by atmd_coefficient_engine.sv: the program ROM, the constants and\n"
+    << "// the input operands. Word: target[37:29] b[28:22] a[21:15] dst[14:8] neg[7]\n"
+    << "// mode[6:4] op[3:0].\n\n";
+  o << "/* verilator lint_off UNUSEDPARAM */  // for the benches\n"
+    << "localparam int unsigned EngineProgramSize = " << engine::kProgram.size << ";\n"
+    << "/* verilator lint_on UNUSEDPARAM */\n\n";
+  o << "function automatic logic [37:0] engine_rom(input logic [8:0] pc);\n  case (pc)\n";
+  for (int k = 0; k < engine::kProgram.size; ++k) {
+    const engine::Instr& i = engine::kProgram.code[k];
+    const std::uint64_t w = static_cast<std::uint64_t>(i.op) | (std::uint64_t(i.mode) << 4) |
+                            (std::uint64_t(i.neg) << 7) | (std::uint64_t(i.dst) << 8) |
+                            (std::uint64_t(i.a) << 15) | (std::uint64_t(i.b) << 22) |
+                            (std::uint64_t(i.target) << 29);
+    o << "    9'd" << k << ": engine_rom = 38'h" << hex(w, 10) << ";  // " << op_name(i.op);
+    if (i.op == engine::kOpMul || i.op == engine::kOpQuantCoef)
+      o << " mode " << int(i.mode) << (i.neg ? " neg" : "") << " d" << int(i.dst) << " a"
+        << int(i.a) << " b" << int(i.b);
+    else if (i.op == engine::kOpRecip || i.op == engine::kOpRecipSigned)
+      o << " d" << int(i.dst) << " a" << int(i.a);
+    else if (i.op != engine::kOpHalt)
+      o << " a" << int(i.a) << " b" << int(i.b) << (i.neg ? " neg" : "") << " -> " << i.target;
+    o << "\n";
+  }
+  o << "    default: engine_rom = 38'h" << hex(engine::kOpHalt, 10)
+    << ";\n  endcase\nendfunction\n\n";
+  o << "// Constants 0.." << engine::kConstCount - 1 << " in Q20.44.\n"
+    << "function automatic logic [63:0] engine_constant(input logic [3:0] k);\n  case (k)\n";
+  for (int k = 0; k < engine::kConstCount; ++k)
+    o << "    4'd" << k << ": engine_constant = 64'h"
+      << hex(static_cast<std::uint64_t>(atmd_raw(engine_constant<S>(k))), 16) << ";\n";
+  o << "    default: engine_constant = 64'h0;\n  endcase\nendfunction\n\n";
+  o << "// Inputs " << engine::kFe << ".." << engine::kInputEnd - 1
+    << ": the frequency (Q8.32, widened exactly) and configuration fields.\n"
+    << "function automatic logic [63:0] engine_input(input logic [4:0] k,\n"
+    << "                                             input logic [CfgBits-1:0] cfg,\n"
+    << "                                             input logic [39:0] fe);\n  case (k)\n"
+    << "    5'd0: engine_input = {{12{fe[39]}}, fe, 12'd0};\n";
+  for (const EngineInputField& e : kEngineInputs)
+    o << "    5'd" << e.index - engine::kFe << ": engine_input = cfg[Cfg" << camel(e.field)
+      << "Lsb +: 64];\n";
+  o << "    default: engine_input = 64'h0;\n  endcase\nendfunction\n\n";
+  o << "function automatic logic engine_cfg_bit(input logic [1:0] k, input logic [CfgBits-1:0] "
+       "cfg);\n"
+    << "  case (k)\n";
+  for (int k = 0; k < 4; ++k)
+    o << "    2'd" << k << ": engine_cfg_bit = cfg[Cfg" << camel(kCfgBitFields[k]) << "Lsb];\n";
+  o << "    default: engine_cfg_bit = 1'b0;\n  endcase\nendfunction\n";
+  return o.str();
+}
+
+}  // namespace atmd_hls

@@ -1,0 +1,74 @@
+#pragma once
+// The core's AXI4-Lite register map, in one place: the control and status
+// registers and every configuration field of hls/core_config.hpp with its
+// word address, width and format. From this table `atmd rtl-generate`
+// writes the RTL's map (rtl/generated/atmd_regmap.svh), the C header for
+// drivers (rtl/generated/atmd_regs.h) and the README's register table; the
+// testbenches pack a configuration into register words with it.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core_config.hpp"
+
+namespace atmd_hls {
+
+inline constexpr std::uint32_t kRegId = 0x000;       // RO 'ATMD'
+inline constexpr std::uint32_t kRegVersion = 0x004;  // RO map version
+inline constexpr std::uint32_t kRegCtrl = 0x008;     // WO, self-clearing bits
+inline constexpr std::uint32_t kRegStatus = 0x00C;   // RO flags
+inline constexpr std::uint32_t kRegConfigBase = 0x100;
+inline constexpr std::uint32_t kIdValue = 0x41544D44;  // "ATMD"
+inline constexpr std::uint32_t kRegmapVersion = 1;
+
+// CTRL bits. COMMIT: the shadow configuration is checked and, if valid,
+// applied after the next period's outputs (as the HLS core's config_write);
+// if invalid it is rejected whole (STATUS.config_rejected). RESTART: the
+// datapath restarts (filters, integrators, meter, window, ramp cleared, the
+// safe coefficient set in force) with the configuration in force, or with
+// LOAD set, with the shadow configuration if it is valid.
+inline constexpr std::uint32_t kCtrlCommit = 1u << 0;
+inline constexpr std::uint32_t kCtrlRestart = 1u << 1;
+inline constexpr std::uint32_t kCtrlLoad = 1u << 2;
+
+struct StatusRegister {
+  const char* name;
+  std::uint32_t address;
+  int width;
+  const char* format;
+  const char* doc;
+};
+const std::vector<StatusRegister>& status_registers();
+
+// STATUS bits, in order from bit 0.
+const std::vector<std::pair<const char*, const char*> >& status_bits();
+
+struct ConfigField {
+  const char* name;  // as in CoreConfig
+  int width;         // stored bits (1..64)
+  bool is_signed;
+  const char* format;  // Q notation or "bit" / "uint"
+  const char* doc;
+  std::uint64_t (*get)(const CoreConfig&);  // the stored bits, zero-extended to 64
+  std::uint32_t address = 0;                // filled in by the layout
+  int lsb = 0;                              // in the RTL's flat configuration vector
+};
+
+// In address order; each field starts a new 32-bit word.
+const std::vector<ConfigField>& config_fields();
+int config_word_count();
+
+// The register words of a configuration (word k at kRegConfigBase + 4 k).
+std::vector<std::uint32_t> config_words(const CoreConfig& c);
+
+// The packed default rig configuration: the RTL's reset values.
+const CoreConfig& reset_config();
+
+// Generated sources (see rtl/generated/).
+std::string regmap_svh();
+std::string regmap_defines_svh();
+std::string regmap_c_header();
+std::string regmap_markdown();
+std::string coefficient_rom_sv();
+
+}  // namespace atmd_hls
