@@ -46,3 +46,23 @@ verilate(rtl_coefficient_engine_test
          TOP_MODULE atmd_coefficient_engine PREFIX Vatmd_coefficient_engine
          VERILATOR_ARGS ${ATMD_VERILATOR_ARGS} ${ATMD_RTL_INCLUDE})
 gtest_discover_tests(rtl_coefficient_engine_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl TIMEOUT 900)
+
+# The whole core, Verilated once into a library shared by the regression
+# test, the atmd-rtl tool (regression, RTL in the loop, benchmark).
+set(ATMD_CORE_RTL
+    ${CMAKE_SOURCE_DIR}/rtl/atmd_reciprocal.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_period_meter.sv
+    ${CMAKE_SOURCE_DIR}/rtl/atmd_lowpass.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_integrator.sv
+    ${CMAKE_SOURCE_DIR}/rtl/atmd_feedback_law.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_control_window.sv
+    ${CMAKE_SOURCE_DIR}/rtl/atmd_output_stage.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_fast_path.sv
+    ${CMAKE_SOURCE_DIR}/rtl/atmd_coefficient_engine.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_config_check.sv
+    ${CMAKE_SOURCE_DIR}/rtl/atmd_axil_regs.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_core.sv)
+add_library(atmd_rtl_core STATIC rtl_core.cpp rtl_regression.cpp)
+target_link_libraries(atmd_rtl_core PUBLIC atmd_hls_host)
+target_include_directories(atmd_rtl_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+verilate(atmd_rtl_core SOURCES ${ATMD_CORE_RTL} TOP_MODULE atmd_core PREFIX Vatmd_core TRACE_FST
+         VERILATOR_ARGS ${ATMD_VERILATOR_ARGS} ${ATMD_RTL_INCLUDE} -O3)
+
+add_executable(rtl_core_vectors_test rtl_core_vectors_test.cpp)
+target_link_libraries(rtl_core_vectors_test PRIVATE atmd_rtl_core GTest::gtest_main)
+target_compile_definitions(rtl_core_vectors_test PRIVATE ATMD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(rtl_core_vectors_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl TIMEOUT 1800)

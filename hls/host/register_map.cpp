@@ -171,7 +171,7 @@ const std::vector<StatusRegister>& status_registers() {
       {"version", kRegVersion, 32, "uint", "register map version"},
       {"ctrl", kRegCtrl, 3, "bits",
        "write 1: bit 0 COMMIT, bit 1 RESTART, bit 2 LOAD (with RESTART); reads 0"},
-      {"status", kRegStatus, 12, "bits", "flags, see below"},
+      {"status", kRegStatus, 13, "bits", "flags, see below"},
       {"fe", 0x010, 40, "Q8.32", "measured frequency [Hz] (low word, then high word at +4)"},
       {"period", 0x018, 48, "Q16.32", "averaged period [samples]"},
       {"g_p", 0x020, 48, "Q8.40", "realized primary gain in force"},
@@ -197,6 +197,7 @@ const std::vector<std::pair<const char*, const char*> >& status_bits() {
       {"engine_busy", "the coefficient engine is running"},
       {"commit_pending", "a COMMIT waits for the next period"},
       {"swap_pending", "a computed set waits for its period boundary"},
+      {"beta_clamped", "the stability guard clamped beta in the set in force"},
   };
   return b;
 }

@@ -34,6 +34,7 @@
 #define ATMD_STATUS_ENGINE_BUSY (1u << 9) /* the coefficient engine is running */
 #define ATMD_STATUS_COMMIT_PENDING (1u << 10) /* a COMMIT waits for the next period */
 #define ATMD_STATUS_SWAP_PENDING (1u << 11) /* a computed set waits for its period boundary */
+#define ATMD_STATUS_BETA_CLAMPED (1u << 12) /* the stability guard clamped beta in the set in force */
 
 #define ATMD_CONFIG_BASE 0x100u
 #define ATMD_CONFIG_WORDS 75u

@@ -1,0 +1,417 @@
+// The ATMD controller core, bit-exact to the HLS core (hls/atmd_core.hpp):
+// per control period the ADC codes in, the DAC code, status and every trace
+// signal out; configuration and status over AXI4-Lite.
+//
+//   strobe_i -> in_q (ADC codes held) -- Latency clocks --> update:
+//     atmd_period_meter (fe) ---------------------------------+
+//     atmd_fast_path (low-pass, integrators, feedback law,     |
+//       window, output stage) with the coefficient set in force|
+//     outputs registered, valid_o for one clock                 |
+//   atmd_coefficient_engine: started on a new estimate, a COMMIT or a
+//     RESTART; its set is swapped in whole kCoefficientLatency (4) periods
+//     later, at an update (as the HLS model's countdown).
+//   atmd_axil_regs: shadow configuration, CTRL, status and trace reads;
+//     atmd_config_check: a COMMIT applies the shadow only if it is valid.
+//
+// Timing: the datapath is combinational from in_q and the state registers
+// to the state and output registers, which load at the update, Latency
+// clocks after the strobe; in between nothing it reads changes, so it is a
+// Latency-cycle path (constrain it as multicycle). valid_o rises Latency
+// clocks after the clock edge that samples strobe_i (40 by default: 1 us at
+// 40 MHz). Strobes must be at least 750 clocks apart (the engine's 3000-clock
+// budget over four periods); 800 at 40 MHz and 50 kHz.
+`default_nettype none
+`include "atmd_regmap_defines.svh"
+
+module atmd_core #(
+  parameter int unsigned Latency = 40  // clocks from strobe to outputs, 2..80
+) (
+  input  logic               clk_i,
+  input  logic               rst_ni,
+  input  logic               strobe_i,
+  input  logic signed [23:0] accel_table_i,     // Q1.23 ADC codes, held
+  input  logic signed [23:0] accel_absorber_i,  // until the strobe
+  input  logic signed [23:0] reference_i,
+  // AXI4-Lite slave (configuration, status)
+  input  logic [11:0]        s_axil_awaddr_i,
+  input  logic               s_axil_awvalid_i,
+  output logic               s_axil_awready_o,
+  input  logic [31:0]        s_axil_wdata_i,
+  input  logic [3:0]         s_axil_wstrb_i,
+  input  logic               s_axil_wvalid_i,
+  output logic               s_axil_wready_o,
+  output logic [1:0]         s_axil_bresp_o,
+  output logic               s_axil_bvalid_o,
+  input  logic               s_axil_bready_i,
+  input  logic [11:0]        s_axil_araddr_i,
+  input  logic               s_axil_arvalid_i,
+  output logic               s_axil_arready_o,
+  output logic [31:0]        s_axil_rdata_o,
+  output logic [1:0]         s_axil_rresp_o,
+  output logic               s_axil_rvalid_o,
+  input  logic               s_axil_rready_i,
+  // Sample port, registered, valid from valid_o until the next one
+  output logic               valid_o,
+  output logic               busy_o,            // a sample or the engine in progress
+  output logic signed [15:0] dac_o,
+  output logic               active_o,
+  // Status flags
+  output logic               limited_o,
+  output logic               dac_saturated_o,
+  output logic               adc_clip_o,
+  output logic               ref_lost_o,
+  output logic               fe_valid_o,
+  output logic               config_rejected_o,
+  output logic               math_error_o,
+  // Trace
+  output logic signed [39:0] fe_o,        // Q8.32 Hz
+  output logic signed [47:0] period_o,    // Q16.32 samples
+  output logic signed [47:0] a1_o,        // Q4.44
+  output logic signed [55:0] v1_o,        // Q10.46
+  output logic signed [55:0] x1_o,
+  output logic signed [47:0] a2_o,
+  output logic signed [55:0] v2_o,
+  output logic signed [55:0] x2_o,
+  output logic signed [63:0] gamma_o,     // Q20.44
+  output logic signed [63:0] alpha_o,
+  output logic signed [63:0] beta_o,
+  output logic signed [47:0] gp_o,        // Q8.40
+  output logic signed [47:0] gv_o,
+  output logic signed [47:0] force_o,     // Q8.40 DAC FS
+  output logic signed [47:0] command_o,
+  output logic        [31:0] ramp_o,      // UQ1.31
+  output logic               window_on_o
+);
+
+  `include "atmd_regmap.svh"
+
+  localparam logic [2:0] CoefficientLatency = 3'd4;  // hls: kCoefficientLatency
+
+  // ---------------------------------------------------------------------------
+  // Registers and commands
+  // ---------------------------------------------------------------------------
+  logic [CfgBits-1:0] shadow, cfg_q;
+  logic               commit, restart, load, shadow_valid;
+  logic [12:0]        status_word;
+  logic [15:0]        engine_cycles;
+  logic [31:0]        periods_q;
+
+  atmd_axil_regs u_regs (
+    .clk_i, .rst_ni,
+    .awaddr_i(s_axil_awaddr_i), .awvalid_i(s_axil_awvalid_i), .awready_o(s_axil_awready_o),
+    .wdata_i(s_axil_wdata_i), .wstrb_i(s_axil_wstrb_i), .wvalid_i(s_axil_wvalid_i),
+    .wready_o(s_axil_wready_o), .bresp_o(s_axil_bresp_o), .bvalid_o(s_axil_bvalid_o),
+    .bready_i(s_axil_bready_i), .araddr_i(s_axil_araddr_i), .arvalid_i(s_axil_arvalid_i),
+    .arready_o(s_axil_arready_o), .rdata_o(s_axil_rdata_o), .rresp_o(s_axil_rresp_o),
+    .rvalid_o(s_axil_rvalid_o), .rready_i(s_axil_rready_i),
+    .shadow_o(shadow), .commit_o(commit), .restart_o(restart), .load_o(load),
+    .status_i(status_word), .fe_i(fe_o), .period_i(period_o), .gp_i(gp_o), .gv_i(gv_o),
+    .beta_i(beta_o), .cycles_i(engine_cycles), .periods_i(periods_q)
+  );
+
+  atmd_config_check u_config_check (.cfg_i(shadow), .valid_o(shadow_valid));
+
+  // ---------------------------------------------------------------------------
+  // Sample timing
+  // ---------------------------------------------------------------------------
+  logic               busy_q;
+  logic [6:0]         lat_q;
+  logic signed [23:0] acc_tab_q, acc_abs_q, ref_q;
+  logic               update;
+
+  localparam int unsigned LastLatI = Latency - 1;
+  localparam logic [6:0] LastLat = LastLatI[6:0];
+  assign update = busy_q && (lat_q == LastLat) && !restart;
+
+  // The datapath's blocks restart through their reset, held low for one
+  // clock from a register (glitch-free) after a RESTART.
+  logic dp_rst_nq, dp_rst_n;
+  assign dp_rst_n = rst_ni & dp_rst_nq;
+
+  // ---------------------------------------------------------------------------
+  // Period meter
+  // ---------------------------------------------------------------------------
+  logic signed [39:0] meter_fe;
+  logic signed [47:0] meter_period;
+  logic               meter_valid, meter_lost, meter_updated, meter_math;
+
+  atmd_period_meter u_period_meter (
+    .clk_i, .rst_ni(dp_rst_n), .strobe_i(update), .ref_i(ref_q),
+    .hysteresis_i(cfg_q[CfgRefHysteresisLsb +: 24]),
+    .average_i(cfg_q[CfgPeriodAverageLsb +: 4]),
+    .timeout_i(cfg_q[CfgTimeoutSamplesLsb +: 32]),
+    .period_min_i(cfg_q[CfgPeriodMinLsb +: 48]), .period_max_i(cfg_q[CfgPeriodMaxLsb +: 48]),
+    .fs_i(cfg_q[CfgFsHzLsb +: 64]),
+    .fe_o(meter_fe), .period_o(meter_period), .valid_o(meter_valid), .ref_lost_o(meter_lost),
+    .updated_o(meter_updated), .math_error_o(meter_math)
+  );
+
+  // ---------------------------------------------------------------------------
+  // Coefficient engine and the set in force
+  // ---------------------------------------------------------------------------
+  logic               eng_start, eng_busy, eng_clamped, eng_feasible, eng_math;
+  logic signed [39:0] eng_fe_in, eng_fe, eng_b0, eng_a1, eng_a2;
+  logic signed [47:0] eng_pole, eng_gain, eng_gp, eng_gv;
+  logic signed [63:0] eng_gamma, eng_alpha, eng_beta;
+
+  atmd_coefficient_engine u_engine (
+    .clk_i, .rst_ni, .start_i(eng_start), .fe_i(eng_fe_in), .cfg_i(cfg_q),
+    .busy_o(eng_busy), .cycles_o(engine_cycles),
+    .fe_o(eng_fe), .b0_o(eng_b0), .a1_o(eng_a1), .a2_o(eng_a2), .pole_o(eng_pole),
+    .gain_o(eng_gain), .gp_o(eng_gp), .gv_o(eng_gv), .gamma_o(eng_gamma), .alpha_o(eng_alpha),
+    .beta_o(eng_beta), .clamped_o(eng_clamped), .feasible_o(eng_feasible),
+    .math_error_o(eng_math)
+  );
+
+  // The set in force (act_*) and this period's (set_*: the engine's at a swap).
+  logic signed [39:0] act_fe_q, act_b0_q, act_a1_q, act_a2_q;
+  logic signed [47:0] act_pole_q, act_gain_q, act_gp_q, act_gv_q;
+  logic signed [63:0] act_gamma_q, act_alpha_q, act_beta_q;
+  logic               act_feasible_q, act_math_q, act_clamped_q;
+  logic [2:0]         countdown_q;
+  logic               boot_q, commit_pending_q, rejected_q;
+
+  logic               swap;
+  logic signed [39:0] set_fe, set_b0, set_a1, set_a2;
+  logic signed [47:0] set_pole, set_gain, set_gp, set_gv;
+  logic signed [63:0] set_gamma, set_alpha, set_beta;
+  logic               set_feasible, set_math, set_clamped;
+
+  // A set still being computed at its swap (strobes closer than the engine's
+  // budget allows) is not taken; the old set stays, flagged.
+  logic late;
+  assign swap = countdown_q == 3'd1 && !eng_busy;
+  assign late = countdown_q == 3'd1 && eng_busy;
+
+  always_comb begin
+    if (swap) begin
+      set_fe = eng_fe;
+      set_b0 = eng_b0;
+      set_a1 = eng_a1;
+      set_a2 = eng_a2;
+      set_pole = eng_pole;
+      set_gain = eng_gain;
+      set_gp = eng_gp;
+      set_gv = eng_gv;
+      set_gamma = eng_gamma;
+      set_alpha = eng_alpha;
+      set_beta = eng_beta;
+      set_feasible = eng_feasible;
+      set_clamped = eng_clamped;
+      set_math = eng_math;
+    end else begin
+      set_fe = act_fe_q;
+      set_b0 = act_b0_q;
+      set_a1 = act_a1_q;
+      set_a2 = act_a2_q;
+      set_pole = act_pole_q;
+      set_gain = act_gain_q;
+      set_gp = act_gp_q;
+      set_gv = act_gv_q;
+      set_gamma = act_gamma_q;
+      set_alpha = act_alpha_q;
+      set_beta = act_beta_q;
+      set_feasible = act_feasible_q;
+      set_clamped = act_clamped_q;
+      set_math = act_math_q | late;
+    end
+  end
+
+  // Requests: a new estimate, a valid COMMIT (latched after this period's
+  // outputs, as the HLS core's config_write), a RESTART, and the boot.
+  logic apply_commit, request, load_valid;
+  assign apply_commit = update && commit_pending_q && shadow_valid;
+  assign request = update && (meter_updated || apply_commit);
+  assign load_valid = load && shadow_valid;
+  assign eng_start = boot_q || restart || request;
+
+  always_comb begin
+    if (boot_q) eng_fe_in = cfg_q[CfgFaHzLsb +: 40];
+    else if (restart) eng_fe_in = load_valid ? shadow[CfgFaHzLsb +: 40] : cfg_q[CfgFaHzLsb +: 40];
+    else if (apply_commit) eng_fe_in = meter_valid ? meter_fe : set_fe;
+    else eng_fe_in = meter_fe;
+  end
+
+  // ---------------------------------------------------------------------------
+  // Fast path
+  // ---------------------------------------------------------------------------
+  logic signed [15:0] fp_dac;
+  logic               fp_limited, fp_dac_sat, fp_on;
+  logic        [31:0] fp_ramp;
+  logic signed [47:0] fp_force, fp_command, fp_a1, fp_a2;
+  logic signed [55:0] fp_v1, fp_x1, fp_v2, fp_x2;
+
+  atmd_fast_path u_fast_path (
+    .clk_i, .rst_ni(dp_rst_n), .strobe_i(update), .a1_i(acc_tab_q), .a2_i(acc_abs_q),
+    .b0_i(set_b0), .a1c_i(set_a1), .a2c_i(set_a2), .pole_i(set_pole), .gain_i(set_gain),
+    .gp_i(set_gp), .gv_i(set_gv), .fe_set_i(set_fe),
+    .feasible_i(set_feasible && cfg_q[CfgEnableLsb]),
+    .fe_valid_i(meter_valid), .relative_i(cfg_q[CfgRelativeLsb]),
+    .position_i(cfg_q[CfgPositionFeedbackLsb]),
+    .window_lo_i(cfg_q[CfgWindowLoLsb +: 40]), .window_hi_i(cfg_q[CfgWindowHiLsb +: 40]),
+    .window_edge_tol_i(cfg_q[CfgWindowEdgeTolLsb +: 40]),
+    .window_hysteresis_i(cfg_q[CfgWindowHysteresisLsb +: 40]),
+    .limit_i(cfg_q[CfgLimitLsb +: 48]), .ramp_step_i(cfg_q[CfgRampStepLsb +: 32]),
+    .dac_o(fp_dac), .limited_o(fp_limited), .dac_saturated_o(fp_dac_sat), .window_on_o(fp_on),
+    .ramp_o(fp_ramp), .force_o(fp_force), .command_o(fp_command),
+    .a_tab_o(fp_a1), .v_tab_o(fp_v1), .x_tab_o(fp_x1),
+    .a_abs_o(fp_a2), .v_abs_o(fp_v2), .x_abs_o(fp_x2)
+  );
+
+  logic adc_clip, rejected_d;
+  localparam logic signed [23:0] RailHi = 24'sh7fffff, RailLo = -24'sh800000;
+  assign adc_clip = acc_tab_q == RailHi || acc_tab_q == RailLo ||
+                    acc_abs_q == RailHi || acc_abs_q == RailLo;
+  assign rejected_d = (update && commit_pending_q) ? !shadow_valid : rejected_q;
+
+  // ---------------------------------------------------------------------------
+  // State
+  // ---------------------------------------------------------------------------
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      busy_q <= 1'b0;
+      lat_q <= '0;
+      acc_tab_q <= '0;
+      acc_abs_q <= '0;
+      ref_q <= '0;
+      dp_rst_nq <= 1'b1;
+      cfg_q <= CfgReset;
+      boot_q <= 1'b1;
+      commit_pending_q <= 1'b0;
+      rejected_q <= 1'b0;
+      countdown_q <= CoefficientLatency;
+      periods_q <= '0;
+    end else begin
+      dp_rst_nq <= !restart;
+      boot_q <= 1'b0;
+      if (commit) commit_pending_q <= 1'b1;
+      if (restart) begin
+        busy_q <= 1'b0;  // a sample in flight is dropped
+        commit_pending_q <= 1'b0;
+        countdown_q <= CoefficientLatency;
+        rejected_q <= load && !shadow_valid;
+        if (load_valid) cfg_q <= shadow;
+      end else begin
+        if (strobe_i && !busy_q) begin
+          busy_q <= 1'b1;
+          lat_q <= '0;
+          acc_tab_q <= accel_table_i;
+          acc_abs_q <= accel_absorber_i;
+          ref_q <= reference_i;
+        end else if (busy_q) begin
+          lat_q <= lat_q + 7'd1;
+        end
+        if (update) begin
+          busy_q <= 1'b0;
+          periods_q <= periods_q + 32'd1;
+          commit_pending_q <= commit;  // a COMMIT in this very clock waits for the next
+          rejected_q <= rejected_d;
+          if (apply_commit) cfg_q <= shadow;
+          if (request) countdown_q <= CoefficientLatency;
+          else if (countdown_q != 3'd0 && !late) countdown_q <= countdown_q - 3'd1;
+        end
+      end
+    end
+  end
+
+  // The set in force: the safe set (window off) after reset and RESTART,
+  // until the first computed set lands.
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      act_fe_q <= CfgReset[CfgFaHzLsb +: 40];
+      {act_b0_q, act_a1_q, act_a2_q} <= '0;
+      {act_pole_q, act_gain_q, act_gp_q, act_gv_q} <= '0;
+      {act_gamma_q, act_alpha_q, act_beta_q} <= '0;
+      act_feasible_q <= 1'b0;
+      act_clamped_q <= 1'b0;
+      act_math_q <= 1'b0;
+    end else if (restart) begin
+      act_fe_q <= load_valid ? shadow[CfgFaHzLsb +: 40] : cfg_q[CfgFaHzLsb +: 40];
+      {act_b0_q, act_a1_q, act_a2_q} <= '0;
+      {act_pole_q, act_gain_q, act_gp_q, act_gv_q} <= '0;
+      {act_gamma_q, act_alpha_q, act_beta_q} <= '0;
+      act_feasible_q <= 1'b0;
+      act_clamped_q <= 1'b0;
+      act_math_q <= 1'b0;
+    end else if (update) begin
+      act_fe_q <= set_fe;
+      act_b0_q <= set_b0;
+      act_a1_q <= set_a1;
+      act_a2_q <= set_a2;
+      act_pole_q <= set_pole;
+      act_gain_q <= set_gain;
+      act_gp_q <= set_gp;
+      act_gv_q <= set_gv;
+      act_gamma_q <= set_gamma;
+      act_alpha_q <= set_alpha;
+      act_beta_q <= set_beta;
+      act_feasible_q <= set_feasible;
+      act_clamped_q <= set_clamped;
+      act_math_q <= set_math;
+    end
+  end
+
+  // Outputs, registered at the update.
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      valid_o <= 1'b0;
+      dac_o <= '0;
+      active_o <= 1'b0;
+      limited_o <= 1'b0;
+      dac_saturated_o <= 1'b0;
+      adc_clip_o <= 1'b0;
+      ref_lost_o <= 1'b0;
+      fe_valid_o <= 1'b0;
+      config_rejected_o <= 1'b0;
+      math_error_o <= 1'b0;
+      fe_o <= '0;
+      period_o <= '0;
+      {a1_o, a2_o} <= '0;
+      {v1_o, x1_o, v2_o, x2_o} <= '0;
+      {gamma_o, alpha_o, beta_o} <= '0;
+      {gp_o, gv_o, force_o, command_o} <= '0;
+      ramp_o <= '0;
+      window_on_o <= 1'b0;
+    end else begin
+      valid_o <= update;
+      if (update) begin
+        dac_o <= fp_dac;
+        active_o <= fp_ramp != 32'd0;
+        limited_o <= fp_limited;
+        dac_saturated_o <= fp_dac_sat;
+        adc_clip_o <= adc_clip;
+        ref_lost_o <= meter_lost;
+        fe_valid_o <= meter_valid;
+        config_rejected_o <= rejected_d;
+        math_error_o <= set_math || meter_math;
+        fe_o <= meter_fe;
+        period_o <= meter_period;
+        a1_o <= fp_a1;
+        v1_o <= fp_v1;
+        x1_o <= fp_x1;
+        a2_o <= fp_a2;
+        v2_o <= fp_v2;
+        x2_o <= fp_x2;
+        gamma_o <= set_gamma;
+        alpha_o <= set_alpha;
+        beta_o <= set_beta;
+        gp_o <= set_gp;
+        gv_o <= set_gv;
+        force_o <= fp_force;
+        command_o <= fp_command;
+        ramp_o <= fp_ramp;
+        window_on_o <= fp_on;
+      end
+    end
+  end
+
+  // Idle (busy_o low, AXI quiet): clocks change no state; benches skip them.
+  assign busy_o = busy_q || eng_busy || boot_q || !dp_rst_nq;
+
+  assign status_word = {act_clamped_q, countdown_q != 3'd0, commit_pending_q, eng_busy, window_on_o,
+                        math_error_o, config_rejected_o, fe_valid_o, ref_lost_o, adc_clip_o,
+                        dac_saturated_o, limited_o, active_o};
+
+endmodule
+
+`default_nettype wire

@@ -1,0 +1,72 @@
+#pragma once
+// The Verilated atmd_core driven as a host drives the real core: 40 MHz
+// clock, a strobe per control period, configuration over AXI4-Lite (shadow
+// words from hls/host/register_map.hpp, then COMMIT, or RESTART with LOAD),
+// and every output and trace port read into a vector row after valid_o.
+//
+// Two pacings: `real` runs every period for its 800 clocks (a strobe every
+// 20 us at 40 MHz); `fast` runs a period's clocks only while the core is busy
+// (sample in flight or coefficient engine running) and the AXI writes: the
+// idle clocks change no state (busy_o low), so the bits are the same.
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "Vatmd_core.h"
+#include "core_config.hpp"
+#include "host/vector_format.hpp"
+
+class VerilatedFstC;
+class VerilatedContext;
+
+namespace atmd_tb {
+
+class RtlCore {
+ public:
+  enum class Pacing { Real, Fast };
+  static constexpr int kClocksPerPeriod = 800;  // 40 MHz / 50 kHz
+
+  explicit RtlCore(Pacing pacing = Pacing::Fast);
+  ~RtlCore();
+  RtlCore(const RtlCore&) = delete;
+  RtlCore& operator=(const RtlCore&) = delete;
+
+  // Power-on: rst_ni pulse, then the configuration loaded by RESTART | LOAD.
+  void power_on(const atmd_hls::CoreConfig& cfg);
+  // Mid-run events, before the next period (as a vector row's reset / config_write).
+  void restart();
+  void commit(const atmd_hls::CoreConfig& cfg);
+  // One control period: strobe with the ADC codes, wait for valid_o, read
+  // the outputs into the output and trace columns of `row`.
+  void step(std::int32_t accel_table, std::int32_t accel_absorber, std::int32_t reference,
+            atmd_hls::VectorRow& row);
+
+  // AXI4-Lite single transfers; the response code is returned.
+  int axi_write(std::uint32_t addr, std::uint32_t data, std::uint32_t strb = 0xF);
+  std::uint32_t axi_read(std::uint32_t addr, int* resp = nullptr);
+
+  // Clocks from the strobe's sampling edge to valid_o, last period.
+  [[nodiscard]] int latency_clocks() const { return latency_; }
+  [[nodiscard]] std::uint64_t clocks() const { return clocks_; }
+  Vatmd_core& model() { return *m_; }
+
+  // FST waveform of the clocks from now until stop_trace() (or destruction).
+  void start_trace(const std::string& path);
+  void stop_trace();
+
+ private:
+  void tick();
+  void write_config(const atmd_hls::CoreConfig& cfg);
+
+  std::unique_ptr<VerilatedContext> ctx_;
+  std::unique_ptr<Vatmd_core> m_;
+  std::unique_ptr<VerilatedFstC> fst_;
+  Pacing pacing_;
+  std::uint64_t clocks_ = 0;
+  int period_clocks_ = 0;  // clocks spent in the current period so far
+  int latency_ = 0;
+};
+
+// The RTL core behind the closed loop's ControllerPort (RTL in the loop):
+// what HlsControllerPort does with the HLS model, through the same boundary.
+}  // namespace atmd_tb

@@ -1,0 +1,41 @@
+#pragma once
+// The bit-accuracy regression: a vector set's inputs and events drive the
+// Verilated core period by period, every output and trace column is
+// compared with the expected value every period, and the first mismatch
+// stops the run with its context.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "host/vector_format.hpp"
+#include "rtl_core.hpp"
+
+namespace atmd_tb {
+
+struct RegressionMismatch {
+  std::string scenario;
+  long period = 0;
+  std::string signal;
+  std::int64_t expected = 0, actual = 0;
+  std::string context;  // the preceding periods, printable
+};
+
+struct RegressionResult {
+  long periods = 0;  // compared
+  std::uint64_t clocks = 0;
+  int max_latency = 0;  // clocks from strobe to valid_o
+  std::optional<RegressionMismatch> mismatch;
+};
+
+struct RegressionOptions {
+  RtlCore::Pacing pacing = RtlCore::Pacing::Fast;
+  std::string fst_path;  // non-empty: FST of a window around the first mismatch
+  long fst_window = 20;  // periods before it
+};
+
+RegressionResult run_regression(const atmd_hls::VectorSet& set, const RegressionOptions& o = {});
+
+std::string format_mismatch(const RegressionMismatch& m);
+
+}  // namespace atmd_tb
