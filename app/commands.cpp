@@ -12,6 +12,7 @@
 #include "analysis/frf.hpp"
 #include "analysis/frf_features.hpp"
 #include "analysis/steady_state.hpp"
+#include "app_support.hpp"
 #include "config/project_config.hpp"
 #include "host/float_compare.hpp"
 #include "host/hls_controller_port.hpp"
@@ -30,8 +31,6 @@
 
 namespace atmd {
 
-namespace {
-
 using ojson = nlohmann::ordered_json;
 
 ScenarioContext make_context(const CommonOptions& c) {
@@ -46,13 +45,16 @@ ScenarioContext make_context(const CommonOptions& c) {
   return ctx;
 }
 
+namespace {
+
 ojson result_json(const ScenarioResult& r) {
   return {{"name", r.name}, {"passed", r.passed}, {"summary", r.summary}, {"files", r.files}};
 }
 
-// Prints the text or collects the JSON; returns 1 if any result failed its targets.
+}  // namespace
+
 int report(const CommonOptions& c, const std::string& command,
-           const std::vector<ScenarioResult>& rs, const std::filesystem::path& report_file = {}) {
+           const std::vector<ScenarioResult>& rs, const std::filesystem::path& report_file) {
   bool ok = true;
   ojson doc = {{"command", command}, {"results", ojson::array()}};
   std::ostringstream text;
@@ -70,6 +72,8 @@ int report(const CommonOptions& c, const std::string& command,
   return ok ? 0 : 1;
 }
 
+namespace {
+
 // The identification routines check their data but know no file: name it.
 template <class Fit>
 auto fit_from_file(const std::filesystem::path& file, Fit fit) {
@@ -84,8 +88,6 @@ const auto positive = [](double v) { return v > 0; };
 const auto nonnegative = [](double v) { return v >= 0; };
 
 }  // namespace
-
-ScenarioResult hls_attenuation(const ScenarioContext& ctx);
 
 int run_scenarios(const CommonOptions& c, const std::vector<std::string>& names) {
   if (names.size() == 1 && names[0] == "list") {
@@ -123,6 +125,11 @@ int run_demo(const CommonOptions& c) {
   }
   if (ctx.progress) std::fprintf(stderr, "[hls] fixed-point core vs float, and in the loop\n");
   rs.push_back(hls_attenuation(ctx));
+#ifdef ATMD_WITH_RTL
+  if (ctx.progress) std::fprintf(stderr, "[rtl] Verilator regression and RTL in the loop\n");
+  rs.push_back(rtl_regression_result(ctx, "ci", 0, 1, false, ""));
+  rs.push_back(rtl_loop_result(ctx, 60.0));
+#endif
   const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ScenarioResult tail;
   tail.name = "demo";

@@ -42,6 +42,8 @@ int run_bench(const CommonOptions& c, int repeats);
 int run_hls_study(const CommonOptions& c);
 int run_hls_attenuation(const CommonOptions& c);
 int run_rtl_generate(const std::string& root);
+int run_rtl(const CommonOptions& c, const std::string& action, const std::string& which, long periods,
+            std::uint64_t seed, bool real_rate, const std::string& fst, double sweep_s);
 // The README with its register table replaced by the generated one.
 std::string readme_with_regmap(const std::string& readme, const std::string& path);
 int run_vectors(const CommonOptions& c, const std::string& action,

@@ -112,6 +112,31 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   add_common(vec);
 
+  std::string rtl_action, rtl_which = "ci", rtl_fst;
+  long rtl_periods = 0;
+  std::uint64_t rtl_seed = 1;
+  bool rtl_real = false;
+  double rtl_sweep = 60.0;
+  auto* rtl = app.add_subcommand(
+      "rtl", "the Verilated RTL core: regress (bit accuracy) | loop (RTL in the loop) | bench");
+  rtl->add_option("action", rtl_action, "regress, loop or bench")
+      ->required()
+      ->check(CLI::IsMember({"regress", "loop", "bench"}));
+  rtl->add_option("--scenarios", rtl_which,
+                  "ci, long (all, >= 10 M periods) or names, comma-separated")
+      ->capture_default_str();
+  rtl->add_option("--periods", rtl_periods, "periods per scenario (0: its length)")
+      ->capture_default_str();
+  rtl->add_option("--seed", rtl_seed, "noise seed")->capture_default_str();
+  rtl->add_flag("--real-rate", rtl_real,
+                "clock every period's 800 clocks (default: skip idle ones)");
+  rtl->add_option("--fst", rtl_fst,
+                  "on a mismatch, write an FST waveform of the periods before it");
+  rtl->add_option("--sweep-s", rtl_sweep, "loop: Fig. 20 sweep duration [s]")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 600.0));
+  add_common(rtl);
+
   std::string gen_root = ".";
   auto* gen = app.add_subcommand(
       "rtl-generate", "write rtl/generated/ (ROM, register map, C header) and the README table");
@@ -143,6 +168,15 @@ int main(int argc, char** argv) {
     if (study->parsed()) return run_hls_study(common);
     if (hlsc->parsed()) return run_hls_attenuation(common);
     if (gen->parsed()) return run_rtl_generate(gen_root);
+    if (rtl->parsed()) {
+#ifdef ATMD_WITH_RTL
+      return run_rtl(common, rtl_action, rtl_which, rtl_periods, rtl_seed, rtl_real, rtl_fst,
+                     rtl_sweep);
+#else
+      throw InputError(
+          "rtl: this atmd was built without the Verilator benches (ATMD_BUILD_RTL_BENCHES)");
+#endif
+    }
     if (vec->parsed()) return run_vectors(common, vec_action, vec_args, vec_seed, vec_periods);
   } catch (const InputError& e) {
     std::fprintf(stderr, "atmd: error: %s\n", e.what());

@@ -66,3 +66,13 @@ add_executable(rtl_core_vectors_test rtl_core_vectors_test.cpp)
 target_link_libraries(rtl_core_vectors_test PRIVATE atmd_rtl_core GTest::gtest_main)
 target_compile_definitions(rtl_core_vectors_test PRIVATE ATMD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(rtl_core_vectors_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl TIMEOUT 1800)
+
+# The atmd CLI's RTL commands (regress, loop, bench, and the RTL part of the
+# demo) link the Verilated core; a build without the benches has none.
+add_library(atmd_rtl_commands STATIC ${CMAKE_SOURCE_DIR}/app/rtl/rtl_commands.cpp)
+target_link_libraries(atmd_rtl_commands PUBLIC atmd_rtl_core atmd_golden PRIVATE atmd_warnings)
+target_include_directories(atmd_rtl_commands PRIVATE ${CMAKE_SOURCE_DIR}/app)
+# verilated_types.h has an unused parameter; not ours to fix.
+target_compile_options(atmd_rtl_commands PRIVATE -Wno-unused-parameter)
+target_link_libraries(atmd PRIVATE atmd_rtl_commands)
+target_compile_definitions(atmd PRIVATE ATMD_WITH_RTL)
