@@ -8,8 +8,8 @@
 `default_nettype none
 
 module atmd_integrator #(
-  parameter int unsigned IN_W = 48,
-  parameter int unsigned IN_F = 44
+  parameter int IN_W = 48,
+  parameter int IN_F = 44
 ) (
   input  logic                   clk_i,
   input  logic                   rst_ni,
@@ -20,8 +20,8 @@ module atmd_integrator #(
   output logic signed [55:0]     y_o      // Q10.46: this period's output
 );
 
-  localparam int unsigned AccW = 108;
-  localparam int unsigned Align = 46 - IN_F;  // g x has 47 + IN_F fraction bits, p y has 93
+  localparam int AccW = 108;
+  localparam int Align = 46 - IN_F;  // g x has 47 + IN_F fraction bits, p y has 93
 
   localparam logic signed [AccW-1:0] Max = (AccW'(1) <<< 55) - AccW'(1);
   localparam logic signed [AccW-1:0] Min = -(AccW'(1) <<< 55);

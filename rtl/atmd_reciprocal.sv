@@ -11,8 +11,8 @@
 `default_nettype none
 
 module atmd_reciprocal #(
-  parameter int unsigned W = 64,
-  parameter int unsigned F = 44
+  parameter int W = 64,
+  parameter int F = 44
 ) (
   input  logic signed [W-1:0] x_i,
   output logic signed [W-1:0] y_o,
@@ -21,7 +21,7 @@ module atmd_reciprocal #(
 
   localparam logic [W-1:0] Max = {1'b0, {(W - 1){1'b1}}};
 
-  localparam int unsigned WideW = 128;
+  localparam int WideW = 128;
 
   // Seeds round(2^15 * 128 / (129 + 2 i)), the HLS model's table (generated
   // from the same formula; Yosys 0.23 reads neither constant functions with
