@@ -14,6 +14,7 @@ packages=(
   libsystemc-dev           # sc_fixed: oracle for the fixed-point type tests
   verilator iverilog       # RTL simulation (two independent simulators)
   yosys nextpnr-ice40 fpga-icestorm  # synthesis, iCE40 place and route
+  python3                  # scripts/synth/ (wrapper generator, report)
   gnuplot-nox              # PNG plots of the scenarios
   clang libclang-rt-14-dev clang-format  # sanitizers, libFuzzer, formatting
 )
