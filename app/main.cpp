@@ -118,10 +118,11 @@ int main(int argc, char** argv) {
   bool rtl_real = false;
   double rtl_sweep = 60.0;
   auto* rtl = app.add_subcommand(
-      "rtl", "the Verilated RTL core: regress (bit accuracy) | loop (RTL in the loop) | bench");
-  rtl->add_option("action", rtl_action, "regress, loop or bench")
+      "rtl",
+      "the RTL core: regress (Verilator bit accuracy) | loop (RTL in the loop) | bench | icarus");
+  rtl->add_option("action", rtl_action, "regress, loop, bench or icarus")
       ->required()
-      ->check(CLI::IsMember({"regress", "loop", "bench"}));
+      ->check(CLI::IsMember({"regress", "loop", "bench", "icarus"}));
   rtl->add_option("--scenarios", rtl_which,
                   "ci, long (all, >= 10 M periods) or names, comma-separated")
       ->capture_default_str();

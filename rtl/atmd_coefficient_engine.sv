@@ -41,8 +41,8 @@ module atmd_coefficient_engine (
   `include "atmd_regmap.svh"
   `include "atmd_coefficient_program.svh"
 
-  localparam int unsigned MaxCycles = 3000;  // hls: kEngineMaxCycles
-  localparam int unsigned Scratch = 80;
+  localparam int MaxCycles = 3000;  // hls: kEngineMaxCycles
+  localparam int Scratch = 80;
 
   localparam logic [3:0] OpMul = 4'd0, OpRecip = 4'd1, OpRecipSigned = 4'd2, OpQuant = 4'd3,
                          OpBranchGt = 4'd4, OpBranchLe = 4'd5, OpBranchCfg = 4'd6, OpJump = 4'd7,
@@ -63,8 +63,8 @@ module atmd_coefficient_engine (
   // Round half up to w fraction bits fewer and saturate to n bits, result
   // sign-extended to 128 bits (the AP_RND, AP_SAT assignment).
   function automatic logic signed [127:0] round_sat(input logic signed [127:0] x,
-                                                    input int unsigned drop,
-                                                    input int unsigned n);
+                                                    input int drop,
+                                                    input int n);
     logic signed [127:0] r, hi, lo;
     r = (x + (128'sd1 <<< (drop - 1))) >>> drop;
     hi = (128'sd1 <<< (n - 1)) - 128'sd1;

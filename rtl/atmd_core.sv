@@ -24,7 +24,7 @@
 `include "atmd_regmap_defines.svh"
 
 module atmd_core #(
-  parameter int unsigned Latency = 40  // clocks from strobe to outputs, 2..80
+  parameter int Latency = 40  // clocks from strobe to outputs, 2..80
 ) (
   input  logic               clk_i,
   input  logic               rst_ni,
@@ -119,7 +119,7 @@ module atmd_core #(
   logic signed [23:0] acc_tab_q, acc_abs_q, ref_q;
   logic               update;
 
-  localparam int unsigned LastLatI = Latency - 1;
+  localparam int LastLatI = Latency - 1;
   localparam logic [6:0] LastLat = LastLatI[6:0];
   assign update = busy_q && (lat_q == LastLat) && !restart;
 

@@ -56,7 +56,7 @@ set(ATMD_CORE_RTL
     ${CMAKE_SOURCE_DIR}/rtl/atmd_output_stage.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_fast_path.sv
     ${CMAKE_SOURCE_DIR}/rtl/atmd_coefficient_engine.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_config_check.sv
     ${CMAKE_SOURCE_DIR}/rtl/atmd_axil_regs.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_core.sv)
-add_library(atmd_rtl_core STATIC rtl_core.cpp rtl_regression.cpp)
+add_library(atmd_rtl_core STATIC rtl_core.cpp rtl_regression.cpp sim_vectors.cpp)
 target_link_libraries(atmd_rtl_core PUBLIC atmd_hls_host)
 target_include_directories(atmd_rtl_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 verilate(atmd_rtl_core SOURCES ${ATMD_CORE_RTL} TOP_MODULE atmd_core PREFIX Vatmd_core TRACE_FST
@@ -76,3 +76,17 @@ target_include_directories(atmd_rtl_commands PRIVATE ${CMAKE_SOURCE_DIR}/app)
 target_compile_options(atmd_rtl_commands PRIVATE -Wno-unused-parameter)
 target_link_libraries(atmd PRIVATE atmd_rtl_commands)
 target_compile_definitions(atmd PRIVATE ATMD_WITH_RTL)
+target_compile_definitions(atmd_rtl_commands PRIVATE ATMD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+add_executable(rtl_differential_test rtl_differential_test.cpp)
+target_link_libraries(rtl_differential_test PRIVATE atmd_rtl_core atmd_golden GTest::gtest_main)
+gtest_discover_tests(rtl_differential_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl TIMEOUT 1800)
+
+# Icarus Verilog, the second simulator, on 51 000 periods of the same vectors.
+find_program(IVERILOG iverilog)
+if(IVERILOG)
+  add_test(NAME RtlIcarus.SameVectorsPass
+           COMMAND atmd rtl icarus --scenarios smoke,smoke-events,frequency-steps --periods 17000
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/icarus --no-progress)
+  set_tests_properties(RtlIcarus.SameVectorsPass PROPERTIES LABELS rtl TIMEOUT 1800)
+endif()

@@ -2,6 +2,8 @@
 //   regress  the bit-accuracy regression over vector sets (ci | long | names)
 //   loop     RTL in the loop: attenuation table and the Fig. 20 sweep, against the HLS core
 //   bench    Verilator throughput at the real strobe rate and skipping idle clocks
+//   icarus   the same vectors under Icarus Verilog (testbench/icarus/), timed
+//            against Verilator in the same run
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -23,6 +25,7 @@
 #include "rtl_regression.hpp"
 #include "scenarios/beta_source.hpp"
 #include "sim/closed_loop.hpp"
+#include "sim_vectors.hpp"
 
 namespace atmd {
 
@@ -218,6 +221,90 @@ ScenarioResult rtl_loop_result(const ScenarioContext& ctx, double sweep_s) {
   return r;
 }
 
+namespace {
+
+// Runs a shell command, returns its exit status and output.
+int shell(const std::string& cmd, std::string* out) {
+  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  if (!p) return -1;
+  char buf[4096];
+  while (fgets(buf, sizeof buf, p)) *out += buf;
+  return pclose(p);
+}
+
+}  // namespace
+
+ScenarioResult rtl_icarus_result(const ScenarioContext& ctx, const std::string& which, long periods,
+                                 std::uint64_t seed) {
+  ScenarioResult r;
+  r.name = "rtl_icarus";
+  const std::vector<Job> jobs = jobs_for(which, periods);
+  const std::string src = ATMD_SOURCE_DIR;
+  const auto tb = ctx.out_dir / "atmd_core_tb.vvp";
+  const auto rtl_copy = ctx.out_dir / "icarus_rtl";
+  std::string log;
+  // Icarus 11 re-triggers an always_comb forever when the block assigns a
+  // vector twice and also reads a constant select of it (it puts the whole
+  // vector in the sensitivity); the RTL's blocks are equivalent as always @*
+  // (each reads signals that change after time zero), so Icarus gets that
+  // textual copy.
+  const std::string copy = "rm -rf " + rtl_copy.string() + " && mkdir -p " + rtl_copy.string() +
+                           " && for f in " + src + "/rtl/*.sv; do sed 's/always_comb/always @*/' " +
+                           "\"$f\" > " + rtl_copy.string() + "/$(basename \"$f\"); done";
+  if (shell(copy, &log) != 0) throw InputError("rtl icarus: cannot prepare the sources:\n" + log);
+  const std::string compile = "iverilog -g2012 -I " + src + "/rtl/generated -o " + tb.string() +
+                              " " + rtl_copy.string() + "/*.sv " + src +
+                              "/testbench/icarus/atmd_core_tb.sv";
+  if (shell(compile, &log) != 0) throw InputError("rtl icarus: iverilog failed:\n" + log);
+  std::ostringstream t;
+  t << "Icarus Verilog (second simulator) on the Verilator regression's vectors\n";
+  long total = 0;
+  double t_icarus = 0, t_verilator = 0;
+  bool ok = true;
+  r.summary["scenarios"] = ojson::array();
+  for (const Job& j : jobs) {
+    const atmd_hls::VectorSet set = atmd_hls::generate_vectors(j.scenario, seed, j.periods);
+    const auto file = ctx.out_dir / (j.scenario + ".simvec");
+    atmd_tb::write_sim_vectors(file, set);
+    std::string out;
+    const auto t0 = Clock::now();
+    const int rc = shell("vvp -n " + tb.string() + " +vectors=" + file.string(), &out);
+    const double ti = std::chrono::duration<double>(Clock::now() - t0).count();
+    const auto t1 = Clock::now();
+    const auto res = atmd_tb::run_regression(set);
+    const double tv = std::chrono::duration<double>(Clock::now() - t1).count();
+    const bool pass = rc == 0 && out.find("PASS: " + std::to_string(set.rows.size()) +
+                                          " periods") != std::string::npos;
+    ok = ok && pass && !res.mismatch;
+    total += static_cast<long>(set.rows.size());
+    t_icarus += ti;
+    t_verilator += tv;
+    char line[256];
+    std::snprintf(line, sizeof line, "  %-16s %8zu periods  Icarus %s %.1f s, Verilator %.2f s\n",
+                  j.scenario.c_str(), set.rows.size(), pass ? "PASS" : "FAIL", ti, tv);
+    t << line;
+    if (!pass) t << out;
+    r.summary["scenarios"].push_back({{"scenario", j.scenario},
+                                      {"periods", set.rows.size()},
+                                      {"pass", pass},
+                                      {"icarus_s", ti},
+                                      {"verilator_s", tv}});
+  }
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "  total %ld periods: Icarus %.1f s (%.0f periods/s), Verilator %.2f s (%.0f "
+                "periods/s): Verilator %.0fx faster\n",
+                total, t_icarus, total / t_icarus, t_verilator, total / t_verilator,
+                t_icarus / t_verilator);
+  t << line;
+  r.summary["periods"] = total;
+  r.summary["icarus_s"] = t_icarus;
+  r.summary["verilator_s"] = t_verilator;
+  r.passed = ok;
+  r.text = t.str();
+  return r;
+}
+
 int run_rtl(const CommonOptions& c, const std::string& action, const std::string& which,
             long periods, std::uint64_t seed, bool real_rate, const std::string& fst,
             double sweep_s) {
@@ -226,6 +313,10 @@ int run_rtl(const CommonOptions& c, const std::string& action, const std::string
     return report(c, "rtl regress",
                   {rtl_regression_result(ctx, which, periods, seed, real_rate, fst)});
   if (action == "loop") return report(c, "rtl loop", {rtl_loop_result(ctx, sweep_s)});
+  if (action == "icarus")
+    return report(
+        c, "rtl icarus",
+        {rtl_icarus_result(ctx, which == "ci" ? "smoke,smoke-events" : which, periods, seed)});
   // bench: one vector set, both pacings, side by side, medians of three.
   const long n = periods > 0 ? periods : 20000;
   const atmd_hls::VectorSet set = atmd_hls::generate_vectors("fig20-relative", seed, n);

@@ -210,16 +210,16 @@ std::string regmap_svh() {
     << "// 0x" << hex(kRegConfigBase, 3)
     << " + 4 k); each field starts a word, at bit Cfg<Name>Lsb.\n\n";
   o << "// A module uses only some of the map's names.\n/* verilator lint_off UNUSEDPARAM */\n";
-  o << "localparam int unsigned RegmapVersion = " << kRegmapVersion << ";\n";
+  o << "localparam int RegmapVersion = " << kRegmapVersion << ";\n";
   o << "localparam logic [31:0] RegIdValue = 32'h" << hex(kIdValue, 8) << ";\n";
   for (const StatusRegister& r : status_registers())
     o << "localparam logic [11:0] Reg" << camel(r.name) << "Addr = 12'h" << hex(r.address, 3)
       << ";\n";
   o << "localparam logic [11:0] RegConfigBase = 12'h" << hex(kRegConfigBase, 3) << ";\n";
-  o << "localparam int unsigned CfgWords = " << config_word_count() << ";\n";
-  o << "localparam int unsigned CfgBits = 32 * CfgWords;\n\n";
+  o << "localparam int CfgWords = " << config_word_count() << ";\n";
+  o << "localparam int CfgBits = 32 * CfgWords;\n\n";
   for (const ConfigField& f : config_fields())
-    o << "localparam int unsigned Cfg" << camel(f.name) << "Lsb = " << f.lsb << ";  // " << f.width
+    o << "localparam int Cfg" << camel(f.name) << "Lsb = " << f.lsb << ";  // " << f.width
       << " b " << f.format << ": " << f.doc << "\n";
   // Writable bits per word (the rest read as 0) and the reset values.
   std::vector<std::uint32_t> mask(static_cast<size_t>(config_word_count()), 0);
@@ -341,7 +341,7 @@ std::string coefficient_rom_sv() {
     << "// the input operands. Word: target[37:29] b[28:22] a[21:15] dst[14:8] neg[7]\n"
     << "// mode[6:4] op[3:0].\n\n";
   o << "/* verilator lint_off UNUSEDPARAM */  // for the benches\n"
-    << "localparam int unsigned EngineProgramSize = " << engine::kProgram.size << ";\n"
+    << "localparam int EngineProgramSize = " << engine::kProgram.size << ";\n"
     << "/* verilator lint_on UNUSEDPARAM */\n\n";
   o << "function automatic logic [37:0] engine_rom(input logic [8:0] pc);\n  case (pc)\n";
   for (int k = 0; k < engine::kProgram.size; ++k) {

@@ -4,7 +4,7 @@
 // mode[6:4] op[3:0].
 
 /* verilator lint_off UNUSEDPARAM */  // for the benches
-localparam int unsigned EngineProgramSize = 473;
+localparam int EngineProgramSize = 473;
 /* verilator lint_on UNUSEDPARAM */
 
 function automatic logic [37:0] engine_rom(input logic [8:0] pc);

@@ -1,0 +1,62 @@
+#include "sim_vectors.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+#include "host/pack_config.hpp"
+#include "host/register_map.hpp"
+#include "io/atomic_file.hpp"
+
+namespace atmd_tb {
+
+namespace {
+
+void config_lines(std::ostringstream& o, const atmd_hls::CoreConfig& c) {
+  const auto w = atmd_hls::config_words(c);
+  char b[64];
+  for (size_t k = 0; k < w.size(); ++k) {
+    std::snprintf(b, sizeof b, "W %03x %08x\n",
+                  atmd_hls::kRegConfigBase + 4u * static_cast<unsigned>(k), w[k]);
+    o << b;
+  }
+}
+
+}  // namespace
+
+void write_sim_vectors(const std::filesystem::path& path, const atmd_hls::VectorSet& set) {
+  std::vector<atmd_hls::CoreConfig> packed;
+  for (const auto& c : set.configs)
+    packed.push_back(atmd_hls::pack_config<atmd_hls::DefaultFormats>(c));
+  std::ostringstream o;
+  o << "# atmd-simvec 1\n# scenario: " << set.scenario << "\n";
+  config_lines(o, packed.at(0));
+  char b[64];
+  std::snprintf(b, sizeof b, "W %03x %08x\n", atmd_hls::kRegCtrl,
+                atmd_hls::kCtrlRestart | atmd_hls::kCtrlLoad);
+  o << b;
+  for (const auto& r : set.rows) {
+    if (r.v[atmd_hls::kReset]) {
+      std::snprintf(b, sizeof b, "W %03x %08x\n", atmd_hls::kRegCtrl, atmd_hls::kCtrlRestart);
+      o << b;
+    }
+    if (r.v[atmd_hls::kConfigWrite]) {
+      config_lines(o, packed.at(static_cast<size_t>(r.v[atmd_hls::kConfigId])));
+      std::snprintf(b, sizeof b, "W %03x %08x\n", atmd_hls::kRegCtrl, atmd_hls::kCtrlCommit);
+      o << b;
+    }
+    o << "S";
+    for (int c : {atmd_hls::kAccelTable, atmd_hls::kAccelAbsorber, atmd_hls::kReference}) {
+      std::snprintf(b, sizeof b, " %06x", static_cast<unsigned>(r.v[c]) & 0xFFFFFFu);
+      o << b;
+    }
+    for (int c = atmd_hls::kDac; c < atmd_hls::kFloatDac; ++c) {
+      std::snprintf(b, sizeof b, " %llx", static_cast<unsigned long long>(r.v[c]));
+      o << b;
+    }
+    o << "\n";
+  }
+  o << "E\n";
+  atmd::write_file_atomically(path, o.str());
+}
+
+}  // namespace atmd_tb

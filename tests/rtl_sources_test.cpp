@@ -1,0 +1,56 @@
+// The committed generated sources equal what their one source generates:
+// the engine's ROM (hls/coefficient_program.hpp) and the register map
+// (hls/host/register_map.cpp) in rtl/generated/, and the README's register
+// table. Run `atmd rtl-generate` after changing either source.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "host/register_map.hpp"
+
+namespace atmd_hls {
+namespace {
+
+std::string read(const std::string& rel) {
+  std::ifstream f(std::string(ATMD_SOURCE_DIR) + "/" + rel, std::ios::binary);
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+TEST(RtlSources, GeneratedFilesAreUpToDate) {
+  EXPECT_EQ(read("rtl/generated/atmd_regmap.svh"), regmap_svh()) << "run atmd rtl-generate";
+  EXPECT_EQ(read("rtl/generated/atmd_regmap_defines.svh"), regmap_defines_svh());
+  EXPECT_EQ(read("rtl/generated/atmd_regs.h"), regmap_c_header());
+  EXPECT_EQ(read("rtl/generated/atmd_coefficient_program.svh"), coefficient_rom_sv());
+}
+
+TEST(RtlSources, ReadmeRegisterTableIsUpToDate) {
+  const std::string readme = read("README.md");
+  const std::string begin = "<!-- regmap:begin -->\n", end = "<!-- regmap:end -->";
+  const size_t b = readme.find(begin), e = readme.find(end);
+  ASSERT_NE(b, std::string::npos);
+  ASSERT_NE(e, std::string::npos);
+  EXPECT_EQ(readme.substr(b + begin.size(), e - b - begin.size()), regmap_markdown());
+}
+
+// The map itself: fields do not overlap, addresses are word-aligned and
+// inside the configuration window, every field's bits are within its words.
+TEST(RtlSources, RegisterMapIsConsistent) {
+  int next_word = 0;
+  for (const ConfigField& f : config_fields()) {
+    EXPECT_EQ(f.address % 4, 0u) << f.name;
+    EXPECT_EQ(static_cast<int>((f.address - kRegConfigBase) / 4), next_word) << f.name;
+    EXPECT_EQ(f.lsb, 32 * next_word) << f.name;
+    EXPECT_GE(f.width, 1);
+    EXPECT_LE(f.width, 64);
+    next_word += (f.width + 31) / 32;
+  }
+  EXPECT_EQ(next_word, config_word_count());
+  EXPECT_LT(kRegConfigBase + 4u * static_cast<unsigned>(config_word_count()), 0x1000u);
+  for (const StatusRegister& r : status_registers()) EXPECT_LT(r.address, kRegConfigBase) << r.name;
+}
+
+}  // namespace
+}  // namespace atmd_hls
