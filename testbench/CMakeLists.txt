@@ -90,3 +90,10 @@ if(IVERILOG)
                    --out ${CMAKE_CURRENT_BINARY_DIR}/icarus --no-progress)
   set_tests_properties(RtlIcarus.SameVectorsPass PROPERTIES LABELS rtl TIMEOUT 1800)
 endif()
+
+# The soak (scripts/soak.sh), not in CI: its own model with Latency = 2.
+add_executable(atmd-soak EXCLUDE_FROM_ALL soak_main.cpp rtl_core.cpp)
+target_link_libraries(atmd-soak PRIVATE atmd_hls_host atmd_golden Threads::Threads)
+target_include_directories(atmd-soak PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+verilate(atmd-soak SOURCES ${ATMD_CORE_RTL} TOP_MODULE atmd_core PREFIX Vatmd_core TRACE_FST
+         VERILATOR_ARGS ${ATMD_VERILATOR_ARGS} ${ATMD_RTL_INCLUDE} -O3 -GLatency=2)
