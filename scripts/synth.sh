@@ -14,6 +14,7 @@
 #   --files "F ..."    RTL files; default rtl/*.sv (or SYNTH_FILES), included
 #                      files from rtl/ and rtl/generated/ (or SYNTH_INCDIRS)
 #   --no-ice40 / --no-xilinx   skip one flow
+#   --out DIR          outputs there instead of build/synth/
 #   --reuse            report (and --check / --update-baseline) the last run's
 #                      outputs in build/synth/ without synthesizing again
 #
@@ -26,6 +27,7 @@ py=/usr/bin/python3
 mode=run
 blocks=0
 reuse=0
+out_arg=build/synth
 do_ice40=1
 do_xilinx=1
 if [ -f rtl/atmd_core.sv ]; then top_default=atmd_core; else top_default=atmd_fast_path; fi
@@ -39,9 +41,10 @@ while [ $# -gt 0 ]; do
     --reuse) reuse=1 ;;
     --top) tops=$2; shift ;;
     --files) files=$2; shift ;;
+    --out) out_arg=$2; shift ;;
     --no-ice40) do_ice40=0 ;;
     --no-xilinx) do_xilinx=0 ;;
-    -h|--help) sed -n '2,20p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,21p' "$0"; exit 0 ;;
     *) echo "synth.sh: unknown argument '$1'" >&2; exit 2 ;;
   esac
   shift
@@ -57,8 +60,8 @@ for tool in yosys nextpnr-ice40; do
   command -v "$tool" >/dev/null || { echo "synth.sh: $tool missing (bash scripts/setup.sh)" >&2; exit 2; }
 done
 
-out=$root/build/synth
-mkdir -p "$out"
+mkdir -p "$out_arg"
+out=$(realpath "$out_arg")
 start=$(date +%s)
 
 # synth_ice40's coarse stage without the ice40_dsp pass: Yosys 0.23's
@@ -206,5 +209,5 @@ fi
 # Wall time depends on the machine's load; the tools' CPU time less so.
 times > "$out/times.txt"  # not in a subshell: it must see this shell's children
 cpu=$(tail -1 "$out/times.txt")
-echo "synth: done in $(( $(date +%s) - start )) s wall, tools' CPU user/sys ${cpu} (logs in build/synth/)"
+echo "synth: done in $(( $(date +%s) - start )) s wall, tools' CPU user/sys ${cpu} (logs in ${out#$root/}/)"
 exit $rc
