@@ -22,6 +22,7 @@ ScenarioResult rtl_regression_result(const ScenarioContext& ctx, const std::stri
                                      long periods, std::uint64_t seed, bool real_rate,
                                      const std::string& fst);
 ScenarioResult rtl_loop_result(const ScenarioContext& ctx, double sweep_s);
+ScenarioResult rtl_resources_result();
 ScenarioResult rtl_icarus_result(const ScenarioContext& ctx, const std::string& which, long periods,
                                  std::uint64_t seed);
 

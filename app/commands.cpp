@@ -129,6 +129,7 @@ int run_demo(const CommonOptions& c) {
   if (ctx.progress) std::fprintf(stderr, "[rtl] Verilator regression and RTL in the loop\n");
   rs.push_back(rtl_regression_result(ctx, "ci", 0, 1, false, ""));
   rs.push_back(rtl_loop_result(ctx, 60.0));
+  rs.push_back(rtl_resources_result());
 #endif
   const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ScenarioResult tail;

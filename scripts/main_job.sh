@@ -1,10 +1,16 @@
 #!/usr/bin/env bash
 # The main job, end to end on a fresh Debian machine: install the packages,
-# build, and run every scenario of the golden model (CSV, PNG and report.txt
-# in out/, summary on stdout). Extra arguments go to `atmd demo` (e.g. --json).
+# build, generate vector sets from the golden model, then `atmd demo`: every
+# scenario of the golden model, the HLS core against the float one, the
+# Verilator regression of the RTL against the HLS model, the RTL in the loop
+# (attenuation table 45-55 Hz and the Fig. 20 sweep) and the synthesis
+# figures; CSV, PNG and report.txt in out/, the summary on stdout (--json for
+# a machine-readable one). Extra arguments go to `atmd demo`.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cmake --preset release
 cmake --build --preset release -j"$(nproc)"
+./build/release/app/atmd vectors generate smoke smoke-events fig20-relative frequency-steps \
+  --periods 100000 --out out/vectors --no-progress >&2
 exec ./build/release/app/atmd demo --out out "$@"

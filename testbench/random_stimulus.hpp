@@ -83,6 +83,7 @@ inline void fill(atmd_hls::VectorRow& r, const atmd_hls::CoreOutputs& o,
 struct SeedStats {
   long periods = 0, writes = 0, rejected = 0, restarts = 0;
   long in_range_periods = 0, in_range_flags = 0;  // math_error with in-range inputs
+  std::string first_flag;
   double max_abs_x = 0;  // |x'| of both channels in those periods [FS]
 };
 
@@ -103,6 +104,7 @@ inline std::string run_seed(std::uint64_t seed, long periods, SeedStats& s,
   double f = 45.0 + 10.0 * std::uniform_real_distribution<double>(0, 1)(rng), phase = 0;
   int mode = 0;
   bool nominal = true;  // the configuration in force is the base one
+  bool clean = true;    // since the last restart: nominal and in-range only (flags are sticky)
   for (long n = 0; n < periods; ++n) {
     if (n % mode_periods == 0) {
       mode = static_cast<int>(rng() % 4);
@@ -124,6 +126,16 @@ inline std::string run_seed(std::uint64_t seed, long periods, SeedStats& s,
       in.accel_absorber = code(4 * amp * std::sin(phase + 1.1) + 1e-3 * noise(rng));
       in.reference = code(0.8 * ref + (mode == 1 ? 0.08 * noise(rng) : 0.0));
     }
+    // A restart acts before the period, a configuration write after its
+    // outputs: restart first, as the vectors order them (a RESTART clears a
+    // pending COMMIT).
+    if (rng() % 20000 == 0) {
+      const CoreConfig keep = st->cfg;
+      atmd_hls::core_reset(keep, *st);
+      rtl.restart();
+      ++s.restarts;
+      clean = nominal;
+    }
     CoreConfig write = base;
     if (rng() % 1500 == 0) {
       // Half the writes put the nominal configuration back.
@@ -134,12 +146,6 @@ inline std::string run_seed(std::uint64_t seed, long periods, SeedStats& s,
       rtl.commit(write);
       ++s.writes;
       s.rejected += atmd_hls::config_valid(write) ? 0 : 1;
-    }
-    if (rng() % 20000 == 0) {
-      const CoreConfig keep = st->cfg;
-      atmd_hls::core_reset(keep, *st);
-      rtl.restart();
-      ++s.restarts;
     }
     atmd_hls::CoreOutputs o{};
     atmd_hls::CoreStatus status{};
@@ -155,12 +161,16 @@ inline std::string run_seed(std::uint64_t seed, long periods, SeedStats& s,
                atmd_hls::vector_columns()[static_cast<size_t>(c)] + ": HLS " +
                std::to_string(want.v[c]) + ", RTL " + std::to_string(got.v[c]);
     }
-    if (mode <= 1 && nominal) {  // in-range inputs, nominal configuration: no overflow
+    if (mode > 1 || !nominal) clean = false;
+    if (clean) {  // in-range inputs, nominal configuration since the restart: no overflow
       ++s.in_range_periods;
-      s.in_range_flags += status.math_error ? 1 : 0;
+      if (status.math_error && s.in_range_flags++ == 0)
+        s.first_flag = "seed " + std::to_string(seed) + " period " + std::to_string(n) + " mode " +
+                       std::to_string(mode) + " fe " + std::to_string(t.fe.to_double()) +
+                       " valid " + std::to_string(t.fe_valid);
+      s.max_abs_x = std::max(
+          {s.max_abs_x, std::abs(t.table.x.to_double()), std::abs(t.absorber.x.to_double())});
     }
-    s.max_abs_x = std::max(
-        {s.max_abs_x, std::abs(t.table.x.to_double()), std::abs(t.absorber.x.to_double())});
   }
   return "";
 }

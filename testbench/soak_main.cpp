@@ -45,6 +45,7 @@ int main(int argc, char** argv) {
       all.in_range_periods += s.in_range_periods;
       all.in_range_flags += s.in_range_flags;
       all.max_abs_x = std::max(all.max_abs_x, s.max_abs_x);
+      if (all.first_flag.empty()) all.first_flag = s.first_flag;
       if (!m.empty()) failure = m;
       const double dt =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -59,10 +60,13 @@ int main(int argc, char** argv) {
   const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf(
       "soak: %ld periods (%.1f min of operation) in %.0f s, %s; %ld config writes (%ld invalid, "
-      "rejected), %ld restarts; in-range periods (nominal configuration) %ld with %ld math-error flags; "
+      "rejected), %ld restarts; in-range periods (nominal configuration and in-range inputs since "
+      "the last restart) %ld with %ld math-error "
+      "flags; "
       "max |x'| %.3f FS (Q10.46 limit 512)\n",
       all.periods, all.periods * 20e-6 / 60, dt, failure.empty() ? "0 mismatches" : failure.c_str(),
       all.writes, all.rejected, all.restarts, all.in_range_periods, all.in_range_flags,
       all.max_abs_x);
+  if (!all.first_flag.empty()) std::printf("first in-range flag: %s\n", all.first_flag.c_str());
   return failure.empty() && all.in_range_flags == 0 ? 0 : 1;
 }

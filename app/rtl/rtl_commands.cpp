@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -217,6 +218,38 @@ ScenarioResult rtl_loop_result(const ScenarioContext& ctx, double sweep_s) {
   r.summary["sweep_differences"] = dac_diff;
   r.summary["sweep_i_peak_a"] = sweep_i_peak;
   r.passed = differing == 0 && dac_diff == 0 && worst >= 60.0;
+  r.text = t.str();
+  return r;
+}
+
+ScenarioResult rtl_resources_result() {
+  ScenarioResult r;
+  r.name = "synthesis";
+  const std::string path = std::string(ATMD_SOURCE_DIR) + "/scripts/synth/baseline.json";
+  std::ifstream f(path);
+  if (!f) throw InputError(path + ": cannot read the synthesis baseline");
+  ojson b;
+  try {
+    b = ojson::parse(f);
+  } catch (const std::exception& e) {
+    throw InputError(path + ": " + e.what());
+  }
+  std::ostringstream t;
+  t << "Synthesis (the recorded baseline, " << path
+    << "; bash scripts/synth.sh runs it again, ~30 min)\n";
+  for (const auto& [top, v] : b.items()) {
+    const ojson& c = v.at("counts");
+    auto n = [&](const char* k) { return c.contains(k) ? c.at(k).dump() : std::string("-"); };
+    t << "  " << top << ": Xilinx 7-series LUT " << n("xilinx.LUT") << ", FF " << n("xilinx.FF")
+      << ", DSP48 " << n("xilinx.DSP48") << ", BRAM " << n("xilinx.BRAM") << "; iCE40 UP5K "
+      << (v.value("fits_up5k", false) ? "fits" : "does not fit") << " ("
+      << n("ice40.pnr.ICESTORM_LC") << " LCs of 5280, " << n("ice40.pnr.ICESTORM_DSP")
+      << " MAC16 of 8)";
+    if (v.contains("fmax_mhz") && !v.at("fmax_mhz").is_null())
+      t << ", fmax " << v.at("fmax_mhz").dump() << " MHz";
+    t << "\n";
+    r.summary[top] = v;
+  }
   r.text = t.str();
   return r;
 }
