@@ -19,6 +19,8 @@ verilate(rtl_blocks_test SOURCES ${CMAKE_SOURCE_DIR}/rtl/atmd_reciprocal.sv
 verilate(rtl_blocks_test SOURCES ${CMAKE_SOURCE_DIR}/rtl/atmd_reciprocal.sv
          TOP_MODULE atmd_reciprocal PREFIX Vatmd_reciprocal_div
          VERILATOR_ARGS ${ATMD_VERILATOR_ARGS} -GW=64 -GF=38)
+verilate(rtl_blocks_test SOURCES ${CMAKE_SOURCE_DIR}/rtl/atmd_strobe.sv
+         TOP_MODULE atmd_strobe PREFIX Vatmd_strobe VERILATOR_ARGS ${ATMD_VERILATOR_ARGS})
 gtest_discover_tests(rtl_blocks_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl)
 
 add_executable(rtl_fast_path_test rtl_fast_path_test.cpp)
@@ -56,11 +58,16 @@ set(ATMD_CORE_RTL
     ${CMAKE_SOURCE_DIR}/rtl/atmd_output_stage.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_fast_path.sv
     ${CMAKE_SOURCE_DIR}/rtl/atmd_coefficient_engine.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_config_check.sv
     ${CMAKE_SOURCE_DIR}/rtl/atmd_axil_regs.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_core.sv)
+option(ATMD_RTL_COVERAGE "Verilate the core with line and toggle coverage (scripts/rtl_coverage.sh)" OFF)
+set(ATMD_CORE_COVERAGE)
+if(ATMD_RTL_COVERAGE)
+  set(ATMD_CORE_COVERAGE --coverage-line --coverage-toggle)
+endif()
 add_library(atmd_rtl_core STATIC rtl_core.cpp rtl_regression.cpp sim_vectors.cpp)
 target_link_libraries(atmd_rtl_core PUBLIC atmd_hls_host)
 target_include_directories(atmd_rtl_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 verilate(atmd_rtl_core SOURCES ${ATMD_CORE_RTL} TOP_MODULE atmd_core PREFIX Vatmd_core TRACE_FST
-         VERILATOR_ARGS ${ATMD_VERILATOR_ARGS} ${ATMD_RTL_INCLUDE} -O3)
+         VERILATOR_ARGS ${ATMD_VERILATOR_ARGS} ${ATMD_RTL_INCLUDE} -O3 ${ATMD_CORE_COVERAGE})
 
 add_executable(rtl_core_vectors_test rtl_core_vectors_test.cpp)
 target_link_libraries(rtl_core_vectors_test PRIVATE atmd_rtl_core GTest::gtest_main)

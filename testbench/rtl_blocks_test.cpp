@@ -13,6 +13,7 @@
 #include "Vatmd_lowpass.h"
 #include "Vatmd_reciprocal_div.h"
 #include "Vatmd_reciprocal_slow.h"
+#include "Vatmd_strobe.h"
 #include "atmd_core.hpp"
 #include "host/pack_config.hpp"
 #include "verilated.h"
@@ -204,6 +205,37 @@ TEST(RtlBlocks, ReciprocalMatchesHlsInBothFormats) {
   Vatmd_reciprocal_div div(ctx.get());
   typedef ap_fixed<64, 26, AP_RND, AP_SAT> div_t;  // the period meter's
   EXPECT_EQ((reciprocal_mismatches<Vatmd_reciprocal_div, div_t>(div, rng, 300000)), 0);
+}
+
+}  // namespace
+
+namespace {
+
+// One strobe every 800 clocks at the defaults (40 MHz, 50 kHz), none while
+// disabled, and the count restarts on enable.
+TEST(RtlBlocks, StrobeEvery800Clocks) {
+  Vatmd_strobe s;
+  s.clk_i = 0;
+  s.enable_i = 0;
+  s.rst_ni = 1;
+  s.eval();
+  s.rst_ni = 0;
+  s.eval();
+  s.rst_ni = 1;
+  s.eval();
+  long last = -1, strobes = 0, bad = 0;
+  for (long n = 0; n < 100000; ++n) {
+    s.enable_i = n >= 1000 && !(n >= 50000 && n < 50500);
+    atmd_tb::clock(s);
+    if (!s.strobe_o) continue;
+    if (n <= 1000 || (n > 50000 && n <= 50500)) ++bad;  // disabled
+    const bool across_pause = last < 50000 && n > 50000;
+    if (last >= 0 && !across_pause && n - last != 800) ++bad;
+    last = n;
+    ++strobes;
+  }
+  EXPECT_EQ(bad, 0);
+  EXPECT_GE(strobes, 120);  // (49 000 + 49 500) / 800 = 123, less the restart
 }
 
 }  // namespace

@@ -2,8 +2,16 @@
 
 #include <verilated.h>
 #include <verilated_fst_c.h>
+#if VM_COVERAGE
+#include <verilated_cov.h>
+#endif
 
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdlib>
 #include <stdexcept>
+#include <string>
 
 #include "host/register_map.hpp"
 #include "verilator_harness.hpp"
@@ -35,6 +43,16 @@ RtlCore::RtlCore(Pacing pacing)
 RtlCore::~RtlCore() {
   stop_trace();
   m_->final();
+#if VM_COVERAGE
+  // Line and toggle coverage (the ATMD_RTL_COVERAGE build): one file per
+  // model instance, merged by verilator_coverage (scripts/rtl_coverage.sh).
+  if (const char* dir = std::getenv("ATMD_COVERAGE_DIR")) {
+    static std::atomic<int> serial{0};
+    const std::string path = std::string(dir) + "/cov_" + std::to_string(::getpid()) + "_" +
+                             std::to_string(serial++) + ".dat";
+    ctx_->coveragep()->write(path.c_str());
+  }
+#endif
 }
 
 void RtlCore::tick() {
