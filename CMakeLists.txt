@@ -11,11 +11,22 @@ endif()
 
 option(ATMD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ATMD_BUILD_TESTS "Build the unit tests" ON)
+option(ATMD_BUILD_RTL_BENCHES "Build the Verilator benches (testbench/) with the tests" ON)
+option(ATMD_FIXED_POINT_TEST "Build tests/fixed_point_test.cpp (the longest compile by far)" ON)
 
 include(cmake/Warnings.cmake)
 if(ATMD_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
-  add_link_options(-fsanitize=address,undefined)
+  # UBSan is fatal (-fno-sanitize-recover): a report must fail the test, not scroll by.
+  # GCC leaves float-cast-overflow out of "undefined" (clang includes it); a double
+  # beyond an integer's range converted to it is exactly what bad input produces.
+  set(ATMD_SANITIZERS address,undefined,float-cast-overflow)
+  add_compile_options(-fsanitize=${ATMD_SANITIZERS} -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${ATMD_SANITIZERS})
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # GCC's flow analysis gives false positives on instrumented code (std::regex, std::function).
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -31,5 +42,7 @@ if(ATMD_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
-  add_subdirectory(testbench)
+  if(ATMD_BUILD_RTL_BENCHES)
+    add_subdirectory(testbench)
+  endif()
 endif()

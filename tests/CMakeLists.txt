@@ -1,6 +1,9 @@
 # One GoogleTest executable per test file; ctest discovers every case.
 include(GoogleTest)
 file(GLOB ATMD_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+if(NOT ATMD_FIXED_POINT_TEST)
+  list(FILTER ATMD_TEST_SOURCES EXCLUDE REGEX "/fixed_point_test\\.cpp$")
+endif()
 foreach(src IN LISTS ATMD_TEST_SOURCES)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
