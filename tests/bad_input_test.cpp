@@ -272,6 +272,11 @@ TEST_F(BadVectors, TruncatedHeaderOrBody) {
 TEST_F(BadVectors, WrongHeaderLines) {
   EXPECT_STARTS_WITH(error_with(2, "# scenery: smoke"), at(2) + ": expected '# scenario: ...'");
   EXPECT_STARTS_WITH(error_with(3, "# seed: -1"), at(3) + ": seed: not an unsigned integer");
+  // "\r\r\n": the reader drops one '\r', the other would be written back (fuzz_vectors).
+  EXPECT_STARTS_WITH(error_with(2, "# scenario: smoke\r\r"),
+                     at(2) + ": scenario: control character in the value");
+  EXPECT_STARTS_WITH(error_with(4, "# generator: atmd\t0.1"),
+                     at(4) + ": generator: control character in the value");
   EXPECT_STARTS_WITH(error_with(kConfigLine, "# config 1: {}"),
                      at(kConfigLine) + ": config lines must be numbered 0, 1, ... in order");
   EXPECT_STARTS_WITH(error_with(kHeaderLine, "n,reset,config_write,config_id,oops"),

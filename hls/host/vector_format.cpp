@@ -130,6 +130,11 @@ VectorSet parse_vectors(const std::string& text, const std::string& src) {
     if (!next()) fail(src, ln + 1, "truncated header: expected '# " + key + ": ...'");
     const std::string p = "# " + key + ": ";
     if (line.rfind(p, 0) != 0) fail(src, ln, "expected '# " + key + ": ...'");
+    // A control character (a second '\r' of "\r\r\n", say) would be written back
+    // as part of the line and read differently (fuzz/fuzz_vectors round trip).
+    for (const char ch : line)
+      if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f)
+        fail(src, ln, key + ": control character in the value");
     return line.substr(p.size());
   };
   if (!next() || line.empty()) fail(src, 1, "empty file");
