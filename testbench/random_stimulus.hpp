@@ -15,6 +15,7 @@
 #include "host/config_perturbation.hpp"
 #include "host/pack_config.hpp"
 #include "host/register_map.hpp"
+#include "host/vector_scenarios.hpp"
 #include "rtl_core.hpp"
 #include "sim/loop_setup.hpp"
 
@@ -49,35 +50,6 @@ inline CoreConfig random_write(const CoreConfig& base, std::mt19937_64& rng) {
   }
   c.enable = (rng() % 8) != 0;
   return c;
-}
-
-inline void fill(atmd_hls::VectorRow& r, const atmd_hls::CoreOutputs& o,
-                 const atmd_hls::CoreStatus& st, const atmd_hls::CoreTrace& t) {
-  using namespace atmd_hls;
-  r.v[kDac] = o.dac;
-  r.v[kActive] = o.active;
-  r.v[kLimited] = st.limited;
-  r.v[kDacSaturated] = st.dac_saturated;
-  r.v[kAdcClip] = st.adc_clip;
-  r.v[kRefLost] = st.ref_lost;
-  r.v[kFeValid] = st.fe_valid;
-  r.v[kConfigRejected] = st.config_rejected;
-  r.v[kMathError] = st.math_error;
-  r.v[kFe] = atmd_raw(t.fe);
-  r.v[kPeriod] = atmd_raw(t.period);
-  r.v[kA1] = atmd_raw(t.table.a);
-  r.v[kV1] = atmd_raw(t.table.v);
-  r.v[kX1] = atmd_raw(t.table.x);
-  r.v[kA2] = atmd_raw(t.absorber.a);
-  r.v[kV2] = atmd_raw(t.absorber.v);
-  r.v[kX2] = atmd_raw(t.absorber.x);
-  r.v[kGamma] = atmd_raw(t.gamma_n);
-  r.v[kBeta] = atmd_raw(t.beta_n);
-  r.v[kGp] = atmd_raw(t.g_p);
-  r.v[kGv] = atmd_raw(t.g_v);
-  r.v[kForce] = atmd_raw(t.force_cmd);
-  r.v[kCommand] = atmd_raw(t.command);
-  r.v[kRamp] = atmd_raw(t.ramp);
 }
 
 struct SeedStats {
@@ -152,7 +124,7 @@ inline std::string run_seed(std::uint64_t seed, long periods, SeedStats& s,
     atmd_hls::CoreTrace t{};
     atmd_hls::core_step(in, write, o, status, t, *st);
     atmd_hls::VectorRow want{}, got{};
-    fill(want, o, status, t);
+    atmd_hls::fill_expected(want, o, status, t);
     rtl.step(in.accel_table, in.accel_absorber, in.reference, got);
     ++s.periods;
     for (int c = atmd_hls::kDac; c < atmd_hls::kFloatDac; ++c) {

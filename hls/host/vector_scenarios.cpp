@@ -115,9 +115,12 @@ Plan plan_for(const std::string& name) {
 std::int64_t raw(const auto& x) { return static_cast<std::int64_t>(atmd_raw(x)); }
 
 void fill_outputs(VectorRow& r, const HlsControllerPort& h) {
-  const CoreOutputs& o = h.outputs();
-  const CoreStatus& st = h.status();
-  const CoreTrace& t = h.trace();
+  fill_expected(r, h.outputs(), h.status(), h.trace());
+}
+
+}  // namespace
+
+void fill_expected(VectorRow& r, const CoreOutputs& o, const CoreStatus& st, const CoreTrace& t) {
   r.v[kDac] = o.dac;
   r.v[kActive] = o.active;
   r.v[kLimited] = st.limited;
@@ -143,8 +146,6 @@ void fill_outputs(VectorRow& r, const HlsControllerPort& h) {
   r.v[kCommand] = raw(t.command);
   r.v[kRamp] = raw(t.ramp);
 }
-
-}  // namespace
 
 const std::vector<VectorScenario>& vector_scenarios() {
   static const std::vector<VectorScenario> v = {

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "atmd_core.hpp"
 #include "host/vector_format.hpp"
 
 namespace atmd_hls {
@@ -20,6 +21,10 @@ struct VectorScenario {
 };
 
 const std::vector<VectorScenario>& vector_scenarios();
+
+// A period's outputs and trace of the core into a row's expected columns
+// (dac .. ramp), as raw bits.
+void fill_expected(VectorRow& r, const CoreOutputs& o, const CoreStatus& st, const CoreTrace& t);
 
 // periods <= 0: the scenario's default length. Throws atmd::InputError for an
 // unknown name.
