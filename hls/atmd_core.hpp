@@ -4,7 +4,8 @@
 // intermediate on the trace.
 //
 //   in.accel_* (24 bit) -> lowpass -> integrate -> integrate   per channel
-//   in.reference -> period_meter -> fe ---------+
+//   in.accel_* -> sensor_monitor (clip, stuck) -> fault closes the window
+//   in.reference -> reference_prefilter -> period_meter -> fe --+
 //            slow path on each new fe or config: the coefficient engine
 //            (coefficient_engine.hpp) runs the program of coefficients,
 //            chain_model, stability_guard, scheduler -> pending set, swapped
@@ -23,7 +24,9 @@
 #include "lowpass.hpp"
 #include "output_stage.hpp"
 #include "period_meter.hpp"
+#include "reference_prefilter.hpp"
 #include "scheduler.hpp"
+#include "sensor_monitor.hpp"
 
 namespace atmd_hls {
 
@@ -61,7 +64,9 @@ struct CoreOutputs {
 struct CoreStatus {
   bool limited;  // current limit clipped the command
   bool dac_saturated;
-  bool adc_clip;  // an accelerometer code on a rail
+  bool adc_clip;      // an accelerometer code on a rail
+  bool sensor_stuck;  // an accelerometer code unchanged for sensor_stuck_periods
+  bool sensor_fault;  // clip or stuck, or held after one: window closed
   bool ref_lost;
   bool fe_valid;
   bool config_rejected;  // the last config write was invalid and not applied
@@ -71,7 +76,9 @@ struct CoreStatus {
 template <class F>
 struct CoreStateT {
   CoreConfigT<F> cfg;  // the configuration in force
+  ReferencePrefilterState prefilter;
   PeriodMeterState<F> meter;
+  SensorMonitorState sensors;
   LowpassState<F> lpf[2];
   typename F::integ_t vel[2], pos[2];
   bool window_on;
@@ -95,7 +102,8 @@ bool config_valid(const CoreConfigT<F>& c) {
          c.window_hysteresis >= c.window_edge_tol && c.ramp_step > 0 && c.limit > 0 &&
          c.lpf_k_min > 0 && c.lpf_k_max > c.lpf_k_min && c.hpf_x > 0 && c.hpf_x < S(1) &&
          c.m1_n > 0 && c.k1_n > 0 && c.c1_n >= 0 && c.c2_n >= 0 && c.sigma_n >= 0 && c.amp_dc > 0 &&
-         c.tau_n >= 0 && c.wac_n >= 0 && c.ref_hysteresis >= 0;
+         c.tau_n >= 0 && c.wac_n >= 0 && c.ref_hysteresis >= 0 && c.ref_prefilter_shift <= 12 &&
+         c.sensor_stuck_periods >= 16 && c.sensor_hold_periods >= 1;
 }
 
 // The slow path as structured code: the specification the engine's program
@@ -128,7 +136,9 @@ CoefficientSet<F> compute_coefficients(const typename F::freq_t& fe, const CoreC
 template <class F>
 void core_reset(const CoreConfigT<F>& cfg, CoreStateT<F>& st) {
   st.cfg = cfg;
+  reference_prefilter_reset(st.prefilter);
   period_meter_reset(st.meter);
+  sensor_monitor_reset(st.sensors);
   for (int k = 0; k < 2; ++k) {
     lowpass_reset(st.lpf[k]);
     st.vel[k] = 0;
@@ -147,16 +157,21 @@ void core_step(const CoreInputs& in, const CoreConfigT<F>& cfg_in, CoreOutputs& 
                CoreStatus& status, CoreTraceT<F>& tr, CoreStateT<F>& st) {
 #pragma HLS INLINE
   typedef typename F::adc_t A;
-  // Swap at the period boundary, before any sample of this period is used.
-  if (st.countdown > 0 && --st.countdown == 0) st.active = st.pending;
   const CoreConfigT<F>& cfg = st.cfg;
+  // Swap at the period boundary, before any sample of this period is used;
+  // while the output is on, only a set for a frequency inside the window.
+  if (st.countdown > 0 && --st.countdown == 0 &&
+      (st.ramp == 0 || window_admits<F>(st.pending.fe, cfg)))
+    st.active = st.pending;
 
   const A a1 = atmd_from_raw<A>(in.accel_table);
   const A a2 = atmd_from_raw<A>(in.accel_absorber);
   const A r = atmd_from_raw<A>(in.reference);
-  const int32_t rail_hi = (1 << 23) - 1, rail_lo = -(1 << 23);
-  status.adc_clip = in.accel_table >= rail_hi || in.accel_table <= rail_lo ||
-                    in.accel_absorber >= rail_hi || in.accel_absorber <= rail_lo;
+  const SensorStatusT sensor = sensor_monitor<F>(
+      static_cast<int32_t>(atmd_raw(a1)), static_cast<int32_t>(atmd_raw(a2)), cfg, st.sensors);
+  status.adc_clip = sensor.clip;
+  status.sensor_stuck = sensor.stuck;
+  status.sensor_fault = sensor.fault;
 
   const CoefficientSet<F>& c = st.active;
 CHANNELS:
@@ -167,7 +182,7 @@ CHANNELS:
     e.x = integrate<F>(e.v, c.pole, c.gain, st.pos[ch]);
   }
 
-  period_meter(r, cfg, st.meter);
+  period_meter(reference_prefilter<F>(r, cfg.ref_prefilter_shift, st.prefilter), cfg, st.meter);
   if (st.meter.updated) {
     st.pending = compute_coefficients(st.meter.fe, cfg);
     st.countdown = kCoefficientLatency;
@@ -183,7 +198,8 @@ CHANNELS:
   tr.g_v = c.gains.g_v;
 
   const bool on =
-      control_window(c.fe, st.meter.valid, c.gains.feasible && cfg.enable, cfg, st.window_on);
+      control_window(st.meter.fe, st.meter.valid, c.gains.feasible && cfg.enable && !sensor.fault,
+                     cfg, st.window_on);
   tr.window_on = on;
   tr.force_cmd = feedback_law<F>(cfg.relative, cfg.position_feedback, c.gains.g_p, c.gains.g_v,
                                  tr.table, tr.absorber);

@@ -28,6 +28,7 @@ struct CoreConfigT {
   slow_t wac_n;      // AC-coupling corner / 50 Hz
   // Period measurement
   typename F::adc_t ref_hysteresis;  // hysteresis +- [ref FS]
+  uint8_t ref_prefilter_shift;       // reference low-pass 2^-shift, 0..12 (0: off)
   uint8_t period_average;            // 1..8 periods
   uint32_t timeout_samples;          // no crossing this long: reference lost
   typename F::period_t period_min;   // shortest accepted period [samples]
@@ -56,6 +57,9 @@ struct CoreConfigT {
   slow_t sigma_n;                 // sigma / w0
   // Output
   typename F::force_t limit;  // command limit [DAC FS] (1 A / (amp gain * V_fs))
+  // Sensor monitor [periods]
+  uint16_t sensor_stuck_periods;  // a code unchanged this long: stuck, >= 16
+  uint16_t sensor_hold_periods;   // fault held after the last faulty period, >= 1
 };
 
 typedef CoreConfigT<DefaultFormats> CoreConfig;

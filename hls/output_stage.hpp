@@ -40,10 +40,9 @@ OutputResult<F> output_stage(const typename F::force_t& u, bool on, const CoreCo
   r.command = c * ramp;
   const ap_fixed<24, 9, AP_RND, AP_SAT> code_wide = r.command;  // Q9.15: detects saturation
   const ap_fixed<16, 1, AP_RND, AP_SAT> code = r.command;
-  // A limited command may sit on full scale (1 A = 32768 codes, one more than
-  // the code range): that is the limit, not an overflow.
-  r.dac_saturated =
-      !r.limited && (code_wide > ap_fixed<24, 9>(code) || code_wide < ap_fixed<24, 9>(code));
+  // Beyond +-1 FS. +1 FS (1 A at the default limit) is code 32768, one more
+  // than the range: that one-LSB asymmetry is not counted, limited or not.
+  r.dac_saturated = code_wide > ap_fixed<24, 9>(1) || code_wide < ap_fixed<24, 9>(-1);
   r.dac = static_cast<int16_t>(atmd_raw(code));
   return r;
 }

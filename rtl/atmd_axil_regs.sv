@@ -37,7 +37,7 @@ module atmd_axil_regs (
   output logic                      restart_o,
   output logic                      load_o,
   // From the core
-  input  logic [12:0]               status_i,
+  input  logic [14:0]               status_i,
   input  logic [39:0]               fe_i,
   input  logic [47:0]               period_i,
   input  logic [47:0]               gp_i,
@@ -120,7 +120,7 @@ module atmd_axil_regs (
         RegIdAddr: rd = RegIdValue;
         RegVersionAddr: rd = RegmapVersion[31:0];
         RegCtrlAddr: rd = 32'd0;
-        RegStatusAddr: rd = {19'd0, status_i};
+        RegStatusAddr: rd = {17'd0, status_i};
         RegFeAddr: rd = fe_i[31:0];
         RegFeAddr + 12'h4: rd = {{24{fe_i[39]}}, fe_i[39:32]};
         RegPeriodAddr: rd = period_i[31:0];

@@ -21,6 +21,8 @@ module atmd_config_check (
   logic signed [23:0] hyst;
   logic        [7:0]  avg;
   logic        [31:0] timeout, ramp;
+  logic        [3:0]  prefilter_shift;
+  logic        [15:0] stuck, hold;
 
   always_comb begin
     k2 = cfg_i[CfgK2NLsb +: 64];
@@ -51,13 +53,17 @@ module atmd_config_check (
     avg = cfg_i[CfgPeriodAverageLsb +: 8];
     timeout = cfg_i[CfgTimeoutSamplesLsb +: 32];
     ramp = cfg_i[CfgRampStepLsb +: 32];
+    prefilter_shift = cfg_i[CfgRefPrefilterShiftLsb +: 4];
+    stuck = cfg_i[CfgSensorStuckPeriodsLsb +: 16];
+    hold = cfg_i[CfgSensorHoldPeriodsLsb +: 16];
     valid_o = k2 > 0 && m2 > 0 && fa > 0 && fa_inv2 > 0 && theta0 > 0 && fs > 0 &&
               avg >= 8'd1 && avg <= 8'd8 && pmin > 0 && pmax > pmin &&
               timeout > 32'd0 && timeout < 32'd32768 &&
               whi > wlo && wlo > 0 && wtol >= 0 && whys >= wtol && ramp > 32'd0 && limit > 0 &&
               kmin > 0 && kmax > kmin && hpf > 0 && hpf < OneQ44 &&
               m1 > 0 && k1 > 0 && c1 >= 0 && c2 >= 0 && sigma >= 0 && amp > 0 &&
-              tau >= 0 && wac >= 0 && hyst >= 0;
+              tau >= 0 && wac >= 0 && hyst >= 0 && prefilter_shift <= 4'd12 &&
+              stuck >= 16'd16 && hold >= 16'd1;
   end
 
 endmodule

@@ -63,6 +63,8 @@ module atmd_core #(
   output logic               fe_valid_o,
   output logic               config_rejected_o,
   output logic               math_error_o,
+  output logic               sensor_stuck_o,    // an accelerometer code unchanged too long
+  output logic               sensor_fault_o,    // clip or stuck (held): window closed
   // Trace
   output logic signed [39:0] fe_o,        // Q8.32 Hz
   output logic signed [47:0] period_o,    // Q16.32 samples
@@ -92,7 +94,7 @@ module atmd_core #(
   // ---------------------------------------------------------------------------
   logic [CfgBits-1:0] shadow, cfg_q;
   logic               commit, restart, load, shadow_valid;
-  logic [12:0]        status_word;
+  logic [14:0]        status_word;
   logic [15:0]        engine_cycles;
   logic [31:0]        periods_q;
 
@@ -129,14 +131,32 @@ module atmd_core #(
   assign dp_rst_n = rst_ni & dp_rst_nq;
 
   // ---------------------------------------------------------------------------
-  // Period meter
+  // Sensor monitor
   // ---------------------------------------------------------------------------
+  logic adc_clip, sensor_stuck, sensor_fault;
+
+  atmd_sensor_monitor u_sensor_monitor (
+    .clk_i, .rst_ni(dp_rst_n), .strobe_i(update), .table_i(acc_tab_q), .absorber_i(acc_abs_q),
+    .stuck_periods_i(cfg_q[CfgSensorStuckPeriodsLsb +: 16]),
+    .hold_periods_i(cfg_q[CfgSensorHoldPeriodsLsb +: 16]),
+    .clip_o(adc_clip), .stuck_o(sensor_stuck), .fault_o(sensor_fault)
+  );
+
+  // ---------------------------------------------------------------------------
+  // Reference prefilter and period meter
+  // ---------------------------------------------------------------------------
+  logic signed [23:0] ref_filtered;
   logic signed [39:0] meter_fe;
   logic signed [47:0] meter_period;
   logic               meter_valid, meter_lost, meter_updated, meter_math;
 
-  atmd_period_meter u_period_meter (
+  atmd_reference_prefilter u_reference_prefilter (
     .clk_i, .rst_ni(dp_rst_n), .strobe_i(update), .ref_i(ref_q),
+    .shift_i(cfg_q[CfgRefPrefilterShiftLsb +: 4]), .ref_o(ref_filtered)
+  );
+
+  atmd_period_meter u_period_meter (
+    .clk_i, .rst_ni(dp_rst_n), .strobe_i(update), .ref_i(ref_filtered),
     .hysteresis_i(cfg_q[CfgRefHysteresisLsb +: 24]),
     .average_i(cfg_q[CfgPeriodAverageLsb +: 4]),
     .timeout_i(cfg_q[CfgTimeoutSamplesLsb +: 32]),
@@ -179,9 +199,21 @@ module atmd_core #(
 
   // A set still being computed at its swap (strobes closer than the engine's
   // budget allows) is not taken; the old set stays, flagged.
-  logic late;
-  assign swap = countdown_q == 3'd1 && !eng_busy;
-  assign late = countdown_q == 3'd1 && eng_busy;
+  // While the output is on (ramp_nz_q: last period's ramp > 0), only a set
+  // whose frequency is inside the stays-on window is taken; one outside is
+  // dropped (hls: window_admits).
+  logic late, admit, ramp_nz_q;
+  logic signed [40:0] admit_lo, admit_hi, eng_fe_x;
+  always_comb begin
+    eng_fe_x = {eng_fe[39], eng_fe};
+    admit_lo = {cfg_q[CfgWindowLoLsb + 39], cfg_q[CfgWindowLoLsb +: 40]} -
+               {cfg_q[CfgWindowHysteresisLsb + 39], cfg_q[CfgWindowHysteresisLsb +: 40]};
+    admit_hi = {cfg_q[CfgWindowHiLsb + 39], cfg_q[CfgWindowHiLsb +: 40]} +
+               {cfg_q[CfgWindowHysteresisLsb + 39], cfg_q[CfgWindowHysteresisLsb +: 40]};
+    admit = !ramp_nz_q || (eng_fe_x >= admit_lo && eng_fe_x <= admit_hi);
+  end
+  assign swap = countdown_q == 3'd1 && !eng_busy && admit;
+  assign late = countdown_q == 3'd1 && eng_busy;  // flagged, admitted or not
 
   always_comb begin
     if (swap) begin
@@ -244,8 +276,8 @@ module atmd_core #(
   atmd_fast_path u_fast_path (
     .clk_i, .rst_ni(dp_rst_n), .strobe_i(update), .a1_i(acc_tab_q), .a2_i(acc_abs_q),
     .b0_i(set_b0), .a1c_i(set_a1), .a2c_i(set_a2), .pole_i(set_pole), .gain_i(set_gain),
-    .gp_i(set_gp), .gv_i(set_gv), .fe_set_i(set_fe),
-    .feasible_i(set_feasible && cfg_q[CfgEnableLsb]),
+    .gp_i(set_gp), .gv_i(set_gv), .fe_meas_i(meter_fe),
+    .feasible_i(set_feasible && cfg_q[CfgEnableLsb] && !sensor_fault),
     .fe_valid_i(meter_valid), .relative_i(cfg_q[CfgRelativeLsb]),
     .position_i(cfg_q[CfgPositionFeedbackLsb]),
     .window_lo_i(cfg_q[CfgWindowLoLsb +: 40]), .window_hi_i(cfg_q[CfgWindowHiLsb +: 40]),
@@ -258,10 +290,7 @@ module atmd_core #(
     .a_abs_o(fp_a2), .v_abs_o(fp_v2), .x_abs_o(fp_x2)
   );
 
-  logic adc_clip, rejected_d;
-  localparam logic signed [23:0] RailHi = 24'sh7fffff, RailLo = -24'sh800000;
-  assign adc_clip = acc_tab_q == RailHi || acc_tab_q == RailLo ||
-                    acc_abs_q == RailHi || acc_abs_q == RailLo;
+  logic rejected_d;
   assign rejected_d = (update && commit_pending_q) ? !shadow_valid : rejected_q;
 
   // ---------------------------------------------------------------------------
@@ -281,6 +310,7 @@ module atmd_core #(
       rejected_q <= 1'b0;
       countdown_q <= CoefficientLatency;
       periods_q <= '0;
+      ramp_nz_q <= 1'b0;
     end else begin
       dp_rst_nq <= !restart;
       boot_q <= 1'b0;
@@ -290,6 +320,7 @@ module atmd_core #(
         commit_pending_q <= 1'b0;
         countdown_q <= CoefficientLatency;
         rejected_q <= load && !shadow_valid;
+        ramp_nz_q <= 1'b0;
         if (load_valid) cfg_q <= shadow;
       end else begin
         if (strobe_i && !busy_q) begin
@@ -304,6 +335,7 @@ module atmd_core #(
         if (update) begin
           busy_q <= 1'b0;
           periods_q <= periods_q + 32'd1;
+          ramp_nz_q <= fp_ramp != 32'd0;
           commit_pending_q <= commit;  // a COMMIT in this very clock waits for the next
           rejected_q <= rejected_d;
           if (apply_commit) cfg_q <= shadow;
@@ -364,6 +396,8 @@ module atmd_core #(
       fe_valid_o <= 1'b0;
       config_rejected_o <= 1'b0;
       math_error_o <= 1'b0;
+      sensor_stuck_o <= 1'b0;
+      sensor_fault_o <= 1'b0;
       fe_o <= '0;
       period_o <= '0;
       {a1_o, a2_o} <= '0;
@@ -384,6 +418,8 @@ module atmd_core #(
         fe_valid_o <= meter_valid;
         config_rejected_o <= rejected_d;
         math_error_o <= set_math || meter_math;
+        sensor_stuck_o <= sensor_stuck;
+        sensor_fault_o <= sensor_fault;
         fe_o <= meter_fe;
         period_o <= meter_period;
         a1_o <= fp_a1;
@@ -408,7 +444,7 @@ module atmd_core #(
   // Idle (busy_o low, AXI quiet): clocks change no state; benches skip them.
   assign busy_o = busy_q || eng_busy || boot_q || !dp_rst_nq;
 
-  assign status_word = {act_clamped_q, countdown_q != 3'd0, commit_pending_q, eng_busy, window_on_o,
+  assign status_word = {sensor_fault_o, sensor_stuck_o, act_clamped_q, countdown_q != 3'd0, commit_pending_q, eng_busy, window_on_o,
                         math_error_o, config_rejected_o, fe_valid_o, ref_lost_o, adc_clip_o,
                         dac_saturated_o, limited_o, active_o};
 

@@ -7,7 +7,7 @@
 //
 //   a1_i, a2_i (24 b) -> atmd_lowpass (Q4.44) -> atmd_integrator (Q10.46 v')
 //                     -> atmd_integrator (Q10.46 x') -> atmd_feedback_law (Q8.40)
-//   fe_set_i, fe_valid_i -> atmd_control_window -> on
+//   fe_meas_i (measured), fe_valid_i -> atmd_control_window -> on
 //   force, on -> atmd_output_stage -> dac_o (16 b)
 // Combinational from the strobe's inputs to dac_o; state advances on strobe_i.
 `default_nettype none
@@ -27,7 +27,7 @@ module atmd_fast_path (
   input  logic signed [47:0] gain_i,
   input  logic signed [47:0] gp_i,
   input  logic signed [47:0] gv_i,
-  input  logic signed [39:0] fe_set_i,
+  input  logic signed [39:0] fe_meas_i,
   input  logic               feasible_i,
   // Measurement and configuration
   input  logic               fe_valid_i,
@@ -83,7 +83,7 @@ module atmd_fast_path (
   );
 
   atmd_control_window u_control_window (
-    .clk_i, .rst_ni, .strobe_i, .fe_i(fe_set_i), .valid_i(fe_valid_i), .feasible_i,
+    .clk_i, .rst_ni, .strobe_i, .fe_i(fe_meas_i), .valid_i(fe_valid_i), .feasible_i,
     .lo_i(window_lo_i), .hi_i(window_hi_i), .edge_tol_i(window_edge_tol_i),
     .hysteresis_i(window_hysteresis_i), .on_o(window_on_o)
   );

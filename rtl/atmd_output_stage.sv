@@ -6,7 +6,8 @@
 //   c = clamp(force, -limit, +limit)                      Q8.40, limited_o
 //   command_o = sat48(round_half_up(c * ramp, 40 bits))   Q8.40 x UQ1.31 -> Q8.40
 //   dac_o = sat16(round_half_up(command, 15 bits))        Q1.15 = the code
-//   dac_saturated_o: the code clipped and the command was not limited
+//   dac_saturated_o: the command beyond +-1 FS (+1 FS itself is 32767: the
+//   code range's one-LSB asymmetry is not a saturation, at the limit or not)
 `default_nettype none
 
 module atmd_output_stage (
@@ -66,7 +67,7 @@ module atmd_output_stage (
     end else begin
       dac_o = code_r[15:0];
     end
-    dac_saturated_o = !limited_o && (code_r > 49'sd32767 || code_r < -49'sd32768);
+    dac_saturated_o = code_r > 49'sd32768 || code_r < -49'sd32768;
   end
 
   always_ff @(posedge clk_i or negedge rst_ni) begin

@@ -21,6 +21,12 @@ verilate(rtl_blocks_test SOURCES ${CMAKE_SOURCE_DIR}/rtl/atmd_reciprocal.sv
          VERILATOR_ARGS ${ATMD_VERILATOR_ARGS} -GW=64 -GF=38)
 verilate(rtl_blocks_test SOURCES ${CMAKE_SOURCE_DIR}/rtl/atmd_strobe.sv
          TOP_MODULE atmd_strobe PREFIX Vatmd_strobe VERILATOR_ARGS ${ATMD_VERILATOR_ARGS})
+verilate(rtl_blocks_test SOURCES ${CMAKE_SOURCE_DIR}/rtl/atmd_reference_prefilter.sv
+         TOP_MODULE atmd_reference_prefilter PREFIX Vatmd_reference_prefilter
+         VERILATOR_ARGS ${ATMD_VERILATOR_ARGS})
+verilate(rtl_blocks_test SOURCES ${CMAKE_SOURCE_DIR}/rtl/atmd_sensor_monitor.sv
+         TOP_MODULE atmd_sensor_monitor PREFIX Vatmd_sensor_monitor
+         VERILATOR_ARGS ${ATMD_VERILATOR_ARGS})
 gtest_discover_tests(rtl_blocks_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl)
 
 add_executable(rtl_fast_path_test rtl_fast_path_test.cpp)
@@ -57,7 +63,8 @@ set(ATMD_CORE_RTL
     ${CMAKE_SOURCE_DIR}/rtl/atmd_feedback_law.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_control_window.sv
     ${CMAKE_SOURCE_DIR}/rtl/atmd_output_stage.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_fast_path.sv
     ${CMAKE_SOURCE_DIR}/rtl/atmd_coefficient_engine.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_config_check.sv
-    ${CMAKE_SOURCE_DIR}/rtl/atmd_axil_regs.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_core.sv)
+    ${CMAKE_SOURCE_DIR}/rtl/atmd_axil_regs.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_reference_prefilter.sv
+    ${CMAKE_SOURCE_DIR}/rtl/atmd_sensor_monitor.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_core.sv)
 option(ATMD_RTL_COVERAGE "Verilate the core with line and toggle coverage (scripts/rtl_coverage.sh)" OFF)
 set(ATMD_CORE_COVERAGE)
 if(ATMD_RTL_COVERAGE)

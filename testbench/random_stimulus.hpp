@@ -45,6 +45,15 @@ inline CoreConfig random_write(const CoreConfig& base, std::mt19937_64& rng) {
     case 5:
       c.limit = 0;
       break;
+    case 6:  // 13..15 invalid
+      c.ref_prefilter_shift = static_cast<uint8_t>(rng() % 16);
+      break;
+    case 7:  // below 16 invalid
+      c.sensor_stuck_periods = static_cast<uint16_t>(rng() % 40);
+      break;
+    case 8:  // 0 invalid
+      c.sensor_hold_periods = static_cast<uint16_t>(rng() % 3 == 0 ? 0 : rng() % 8000);
+      break;
     default:
       break;
   }
@@ -79,7 +88,7 @@ inline std::string run_seed(std::uint64_t seed, long periods, SeedStats& s,
   bool clean = true;    // since the last restart: nominal and in-range only (flags are sticky)
   for (long n = 0; n < periods; ++n) {
     if (n % mode_periods == 0) {
-      mode = static_cast<int>(rng() % 4);
+      mode = static_cast<int>(rng() % 5);
       f = 40.0 + 20.0 * std::uniform_real_distribution<double>(0, 1)(rng);
     }
     atmd_hls::CoreInputs in{};
@@ -97,6 +106,8 @@ inline std::string run_seed(std::uint64_t seed, long periods, SeedStats& s,
       in.accel_table = code(amp * std::sin(phase + 0.3) + 1e-3 * noise(rng));
       in.accel_absorber = code(4 * amp * std::sin(phase + 1.1) + 1e-3 * noise(rng));
       in.reference = code(0.8 * ref + (mode == 1 ? 0.08 * noise(rng) : 0.0));
+      if (mode == 4 && n % mode_periods > mode_periods / 4)  // a dead table channel
+        in.accel_table = 12345;
     }
     // A restart acts before the period, a configuration write after its
     // outputs: restart first, as the vectors order them (a RESTART clears a

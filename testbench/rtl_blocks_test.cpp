@@ -13,9 +13,13 @@
 #include "Vatmd_lowpass.h"
 #include "Vatmd_reciprocal_div.h"
 #include "Vatmd_reciprocal_slow.h"
+#include "Vatmd_reference_prefilter.h"
+#include "Vatmd_sensor_monitor.h"
 #include "Vatmd_strobe.h"
 #include "atmd_core.hpp"
 #include "host/pack_config.hpp"
+#include "reference_prefilter.hpp"
+#include "sensor_monitor.hpp"
 #include "verilated.h"
 #include "verilator_harness.hpp"
 
@@ -213,6 +217,82 @@ namespace {
 
 // One strobe every 800 clocks at the defaults (40 MHz, 50 kHz), none while
 // disabled, and the count restarts on enable.
+// Every shift 0..15 (13..15 count as 12) on a noisy sine with rail-to-rail
+// steps: the saturation bounds and the floor of each shift reached.
+TEST(RtlBlocks, ReferencePrefilterMatchesHlsAtEveryShift) {
+  auto ctx = std::make_unique<VerilatedContext>();
+  Vatmd_reference_prefilter rtl(ctx.get());
+  std::mt19937_64 rng(7);
+  long mismatches = 0, periods = 0, passthrough_errors = 0;
+  for (int shift = 0; shift < 16; ++shift) {
+    reset(rtl);
+    atmd_hls::ReferencePrefilterState st;
+    atmd_hls::reference_prefilter_reset(st);
+    for (long k = 0; k < 30000; ++k) {
+      std::int32_t code = static_cast<std::int32_t>(3e6 * std::sin(0.0063 * k)) +
+                          static_cast<std::int32_t>(rng() % 400001) - 200000;
+      if ((k / 3000) % 3 == 2) code = (k / 9000) % 2 ? (1 << 23) - 1 : -(1 << 23);
+      const F::adc_t x = atmd_from_raw<F::adc_t>(code);
+      const F::adc_t y = atmd_hls::reference_prefilter<F>(x, static_cast<uint8_t>(shift), st);
+      if (shift == 0 && atmd_raw(y) != code) ++passthrough_errors;
+      rtl.ref_i = static_cast<std::uint32_t>(code) & 0xFFFFFF;
+      rtl.shift_i = static_cast<std::uint8_t>(shift);
+      rtl.strobe_i = 1;
+      rtl.eval();
+      if (sext(rtl.ref_o, 24) != atmd_raw(y)) ++mismatches;
+      clock(rtl);
+      ++periods;
+    }
+  }
+  EXPECT_EQ(periods, 480000);
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_EQ(passthrough_errors, 0);
+}
+
+// Random codes with frozen and railed stretches and random thresholds,
+// counters driven to their saturation and back.
+TEST(RtlBlocks, SensorMonitorMatchesHls) {
+  auto ctx = std::make_unique<VerilatedContext>();
+  Vatmd_sensor_monitor rtl(ctx.get());
+  reset(rtl);
+  atmd_hls::SensorMonitorState st;
+  atmd_hls::sensor_monitor_reset(st);
+  auto cfg = atmd_hls::pack_config<F>(atmd::rig_controller_defaults());
+  std::mt19937_64 rng(11);
+  long mismatches = 0, faults = 0, stucks = 0, clips = 0;
+  std::int32_t a = 0, b = 0;
+  int mode = 0;
+  for (long k = 0; k < 400000; ++k) {
+    if (k % 5000 == 0) {
+      mode = static_cast<int>(rng() % 4);
+      cfg.sensor_stuck_periods = static_cast<uint16_t>(16 + rng() % 3000);
+      cfg.sensor_hold_periods = static_cast<uint16_t>(1 + rng() % 4000);
+    }
+    if (k == 200000) cfg.sensor_stuck_periods = 0xFFFF;  // the counter's own saturation
+    const std::int32_t r1 = static_cast<std::int32_t>(rng() % 16777216) - 8388608;
+    const std::int32_t r2 = static_cast<std::int32_t>(rng() % 16777216) - 8388608;
+    if (mode == 0 || k % 97 == 0) a = r1;  // live, or a rare change while frozen
+    if (mode != 2) b = r2;                 // mode 2: absorber frozen
+    if (mode == 3 && k % 7 == 0) b = (k % 2) ? (1 << 23) - 1 : -(1 << 23);  // rails
+    const auto s = atmd_hls::sensor_monitor<F>(a, b, cfg, st);
+    rtl.table_i = static_cast<std::uint32_t>(a) & 0xFFFFFF;
+    rtl.absorber_i = static_cast<std::uint32_t>(b) & 0xFFFFFF;
+    rtl.stuck_periods_i = cfg.sensor_stuck_periods;
+    rtl.hold_periods_i = cfg.sensor_hold_periods;
+    rtl.strobe_i = 1;
+    rtl.eval();
+    if (rtl.clip_o != s.clip || rtl.stuck_o != s.stuck || rtl.fault_o != s.fault) ++mismatches;
+    faults += s.fault;
+    stucks += s.stuck;
+    clips += s.clip;
+    clock(rtl);
+  }
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_GT(stucks, 10000);  // the stimulus reached every flag
+  EXPECT_GT(clips, 1000);
+  EXPECT_GT(faults, stucks);  // and the holds
+}
+
 TEST(RtlBlocks, StrobeEvery800Clocks) {
   Vatmd_strobe s;
   s.clk_i = 0;

@@ -191,6 +191,8 @@ void RtlCore::step(std::int32_t accel_table, std::int32_t accel_absorber, std::i
   row.v[atmd_hls::kFeValid] = m.fe_valid_o;
   row.v[atmd_hls::kConfigRejected] = m.config_rejected_o;
   row.v[atmd_hls::kMathError] = m.math_error_o;
+  row.v[atmd_hls::kSensorStuck] = m.sensor_stuck_o;
+  row.v[atmd_hls::kSensorFault] = m.sensor_fault_o;
   row.v[atmd_hls::kFe] = sext(m.fe_o, 40);
   row.v[atmd_hls::kPeriod] = sext(m.period_o, 48);
   row.v[atmd_hls::kA1] = sext(m.a1_o, 48);

@@ -36,15 +36,17 @@ TEST_P(CiScenario, BitExactEveryPeriod) {
   expect_clean(atmd_hls::generate_vectors(GetParam().first, 1, GetParam().second));
 }
 
-// 500 000+ periods: the sweep's start, window entry and ramp, steps, events,
-// faults and random inputs.
+// 900 000+ periods: the sweep's start, window entry and ramp, steps, events,
+// every fault through its detection, fade and (most) release, random inputs.
 INSTANTIATE_TEST_SUITE_P(
     RtlCore, CiScenario,
     ::testing::Values(std::make_pair("fig20-relative", 150000L), std::make_pair("fig15", 60000L),
                       std::make_pair("engine", 60000L), std::make_pair("frequency-steps", 60000L),
-                      std::make_pair("reference-loss", 60000L),
+                      std::make_pair("reference-loss", 80000L),
                       std::make_pair("noisy-reference", 30000L),
-                      std::make_pair("adc-clipping", 30000L),
+                      std::make_pair("adc-clipping", 75000L),
+                      std::make_pair("stuck-sensor", 100000L), std::make_pair("grid-ramp", 80000L),
+                      std::make_pair("window-edges", 60000L),
                       std::make_pair("random-inputs", 30000L), std::make_pair("reset-mid-run", 0L),
                       std::make_pair("config-changes", 0L)),
     [](const auto& info) {

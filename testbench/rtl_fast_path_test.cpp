@@ -52,8 +52,8 @@ Mismatch run(const atmd::LoopSetup& setup, double seconds) {
     rtl.gain_i = bits(c.gain);
     rtl.gp_i = bits(c.gains.g_p);
     rtl.gv_i = bits(c.gains.g_v);
-    rtl.fe_set_i = bits(c.fe);
-    rtl.feasible_i = c.gains.feasible && cfg.enable;
+    rtl.fe_meas_i = bits(tr.fe);
+    rtl.feasible_i = c.gains.feasible && cfg.enable && !hls.status().sensor_fault;
     rtl.fe_valid_i = tr.fe_valid;
     rtl.relative_i = cfg.relative;
     rtl.position_i = cfg.position_feedback;

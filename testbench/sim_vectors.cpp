@@ -28,7 +28,7 @@ void write_sim_vectors(const std::filesystem::path& path, const atmd_hls::Vector
   for (const auto& c : set.configs)
     packed.push_back(atmd_hls::pack_config<atmd_hls::DefaultFormats>(c));
   std::ostringstream o;
-  o << "# atmd-simvec 1\n# scenario: " << set.scenario << "\n";
+  o << "# atmd-simvec 2\n# scenario: " << set.scenario << "\n";
   config_lines(o, packed.at(0));
   char b[64];
   std::snprintf(b, sizeof b, "W %03x %08x\n", atmd_hls::kRegCtrl,

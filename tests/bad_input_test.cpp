@@ -256,8 +256,10 @@ TEST_F(BadVectors, EmptyMissingOrDirectory) {
 
 TEST_F(BadVectors, WrongMagicOrVersion) {
   EXPECT_STARTS_WITH(error_with(1, "n,reset,config_write"), at(1) + ": not an atmd vector file");
-  EXPECT_STARTS_WITH(error_with(1, "# atmd-vectors 2"),
-                     at(1) + ": unsupported format version '2' (this reader: 1)");
+  EXPECT_STARTS_WITH(error_with(1, "# atmd-vectors 3"),
+                     at(1) + ": unsupported format version '3' (this reader: 2)");
+  EXPECT_STARTS_WITH(error_with(1, "# atmd-vectors 1"),  // before sensor_stuck/sensor_fault
+                     at(1) + ": unsupported format version '1' (this reader: 2)");
   EXPECT_STARTS_WITH(error_with(1, "# atmd-vectors 1.0"), at(1) + ": unsupported format version");
 }
 

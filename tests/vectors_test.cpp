@@ -88,8 +88,8 @@ TEST(Vectors, MalformedFilesNameFileLineAndField) {
   EXPECT_NE(error_of("").find("v.csv:1: empty"), std::string::npos);
   EXPECT_NE(error_of("n,reset\n").find("not an atmd vector file"), std::string::npos);
   auto v = lines;
-  v[0] = "# atmd-vectors 2";
-  EXPECT_NE(error_of(join(v)).find("unsupported format version '2'"), std::string::npos);
+  v[0] = "# atmd-vectors 3";
+  EXPECT_NE(error_of(join(v)).find("unsupported format version '3'"), std::string::npos);
   v = lines;
   v.resize(first_row);  // header only
   EXPECT_NE(error_of(join(v)).find("no data rows"), std::string::npos);

@@ -365,6 +365,8 @@ void bind(Binder& b, const char* key, ControllerConfig& c, const char* doc) {
   b.num("dac_full_scale_v", c.dac_full_scale_v, "[V]");
   b.num("output_latency_s", c.output_latency_s, "strobe to DAC output [s]");
   b.num("ref_hysteresis_v", c.ref_hysteresis_v, "zero-crossing hysteresis +- [V]");
+  b.integer("ref_prefilter_shift", c.ref_prefilter_shift,
+            "reference low-passes y += (x - y) 2^-shift before the crossing detector, 0 = off");
   b.integer("period_average", c.period_average, "periods averaged, 1..8");
   b.num("ref_timeout_s", c.ref_timeout_s, "no crossing this long: reference lost [s]");
   b.num("f_valid_min_hz", c.f_valid_min_hz, "shortest accepted frequency [Hz]");
@@ -407,6 +409,8 @@ void bind(Binder& b, const char* key, ControllerConfig& c, const char* doc) {
   b.num("guard_c2", c.guard_c2, "stability guard: nominal absorber damping [Ns/m]");
   b.num("guard_sigma", c.guard_sigma, "required decay rate of all closed-loop poles [1/s]");
   b.num("i_limit_a", c.i_limit_a, "current command limit [A]");
+  b.num("sensor_stuck_s", c.sensor_stuck_s, "accelerometer code unchanged this long: stuck [s]");
+  b.num("sensor_hold_s", c.sensor_hold_s, "sensor fault held after the last faulty sample [s]");
   b.end();
 }
 

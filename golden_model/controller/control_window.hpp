@@ -13,6 +13,12 @@ class ControlWindow {
  public:
   explicit ControlWindow(const ControllerConfig& cfg) : cfg_(&cfg) {}
   bool update(double fe_hz, bool fe_valid, bool gains_feasible);
+  // A new coefficient set may replace the one in force while the output is
+  // on only if its frequency is inside the stays-on window.
+  [[nodiscard]] bool admits(double fe_hz) const {
+    return fe_hz >= cfg_->window_lo_hz - cfg_->window_hysteresis_hz &&
+           fe_hz <= cfg_->window_hi_hz + cfg_->window_hysteresis_hz;
+  }
   [[nodiscard]] bool on() const { return on_; }
   void reset() { on_ = false; }
 

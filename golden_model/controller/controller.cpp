@@ -7,18 +7,23 @@
 namespace atmd {
 
 Controller::Controller(const ControllerConfig& cfg)
-    : cfg_(cfg), meter_(cfg_), window_(cfg_), output_(cfg_) {
+    : cfg_(cfg),
+      prefilter_(cfg_.ref_prefilter_shift),
+      meter_(cfg_),
+      sensors_(cfg_),
+      window_(cfg_),
+      output_(cfg_) {
   cfg_.validate();
   accel_scale_ = cfg_.accel_adc_full_scale_v / std::ldexp(1.0, cfg_.accel_adc_bits - 1) /
                  cfg_.accel_sensitivity_v_per_g * kStandardGravity;
   ref_scale_ = cfg_.ref_adc_full_scale_v / std::ldexp(1.0, cfg_.ref_adc_bits - 1);
-  accel_rail_hi_ = static_cast<std::int32_t>((1LL << (cfg_.accel_adc_bits - 1)) - 1);
-  accel_rail_lo_ = static_cast<std::int32_t>(-(1LL << (cfg_.accel_adc_bits - 1)));
   reset();
 }
 
 void Controller::reset() {
+  prefilter_.reset();
   meter_.reset();
+  sensors_.reset();
   for (int k = 0; k < 2; ++k) {
     lpf_[k].reset();
     vel_[k] = Integrator(integrator_pole(cfg_), cfg_.Ts);
@@ -47,10 +52,10 @@ void Controller::reconfigure(const ControllerConfig& cfg) {
     accel_scale_ = cfg_.accel_adc_full_scale_v / std::ldexp(1.0, cfg_.accel_adc_bits - 1) /
                    cfg_.accel_sensitivity_v_per_g * kStandardGravity;
     ref_scale_ = cfg_.ref_adc_full_scale_v / std::ldexp(1.0, cfg_.ref_adc_bits - 1);
-    accel_rail_hi_ = static_cast<std::int32_t>((1LL << (cfg_.accel_adc_bits - 1)) - 1);
-    accel_rail_lo_ = static_cast<std::int32_t>(-(1LL << (cfg_.accel_adc_bits - 1)));
   }
+  prefilter_.retune(cfg_.ref_prefilter_shift);
   meter_.retune(cfg_);
+  sensors_.retune(cfg_);
   for (int k = 0; k < 2; ++k) {
     vel_[k].retune(integrator_pole(cfg_), cfg_.Ts);
     pos_[k].retune(integrator_pole(cfg_), cfg_.Ts);
@@ -71,16 +76,21 @@ ChannelEstimates Controller::filter(int ch, double a) {
 
 ControllerOutputs Controller::step(const ControllerInputs& in) {
   // Swap at the period boundary, before any sample of this period is used.
-  if (pending_countdown_ > 0 && --pending_countdown_ == 0) active_ = pending_;
+  // While the output is on, only a set for a frequency inside the window:
+  // a spurious estimate must not swap in gains the ramp is fading out.
+  if (pending_countdown_ > 0 && --pending_countdown_ == 0 &&
+      (output_.ramp() == 0.0 || window_.admits(pending_.fe_hz)))
+    active_ = pending_;
 
   ControllerOutputs o;
   ControllerTrace& t = o.trace;
-  t.adc_clip = in.accel_table >= accel_rail_hi_ || in.accel_table <= accel_rail_lo_ ||
-               in.accel_absorber >= accel_rail_hi_ || in.accel_absorber <= accel_rail_lo_;
+  t.sensor = sensors_.step(in.accel_table, in.accel_absorber);
+  t.adc_clip = t.sensor.clip;
   t.table = filter(0, in.accel_table * accel_scale_);
   t.absorber = filter(1, in.accel_absorber * accel_scale_);
 
-  const PeriodEstimate& est = meter_.step(in.reference * ref_scale_);
+  t.ref_filtered = prefilter_.step(in.reference * ref_scale_);
+  const PeriodEstimate& est = meter_.step(t.ref_filtered);
   if (est.updated) {
     pending_ = compute_coefficients(cfg_, est.fe_hz);
     pending_countdown_ = kCoefficientLatency;
@@ -91,7 +101,7 @@ ControllerOutputs Controller::step(const ControllerInputs& in) {
   t.ref_lost = est.ref_lost;
   t.gains = active_.gains;
 
-  t.window_on = window_.update(active_.fe_hz, est.valid, active_.gains.feasible);
+  t.window_on = window_.update(est.fe_hz, est.valid, active_.gains.feasible && !t.sensor.fault);
   t.force_cmd = feedback_law(cfg_, active_.gains, t.table, t.absorber);
   t.out = output_.step(t.force_cmd, t.window_on);
   o.dac_code = t.out.dac_code;

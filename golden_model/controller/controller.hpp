@@ -12,6 +12,8 @@
 #include "controller/lowpass.hpp"
 #include "controller/output_stage.hpp"
 #include "controller/period_meter.hpp"
+#include "controller/reference_prefilter.hpp"
+#include "controller/sensor_monitor.hpp"
 
 namespace atmd {
 
@@ -29,7 +31,9 @@ struct ControllerTrace {
   double force_cmd = 0.0;
   OutputResult out;
   bool window_on = false;
-  bool adc_clip = false;  // an accelerometer code sits on a rail
+  bool adc_clip = false;      // an accelerometer code sits on a rail
+  SensorStatus sensor;        // clip, stuck channel, fault (held): window closed
+  double ref_filtered = 0.0;  // the prefiltered reference the period meter sees [V]
 };
 
 struct ControllerOutputs {
@@ -63,8 +67,9 @@ class Controller {
 
   ControllerConfig cfg_;
   double accel_scale_, ref_scale_;  // code -> m/s^2, code -> V
-  std::int32_t accel_rail_hi_, accel_rail_lo_;
+  ReferencePrefilter prefilter_;
   PeriodMeter meter_;
+  SensorMonitor sensors_;
   Lowpass lpf_[2];
   Integrator vel_[2], pos_[2];
   ControlWindow window_;

@@ -34,6 +34,8 @@ void ControllerConfig::validate() const {
   require(finite_nonneg(output_latency_s) && output_latency_s <= Ts, "output_latency_s",
           "must be in [0, Ts]");
   require(finite_nonneg(ref_hysteresis_v), "ref_hysteresis_v", "must be >= 0");
+  require(ref_prefilter_shift >= 0 && ref_prefilter_shift <= 12, "ref_prefilter_shift",
+          "must be in 0..12");
   require(period_average >= 1 && period_average <= 8, "period_average", "must be in 1..8");
   require(finite_pos(ref_timeout_s), "ref_timeout_s", "must be positive");
   require(finite_pos(f_valid_min_hz) && std::isfinite(f_valid_max_hz) &&
@@ -69,6 +71,12 @@ void ControllerConfig::validate() const {
   require(finite_nonneg(guard_c2), "guard_c2", "must be >= 0");
   require(finite_nonneg(guard_sigma), "guard_sigma", "must be >= 0");
   require(finite_pos(i_limit_a), "i_limit_a", "must be positive");
+  // The core counts both in 16-bit period counters.
+  require(
+      std::isfinite(sensor_stuck_s) && sensor_stuck_s >= 16 * Ts && sensor_stuck_s <= 65535 * Ts,
+      "sensor_stuck_s", "must be in [16 Ts, 65535 Ts]");
+  require(std::isfinite(sensor_hold_s) && sensor_hold_s >= Ts && sensor_hold_s <= 65535 * Ts,
+          "sensor_hold_s", "must be in [Ts, 65535 Ts]");
 }
 
 ControllerConfig rig_controller_defaults() { return ControllerConfig{}; }

@@ -29,6 +29,11 @@ struct ControllerConfig {
 
   // --- period measurement --------------------------------------------------
   double ref_hysteresis_v = 0.1;  // zero-crossing hysteresis band +-
+  // Two one-pole low-passes y += (x - y) 2^-shift ahead of the crossing
+  // detector (reference_prefilter): each has its corner near
+  // fs 2^-shift / 2 pi, 62 Hz at 7 and 50 kHz, so white noise 20 dB below
+  // the reference moves a crossing by about a sample instead of ten. 0: off.
+  int ref_prefilter_shift = 7;
   int period_average = 1;        // periods averaged (1..8); 1 keeps a frequency step < 1 s to 40 dB
   double ref_timeout_s = 0.1;    // no crossing for this long: reference lost
   double f_valid_min_hz = 20.0;  // periods outside this range are rejected
@@ -82,6 +87,15 @@ struct ControllerConfig {
   double guard_sigma = 1.0;  // required decay rate of every closed-loop pole [1/s]
 
   double i_limit_a = 1.0;  // current command limit [A]
+
+  // --- sensor monitor --------------------------------------------------------
+  // An accelerometer code on a rail (clipping) or unchanged for sensor_stuck_s
+  // (a dead channel: a live one's noise moves it every few samples) is a
+  // sensor fault: the window closes and the output ramps to passive. It is
+  // held sensor_hold_s after the last faulty sample, so the integrators'
+  // 2.5 Hz high-pass has let the corrupted state decay before control resumes.
+  double sensor_stuck_s = 0.02;
+  double sensor_hold_s = 0.2;
 
   [[nodiscard]] double m2() const;  // k2 / (2 pi fa)^2
   void validate() const;            // throws InputError naming the field

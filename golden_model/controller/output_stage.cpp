@@ -31,9 +31,8 @@ OutputResult OutputStage::step(double force_cmd, bool on) {
   r.i_ref = cmd * ramp_;
   const double code = std::nearbyint(r.i_ref * volts_per_unit_ / lsb_v_);
   r.dac_code = static_cast<std::int32_t>(std::clamp(code, double(min_code_), double(max_code_)));
-  // On the limit the code may sit on full scale (1 A = 32768 codes, one more
-  // than the range): that is the limit, not an overflow.
-  r.dac_saturated = !r.limited && (code > max_code_ || code < min_code_);
+  // Beyond +-1 FS; +1 FS itself is one code past the range (not counted).
+  r.dac_saturated = code > max_code_ + 1 || code < min_code_;
   return r;
 }
 

@@ -22,6 +22,7 @@ class OutputStage {
   explicit OutputStage(const ControllerConfig& cfg);
   OutputResult step(double force_cmd_n, bool window_on);
   void reset() { ramp_ = 0.0; }
+  [[nodiscard]] double ramp() const { return ramp_; }
   void retune(const ControllerConfig& cfg);  // keeps the ramp where it is
 
  private:

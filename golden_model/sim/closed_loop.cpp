@@ -100,8 +100,12 @@ const LoopSample& ClosedLoop::step() {
   const double n2 = noise_sigma_v_ > 0 ? noise_sigma_v_ * gauss_(rng_) : 0.0;
   s_.in.accel_table = b.accel_adc.convert(b.accel.volts(y(idx_a1_ac_)) + n1).code;
   s_.in.accel_absorber = b.accel_adc.convert(b.accel.volts(y(idx_a2_ac_)) + n2).code;
+  const double ref_amp =
+      setup_.kind == PlantKind::Rig ? setup_.rig.shaker_amplitude : b.engine_ref_amplitude_v;
   double ref_v =
       setup_.kind == PlantKind::Rig ? ramp0_(0) : b.engine_ref_amplitude_v * std::sin(phase_);
+  for (const RefHarmonic& h : b.ref_harmonics)
+    ref_v += h.relative * ref_amp * std::sin(h.order * phase_ + h.phase_rad);
   if (b.ref_noise_v > 0) ref_v += b.ref_noise_v * gauss_(rng_);
   s_.in.reference = b.ref_adc.convert(ref_v).code;
   if (setup_.input_fault)

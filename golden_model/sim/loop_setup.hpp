@@ -4,6 +4,7 @@
 // excitation frequency profile.
 #include <cstdint>
 #include <functional>
+#include <vector>
 
 #include "controller/controller_config.hpp"
 #include "plant/engine_plant.hpp"
@@ -16,6 +17,14 @@ namespace atmd {
 
 enum class PlantKind { Rig, Engine };
 
+// A harmonic of the excitation on the reference signal (a grid voltage's
+// distortion): relative amplitude and phase against the fundamental.
+struct RefHarmonic {
+  int order = 3;
+  double relative = 0.05;
+  double phase_rad = 0.0;
+};
+
 struct BoundarySetup {
   Accelerometer accel;
   Adc accel_adc{24, 7.1};
@@ -23,6 +32,7 @@ struct BoundarySetup {
   Dac dac{16, 10.0};
   double engine_ref_amplitude_v = 5.0;  // engine: scaled grid voltage into the ref ADC
   double ref_noise_v = 0.0;             // white noise on the reference (std per sample)
+  std::vector<RefHarmonic> ref_harmonics;
   std::uint64_t seed = 1;
 };
 

@@ -27,6 +27,12 @@ class HlsControllerPortT final : public atmd::ControllerPort {
     config_ = pack_config<F>(cfg);
     write_ = true;
   }
+  // A raw register-level write, valid or not: the core checks it (tests of
+  // invalid writes, which a ControllerConfig cannot even hold).
+  void write_config(const CoreConfigT<F>& c) {
+    config_ = c;
+    write_ = true;
+  }
   atmd::ControllerOutputs step(const atmd::ControllerInputs& in) override {
     const CoreInputs ci{in.accel_table, in.accel_absorber, in.reference, write_};
     write_ = false;
@@ -45,6 +51,9 @@ class HlsControllerPortT final : public atmd::ControllerPort {
     t.out.dac_saturated = status_.dac_saturated;
     t.out.dac_code = out_.dac;
     t.adc_clip = status_.adc_clip;
+    t.sensor.clip = status_.adc_clip;
+    t.sensor.stuck = status_.sensor_stuck;
+    t.sensor.fault = status_.sensor_fault;
     t.force_cmd = trace_.force_cmd.to_double();
     return o;
   }

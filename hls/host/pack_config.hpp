@@ -10,6 +10,7 @@
 #include "atmd_core.hpp"
 #include "controller/coefficients.hpp"
 #include "controller/controller_config.hpp"
+#include "controller/sensor_monitor.hpp"
 #include "core_config.hpp"
 #include "io/errors.hpp"
 
@@ -46,6 +47,7 @@ CoreConfigT<F> pack_config(const atmd::ControllerConfig& c, bool enable = true) 
   r.theta_lat = pack_detail::kW0 * c.output_latency_s;
   r.wac_n = c.accel_ac_corner_hz / 50.0;
   r.ref_hysteresis = c.ref_hysteresis_v / c.ref_adc_full_scale_v;
+  r.ref_prefilter_shift = static_cast<uint8_t>(c.ref_prefilter_shift);
   r.period_average = static_cast<uint8_t>(c.period_average);
   const double timeout = std::round(c.ref_timeout_s / c.Ts);
   if (timeout >= 32768) throw atmd::InputError("controller.ref_timeout_s: at most 32767 periods");
@@ -85,6 +87,8 @@ CoreConfigT<F> pack_config(const atmd::ControllerConfig& c, bool enable = true) 
                            ? c.i_limit_a / (c.amp_gain_a_per_v * c.dac_full_scale_v)
                            : c.force_limit_n / (c.ideal_force_n_per_v * c.dac_full_scale_v);
   r.limit = limit;
+  r.sensor_stuck_periods = static_cast<uint16_t>(atmd::sensor_stuck_periods(c));
+  r.sensor_hold_periods = static_cast<uint16_t>(atmd::sensor_hold_periods(c));
   if (!config_valid(r)) throw atmd::InputError("controller: values out of the HLS core's ranges");
   return r;
 }

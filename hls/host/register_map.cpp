@@ -82,6 +82,10 @@ std::vector<ConfigField> layout() {
       ATMD_FIELD(c2_n, 64, true, "Q20.44", "guard c2 w0 Cx"),
       ATMD_FIELD(sigma_n, 64, true, "Q20.44", "guard decay margin sigma / w0"),
       ATMD_FIELD(limit, 48, true, "Q8.40", "command limit [DAC FS]"),
+      // Map version 2: appended, so the earlier fields keep their addresses.
+      ATMD_UINT(ref_prefilter_shift, 4, "reference low-pass gain 2^-shift, 0..12 (0: off)"),
+      ATMD_UINT(sensor_stuck_periods, 16, "accelerometer code unchanged this long: stuck, >= 16"),
+      ATMD_UINT(sensor_hold_periods, 16, "sensor fault held after the last faulty period, >= 1"),
   };
   int word = 0;
   for (ConfigField& x : f) {
@@ -198,6 +202,8 @@ const std::vector<std::pair<const char*, const char*> >& status_bits() {
       {"commit_pending", "a COMMIT waits for the next period"},
       {"swap_pending", "a computed set waits for its period boundary"},
       {"beta_clamped", "the stability guard clamped beta in the set in force"},
+      {"sensor_stuck", "an accelerometer code unchanged for sensor_stuck_periods"},
+      {"sensor_fault", "clip or stuck, or held after one: the window is closed"},
   };
   return b;
 }
@@ -219,8 +225,8 @@ std::string regmap_svh() {
   o << "localparam int CfgWords = " << config_word_count() << ";\n";
   o << "localparam int CfgBits = 32 * CfgWords;\n\n";
   for (const ConfigField& f : config_fields())
-    o << "localparam int Cfg" << camel(f.name) << "Lsb = " << f.lsb << ";  // " << f.width
-      << " b " << f.format << ": " << f.doc << "\n";
+    o << "localparam int Cfg" << camel(f.name) << "Lsb = " << f.lsb << ";  // " << f.width << " b "
+      << f.format << ": " << f.doc << "\n";
   // Writable bits per word (the rest read as 0) and the reset values.
   std::vector<std::uint32_t> mask(static_cast<size_t>(config_word_count()), 0);
   for (const ConfigField& f : config_fields()) {

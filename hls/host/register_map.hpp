@@ -19,7 +19,7 @@ inline constexpr std::uint32_t kRegCtrl = 0x008;     // WO, self-clearing bits
 inline constexpr std::uint32_t kRegStatus = 0x00C;   // RO flags
 inline constexpr std::uint32_t kRegConfigBase = 0x100;
 inline constexpr std::uint32_t kIdValue = 0x41544D44;  // "ATMD"
-inline constexpr std::uint32_t kRegmapVersion = 1;
+inline constexpr std::uint32_t kRegmapVersion = 2;     // 2: reference prefilter, sensor monitor
 
 // CTRL bits. COMMIT: the shadow configuration is checked and, if valid,
 // applied after the next period's outputs (as the HLS core's config_write);

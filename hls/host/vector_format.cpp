@@ -28,6 +28,8 @@ const std::vector<std::string>& vector_columns() {
                                              "fe_valid",
                                              "config_rejected",
                                              "math_error",
+                                             "sensor_stuck",
+                                             "sensor_fault",
                                              "fe",
                                              "period",
                                              "a1",
@@ -211,7 +213,7 @@ VectorSet parse_vectors(const std::string& text, const std::string& src) {
       if (r.v[c] < -32768 || r.v[c] > 32767)
         fail(src, ln, "field '" + cols[static_cast<size_t>(c)] + "': outside the 16-bit DAC range");
     for (int c : {kReset, kConfigWrite, kActive, kLimited, kDacSaturated, kAdcClip, kRefLost,
-                  kFeValid, kConfigRejected, kMathError})
+                  kFeValid, kConfigRejected, kMathError, kSensorStuck, kSensorFault})
       if (r.v[c] != 0 && r.v[c] != 1)
         fail(src, ln, "field '" + cols[static_cast<size_t>(c)] + "': not 0 or 1");
     if (r.v[kConfigId] < 0 || r.v[kConfigId] >= static_cast<std::int64_t>(s.configs.size()))

@@ -24,22 +24,10 @@
 
 namespace atmd_hls {
 
-inline constexpr int kVectorFormatVersion = 1;
+inline constexpr int kVectorFormatVersion = 2;  // 2: sensor_stuck, sensor_fault
 
 // Column names, in file order; fixed for format version 1.
 const std::vector<std::string>& vector_columns();
-
-struct VectorRow {
-  std::int64_t v[32];  // by vector_columns() index
-};
-
-struct VectorSet {
-  std::string scenario;
-  std::uint64_t seed = 0;
-  std::string generator;
-  std::vector<atmd::ControllerConfig> configs;  // index = config_id
-  std::vector<VectorRow> rows;
-};
 
 // Indices of the columns, for readable code.
 enum VectorColumn : int {
@@ -58,7 +46,9 @@ enum VectorColumn : int {
   kRefLost,
   kFeValid,
   kConfigRejected,
-  kMathError,  // outputs
+  kMathError,
+  kSensorStuck,
+  kSensorFault,  // outputs
   kFe,
   kPeriod,
   kA1,
@@ -76,6 +66,18 @@ enum VectorColumn : int {
   kRamp,
   kFloatDac,  // trace
   kColumnCount
+};
+
+struct VectorRow {
+  std::int64_t v[kColumnCount];  // by vector_columns() index
+};
+
+struct VectorSet {
+  std::string scenario;
+  std::uint64_t seed = 0;
+  std::string generator;
+  std::vector<atmd::ControllerConfig> configs;  // index = config_id
+  std::vector<VectorRow> rows;
 };
 
 // Writes atomically (temporary file, then rename).

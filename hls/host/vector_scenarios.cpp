@@ -63,7 +63,37 @@ Plan plan_for(const std::string& name) {
   } else if (name == "noisy-reference") {
     s.fe_of_t = [](double) { return 49.0; };
     s.boundary.ref_noise_v = 0.1 * 3.0 / std::sqrt(2.0);  // 20 dB below the 3 V sine
+    // A grid voltage's distortion at the EN 50160 limits for 3rd, 5th, 7th.
+    s.boundary.ref_harmonics = {{3, 0.05, 0.4}, {5, 0.06, 1.9}, {7, 0.05, 3.1}};
     p.seconds = 3.0;
+  } else if (name == "grid-ramp") {
+    // 2 Hz/s, the rate of change of frequency grid codes ask generators to
+    // ride through: 50 -> 47 Hz, hold, 47 -> 53 Hz, hold.
+    s.fe_of_t = [](double t) {
+      if (t < 1.0) return 50.0;
+      if (t < 2.5) return 50.0 - 2.0 * (t - 1.0);
+      if (t < 4.5) return 47.0;
+      if (t < 7.5) return 47.0 + 2.0 * (t - 4.5);
+      return 53.0;
+    };
+    p.seconds = 9.5;
+  } else if (name == "window-edges") {
+    // Outside, then exactly on each edge, with the reference noise of
+    // noisy-reference making the measured frequency jitter about the edge.
+    s.fe_of_t = [](double t) { return t < 1.0 ? 44.0 : t < 3.5 ? 45.0 : t < 6.0 ? 55.0 : 56.0; };
+    s.boundary.ref_noise_v = 0.1 * 3.0 / std::sqrt(2.0);
+    p.seconds = 7.0;
+  } else if (name == "stuck-sensor") {
+    s.fe_of_t = [](double) { return 50.0; };
+    s.input_fault = [held = std::int32_t{0}](double t, std::int32_t& a1, std::int32_t& a2,
+                                             std::int32_t&) mutable {
+      if (t >= 1.0 && t < 1.5) {  // table channel frozen at its last code
+        if (held == 0) held = a1 == 0 ? 1 : a1;
+        a1 = held;
+      }
+      if (t >= 3.5 && t < 4.0) a2 = 0;  // absorber channel dead at mid-scale
+    };
+    p.seconds = 5.5;
   } else if (name == "adc-clipping") {
     s.fe_of_t = [](double) { return 52.0; };
     s.input_fault = [](double t, std::int32_t& a1, std::int32_t& a2, std::int32_t&) {
@@ -74,7 +104,7 @@ Plan plan_for(const std::string& name) {
         a2 = std::clamp(a2, -clip, clip);
       }
     };
-    p.seconds = 2.0;
+    p.seconds = 3.0;
   } else if (name == "random-inputs") {
     p.random_inputs = true;
     p.seconds = 1.0;
@@ -112,6 +142,15 @@ Plan plan_for(const std::string& name) {
   return p;
 }
 
+}  // namespace
+
+ScenarioLoop scenario_loop(const std::string& name) {
+  const Plan p = plan_for(name);
+  return ScenarioLoop{p.setup, p.seconds, !p.events.empty() || p.random_inputs};
+}
+
+namespace {
+
 std::int64_t raw(const auto& x) { return static_cast<std::int64_t>(atmd_raw(x)); }
 
 void fill_outputs(VectorRow& r, const HlsControllerPort& h) {
@@ -130,6 +169,8 @@ void fill_expected(VectorRow& r, const CoreOutputs& o, const CoreStatus& st, con
   r.v[kFeValid] = st.fe_valid;
   r.v[kConfigRejected] = st.config_rejected;
   r.v[kMathError] = st.math_error;
+  r.v[kSensorStuck] = st.sensor_stuck;
+  r.v[kSensorFault] = st.sensor_fault;
   r.v[kFe] = raw(t.fe);
   r.v[kPeriod] = raw(t.period);
   r.v[kA1] = raw(t.table.a);
@@ -156,8 +197,11 @@ const std::vector<VectorScenario>& vector_scenarios() {
       {"engine", "engine grid-code ramp 47->53 Hz in 30 s", 1500000},
       {"frequency-steps", "50 -> 47 -> 53 Hz steps", 300000},
       {"reference-loss", "reference flat, then stuck at the rail, and recovery", 200000},
-      {"noisy-reference", "white noise 20 dB below the reference", 150000},
-      {"adc-clipping", "table channel driven into the rails, absorber clipped", 100000},
+      {"noisy-reference", "white noise 20 dB below the reference, 3rd/5th/7th harmonics", 150000},
+      {"grid-ramp", "50 -> 47 -> 53 Hz at 2 Hz/s", 475000},
+      {"window-edges", "44, 45.0, 55.0, 56 Hz with a jittering measured frequency", 350000},
+      {"stuck-sensor", "table channel frozen, then absorber channel dead, and recovery", 275000},
+      {"adc-clipping", "table channel driven into the rails, absorber clipped", 150000},
       {"random-inputs", "uniformly random full-scale ADC codes, open loop", 50000},
       {"reset-mid-run", "core reset at 1 s", 100000},
       {"config-changes", "measurement switched, window moved away and back", 100000},

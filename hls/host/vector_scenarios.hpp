@@ -12,6 +12,7 @@
 
 #include "atmd_core.hpp"
 #include "host/vector_format.hpp"
+#include "sim/loop_setup.hpp"
 
 namespace atmd_hls {
 
@@ -21,6 +22,16 @@ struct VectorScenario {
 };
 
 const std::vector<VectorScenario>& vector_scenarios();
+
+// The closed-loop plant run behind a scenario, for running it with another
+// controller (the HLS or RTL core in the loop). `events`: the scenario also
+// has resets or configuration writes (or is open loop), not in the setup.
+struct ScenarioLoop {
+  atmd::LoopSetup setup;
+  double seconds = 1.0;
+  bool events = false;
+};
+ScenarioLoop scenario_loop(const std::string& name);
 
 // A period's outputs and trace of the core into a row's expected columns
 // (dac .. ramp), as raw bits.

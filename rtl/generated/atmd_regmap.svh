@@ -5,7 +5,7 @@
 
 // A module uses only some of the map's names.
 /* verilator lint_off UNUSEDPARAM */
-localparam int RegmapVersion = 1;
+localparam int RegmapVersion = 2;
 localparam logic [31:0] RegIdValue = 32'h41544d44;
 localparam logic [11:0] RegIdAddr = 12'h000;
 localparam logic [11:0] RegVersionAddr = 12'h004;
@@ -19,7 +19,7 @@ localparam logic [11:0] RegBetaAddr = 12'h030;
 localparam logic [11:0] RegEngineCyclesAddr = 12'h038;
 localparam logic [11:0] RegPeriodsAddr = 12'h03c;
 localparam logic [11:0] RegConfigBase = 12'h100;
-localparam int CfgWords = 75;
+localparam int CfgWords = 78;
 localparam int CfgBits = 32 * CfgWords;
 
 localparam int CfgEnableLsb = 0;  // 1 b bit: master enable; 0 ramps the output down
@@ -64,9 +64,15 @@ localparam int CfgK1NLsb = 2144;  // 64 b Q20.44: guard k1 Cx
 localparam int CfgC2NLsb = 2208;  // 64 b Q20.44: guard c2 w0 Cx
 localparam int CfgSigmaNLsb = 2272;  // 64 b Q20.44: guard decay margin sigma / w0
 localparam int CfgLimitLsb = 2336;  // 48 b Q8.40: command limit [DAC FS]
+localparam int CfgRefPrefilterShiftLsb = 2400;  // 4 b uint: reference low-pass gain 2^-shift, 0..12 (0: off)
+localparam int CfgSensorStuckPeriodsLsb = 2432;  // 16 b uint: accelerometer code unchanged this long: stuck, >= 16
+localparam int CfgSensorHoldPeriodsLsb = 2464;  // 16 b uint: sensor fault held after the last faulty period, >= 1
 
 // Bits that exist, per word.
 localparam logic [CfgBits-1:0] CfgMask = {
+    32'h0000ffff,  // word 77
+    32'h0000ffff,  // word 76
+    32'h0000000f,  // word 75
     32'h0000ffff,  // word 74
     32'hffffffff,  // word 73
     32'hffffffff,  // word 72
@@ -146,6 +152,9 @@ localparam logic [CfgBits-1:0] CfgMask = {
 
 // Reset: the packed default rig configuration (atmd config --default).
 localparam logic [CfgBits-1:0] CfgReset = {
+    32'h00002710,  // word 77
+    32'h000003e8,  // word 76
+    32'h00000007,  // word 75
     32'h00000100,  // word 74
     32'h00000000,  // word 73
     32'h0000000d,  // word 72

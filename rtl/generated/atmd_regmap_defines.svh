@@ -3,5 +3,5 @@
 // 0.23 takes neither packages nor localparams outside a module).
 `ifndef ATMD_REGMAP_DEFINES_SVH
 `define ATMD_REGMAP_DEFINES_SVH
-`define ATMD_CFG_BITS 2400
+`define ATMD_CFG_BITS 2496
 `endif

@@ -3,7 +3,7 @@
 #ifndef ATMD_REGS_H
 #define ATMD_REGS_H
 
-#define ATMD_REGMAP_VERSION 1u
+#define ATMD_REGMAP_VERSION 2u
 #define ATMD_ID_VALUE 0x41544d44u
 
 #define ATMD_REG_ID 0x000u /* 0x41544D44 ('ATMD') */
@@ -35,9 +35,11 @@
 #define ATMD_STATUS_COMMIT_PENDING (1u << 10) /* a COMMIT waits for the next period */
 #define ATMD_STATUS_SWAP_PENDING (1u << 11) /* a computed set waits for its period boundary */
 #define ATMD_STATUS_BETA_CLAMPED (1u << 12) /* the stability guard clamped beta in the set in force */
+#define ATMD_STATUS_SENSOR_STUCK (1u << 13) /* an accelerometer code unchanged for sensor_stuck_periods */
+#define ATMD_STATUS_SENSOR_FAULT (1u << 14) /* clip or stuck, or held after one: the window is closed */
 
 #define ATMD_CONFIG_BASE 0x100u
-#define ATMD_CONFIG_WORDS 75u
+#define ATMD_CONFIG_WORDS 78u
 /* Configuration fields: address, stored bits, format. Fields wider than 32 bits
    take the low word at the address and the high word at address + 4. */
 #define ATMD_CFG_ENABLE 0x100u /* 1 b bit: master enable; 0 ramps the output down */
@@ -82,5 +84,8 @@
 #define ATMD_CFG_C2_N 0x214u /* 64 b Q20.44: guard c2 w0 Cx */
 #define ATMD_CFG_SIGMA_N 0x21cu /* 64 b Q20.44: guard decay margin sigma / w0 */
 #define ATMD_CFG_LIMIT 0x224u /* 48 b Q8.40: command limit [DAC FS] */
+#define ATMD_CFG_REF_PREFILTER_SHIFT 0x22cu /* 4 b uint: reference low-pass gain 2^-shift, 0..12 (0: off) */
+#define ATMD_CFG_SENSOR_STUCK_PERIODS 0x230u /* 16 b uint: accelerometer code unchanged this long: stuck, >= 16 */
+#define ATMD_CFG_SENSOR_HOLD_PERIODS 0x234u /* 16 b uint: sensor fault held after the last faulty period, >= 1 */
 
 #endif /* ATMD_REGS_H */

@@ -21,7 +21,7 @@ module atmd_core_tb;
   wire  [1:0]  bresp, rresp;
   wire  [31:0] rdata;
   wire         valid, busy, active, limited, dac_sat, adc_clip, ref_lost, fe_valid, rejected,
-               math_error, window_on;
+               math_error, sensor_stuck, sensor_fault, window_on;
   wire  [15:0] dac;
   wire  [39:0] fe;
   wire  [47:0] period, a1, a2, gp, gv, force_cmd, command;
@@ -41,6 +41,7 @@ module atmd_core_tb;
     .valid_o(valid), .busy_o(busy), .dac_o(dac), .active_o(active), .limited_o(limited),
     .dac_saturated_o(dac_sat), .adc_clip_o(adc_clip), .ref_lost_o(ref_lost),
     .fe_valid_o(fe_valid), .config_rejected_o(rejected), .math_error_o(math_error),
+    .sensor_stuck_o(sensor_stuck), .sensor_fault_o(sensor_fault),
     .fe_o(fe), .period_o(period), .a1_o(a1), .v1_o(v1), .x1_o(x1), .a2_o(a2), .v2_o(v2),
     .x2_o(x2), .gamma_o(gamma), .alpha_o(alpha), .beta_o(beta), .gp_o(gp), .gv_o(gv),
     .force_o(force_cmd), .command_o(command), .ramp_o(ramp), .window_on_o(window_on)
@@ -73,20 +74,22 @@ module atmd_core_tb;
       6: actual = {63'd0, fe_valid};
       7: actual = {63'd0, rejected};
       8: actual = {63'd0, math_error};
-      9: actual = {{24{fe[39]}}, fe};
-      10: actual = {{16{period[47]}}, period};
-      11: actual = {{16{a1[47]}}, a1};
-      12: actual = {{8{v1[55]}}, v1};
-      13: actual = {{8{x1[55]}}, x1};
-      14: actual = {{16{a2[47]}}, a2};
-      15: actual = {{8{v2[55]}}, v2};
-      16: actual = {{8{x2[55]}}, x2};
-      17: actual = gamma;
-      18: actual = beta;
-      19: actual = {{16{gp[47]}}, gp};
-      20: actual = {{16{gv[47]}}, gv};
-      21: actual = {{16{force_cmd[47]}}, force_cmd};
-      22: actual = {{16{command[47]}}, command};
+      9: actual = {63'd0, sensor_stuck};
+      10: actual = {63'd0, sensor_fault};
+      11: actual = {{24{fe[39]}}, fe};
+      12: actual = {{16{period[47]}}, period};
+      13: actual = {{16{a1[47]}}, a1};
+      14: actual = {{8{v1[55]}}, v1};
+      15: actual = {{8{x1[55]}}, x1};
+      16: actual = {{16{a2[47]}}, a2};
+      17: actual = {{8{v2[55]}}, v2};
+      18: actual = {{8{x2[55]}}, x2};
+      19: actual = gamma;
+      20: actual = beta;
+      21: actual = {{16{gp[47]}}, gp};
+      22: actual = {{16{gv[47]}}, gv};
+      23: actual = {{16{force_cmd[47]}}, force_cmd};
+      24: actual = {{16{command[47]}}, command};
       default: actual = {32'd0, ramp};
     endcase
   endfunction
@@ -102,20 +105,22 @@ module atmd_core_tb;
       6: name = "fe_valid";
       7: name = "config_rejected";
       8: name = "math_error";
-      9: name = "fe";
-      10: name = "period";
-      11: name = "a1";
-      12: name = "v1";
-      13: name = "x1";
-      14: name = "a2";
-      15: name = "v2";
-      16: name = "x2";
-      17: name = "gamma";
-      18: name = "beta";
-      19: name = "g_p";
-      20: name = "g_v";
-      21: name = "force";
-      22: name = "command";
+      9: name = "sensor_stuck";
+      10: name = "sensor_fault";
+      11: name = "fe";
+      12: name = "period";
+      13: name = "a1";
+      14: name = "v1";
+      15: name = "x1";
+      16: name = "a2";
+      17: name = "v2";
+      18: name = "x2";
+      19: name = "gamma";
+      20: name = "beta";
+      21: name = "g_p";
+      22: name = "g_v";
+      23: name = "force";
+      24: name = "command";
       default: name = "ramp";
     endcase
   endfunction
@@ -124,7 +129,7 @@ module atmd_core_tb;
   integer      fd, code, k, periods;
   logic [7:0]  tag;
   logic [31:0] w_addr, w_data, in0, in1, in2;
-  logic [63:0] expected [24];
+  logic [63:0] expected [26];
 
   initial begin
     if (!$value$plusargs("vectors=%s", path)) begin
@@ -163,7 +168,7 @@ module atmd_core_tb;
         axi_write(w_addr[11:0], w_data);
       end else if (tag == "S") begin
         code = $fscanf(fd, "%h %h %h", in0, in1, in2);
-        for (k = 0; k < 24; k = k + 1) code = $fscanf(fd, "%h", expected[k]);
+        for (k = 0; k < 26; k = k + 1) code = $fscanf(fd, "%h", expected[k]);
         while (busy) @(negedge clk);
         @(negedge clk);
         a_tab = in0[23:0];
@@ -173,7 +178,7 @@ module atmd_core_tb;
         @(negedge clk);
         strobe = 1'b0;
         while (!valid) @(negedge clk);
-        for (k = 0; k < 24; k = k + 1) begin
+        for (k = 0; k < 26; k = k + 1) begin
           if (actual(k) !== expected[k]) begin
             $display("MISMATCH at period %0d, signal '%s': expected %0d, RTL %0d", periods,
                      name(k), $signed(expected[k]), $signed(actual(k)));
