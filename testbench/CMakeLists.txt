@@ -96,6 +96,10 @@ add_executable(rtl_differential_test rtl_differential_test.cpp)
 target_link_libraries(rtl_differential_test PRIVATE atmd_rtl_core atmd_golden GTest::gtest_main)
 gtest_discover_tests(rtl_differential_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl TIMEOUT 1800)
 
+add_executable(rtl_fault_loop_test rtl_fault_loop_test.cpp)
+target_link_libraries(rtl_fault_loop_test PRIVATE atmd_rtl_core atmd_golden GTest::gtest_main)
+gtest_discover_tests(rtl_fault_loop_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl TIMEOUT 1800)
+
 # Icarus Verilog, the second simulator, on 51 000 periods of the same vectors.
 find_program(IVERILOG iverilog)
 if(IVERILOG)

@@ -1,6 +1,6 @@
 // Faults the core must survive, with the HLS core driving the rig in closed
 // loop (the RTL matches it bit for bit on the same scenarios' vectors: the
-// regression in testbench/, and testbench/rtl_fault_loop_test.cpp in loop).
+// regression in testbench/, and testbench/rtl_fault_loop_test.cpp in the loop).
 // Each test states the behaviour it asserts and prints the measured figures.
 #include <gtest/gtest.h>
 
