@@ -28,10 +28,11 @@ module atmd_reference_prefilter (
   logic signed [41:0] s1, s2;
   logic        [3:0]  sh;
 
+  // No `return` in functions: Yosys 0.23 does not take it.
   function automatic logic signed [39:0] sat40(input logic signed [41:0] v);
-    if (v > Max) return Max[39:0];
-    if (v < Min) return Min[39:0];
-    return v[39:0];
+    if (v > Max) sat40 = Max[39:0];
+    else if (v < Min) sat40 = Min[39:0];
+    else sat40 = v[39:0];
   endfunction
 
   always_comb begin

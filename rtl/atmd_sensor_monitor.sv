@@ -32,9 +32,10 @@ module atmd_sensor_monitor (
   function automatic logic [15:0] next_same(input logic signed [23:0] code,
                                             input logic signed [23:0] last,
                                             input logic [15:0] same);
-    if (code != last) return '0;
-    if (same == 16'hffff) return same;
-    return same + 16'd1;
+    // No `return`: Yosys 0.23 does not take it.
+    if (code != last) next_same = '0;
+    else if (same == 16'hffff) next_same = same;
+    else next_same = same + 16'd1;
   endfunction
 
   always_comb begin

@@ -109,6 +109,17 @@ if(IVERILOG)
   set_tests_properties(RtlIcarus.SameVectorsPass PROPERTIES LABELS rtl TIMEOUT 1800)
 endif()
 
+# Yosys 0.23 reads a narrower SystemVerilog than Verilator (no `return`, no
+# packages): every rtl/*.sv must elaborate under it (synthesis: scripts/synth.sh).
+find_program(YOSYS yosys)
+if(YOSYS)
+  file(GLOB ATMD_RTL_ALL CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/rtl/*.sv)
+  list(JOIN ATMD_RTL_ALL " " ATMD_RTL_ALL_STR)
+  add_test(NAME RtlYosys.ElaboratesTheCore
+           COMMAND ${YOSYS} -q -p "read_verilog -sv -I${CMAKE_SOURCE_DIR}/rtl/generated ${ATMD_RTL_ALL_STR}; hierarchy -check -top atmd_core")
+  set_tests_properties(RtlYosys.ElaboratesTheCore PROPERTIES LABELS rtl TIMEOUT 600)
+endif()
+
 # The soak (scripts/soak.sh), not in CI: its own model with Latency = 2.
 add_executable(atmd-soak EXCLUDE_FROM_ALL soak_main.cpp rtl_core.cpp)
 target_link_libraries(atmd-soak PRIVATE atmd_hls_host atmd_golden Threads::Threads)
