@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The soak: at least 100 million control periods of the RTL against the HLS
-# model with the stimulus changing every 3 s (not part of CI; about 30 min on
+# model with the stimulus changing every 3 s (not part of CI; 9 to 30 min on
 # two cores). Arguments: [periods] [threads].
 set -euo pipefail
 cd "$(dirname "$0")/.."
