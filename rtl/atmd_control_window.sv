@@ -3,6 +3,9 @@
 //   off -> on  when lo - edge_tol <= fe <= hi + edge_tol
 //   on  -> off when fe < lo - hysteresis or fe > hi + hysteresis
 //   off whenever the estimate is invalid or no stable gains exist
+//   admit_o: admit_fe_i inside [lo - hysteresis, hi + hysteresis], whether a
+//   new coefficient set may replace the one in force while the output is on
+//   (hls: window_admits)
 // Frequencies Q8.32 Hz (40 b); the bounds are formed exactly in 41 bits.
 `default_nettype none
 
@@ -17,18 +20,25 @@ module atmd_control_window (
   input  logic signed [39:0] hi_i,
   input  logic signed [39:0] edge_tol_i,
   input  logic signed [39:0] hysteresis_i,
-  output logic               on_o
+  input  logic signed [39:0] admit_fe_i,
+  output logic               on_o,
+  output logic               admit_o
 );
 
   logic on_q;
-  logic signed [40:0] fe, lo_in, hi_in, lo_out, hi_out;
+  logic signed [40:0] fe, admit_fe, lo_in, hi_in, lo_out, hi_out;
+
+  // Bounds and admit_o apart from on_o's block: the core's swap depends on
+  // admit_o and on_o on the swapped set, so one block would be a false loop.
+  assign fe = {fe_i[39], fe_i};
+  assign admit_fe = {admit_fe_i[39], admit_fe_i};
+  assign lo_in = {lo_i[39], lo_i} - {edge_tol_i[39], edge_tol_i};
+  assign hi_in = {hi_i[39], hi_i} + {edge_tol_i[39], edge_tol_i};
+  assign lo_out = {lo_i[39], lo_i} - {hysteresis_i[39], hysteresis_i};
+  assign hi_out = {hi_i[39], hi_i} + {hysteresis_i[39], hysteresis_i};
+  assign admit_o = admit_fe >= lo_out && admit_fe <= hi_out;
 
   always_comb begin
-    fe = {fe_i[39], fe_i};
-    lo_in = {lo_i[39], lo_i} - {edge_tol_i[39], edge_tol_i};
-    hi_in = {hi_i[39], hi_i} + {edge_tol_i[39], edge_tol_i};
-    lo_out = {lo_i[39], lo_i} - {hysteresis_i[39], hysteresis_i};
-    hi_out = {hi_i[39], hi_i} + {hysteresis_i[39], hysteresis_i};
     if (!valid_i || !feasible_i) begin
       on_o = 1'b0;
     end else if (on_q) begin

@@ -201,17 +201,9 @@ module atmd_core #(
   // budget allows) is not taken; the old set stays, flagged.
   // While the output is on (ramp_nz_q: last period's ramp > 0), only a set
   // whose frequency is inside the stays-on window is taken; one outside is
-  // dropped (hls: window_admits).
-  logic late, admit, ramp_nz_q;
-  logic signed [40:0] admit_lo, admit_hi, eng_fe_x;
-  always_comb begin
-    eng_fe_x = {eng_fe[39], eng_fe};
-    admit_lo = {cfg_q[CfgWindowLoLsb + 39], cfg_q[CfgWindowLoLsb +: 40]} -
-               {cfg_q[CfgWindowHysteresisLsb + 39], cfg_q[CfgWindowHysteresisLsb +: 40]};
-    admit_hi = {cfg_q[CfgWindowHiLsb + 39], cfg_q[CfgWindowHiLsb +: 40]} +
-               {cfg_q[CfgWindowHysteresisLsb + 39], cfg_q[CfgWindowHysteresisLsb +: 40]};
-    admit = !ramp_nz_q || (eng_fe_x >= admit_lo && eng_fe_x <= admit_hi);
-  end
+  // dropped (the window's admit_o; hls: window_admits).
+  logic late, admit, fp_admit, ramp_nz_q;
+  assign admit = !ramp_nz_q || fp_admit;
   assign swap = countdown_q == 3'd1 && !eng_busy && admit;
   assign late = countdown_q == 3'd1 && eng_busy;  // flagged, admitted or not
 
@@ -284,6 +276,7 @@ module atmd_core #(
     .window_edge_tol_i(cfg_q[CfgWindowEdgeTolLsb +: 40]),
     .window_hysteresis_i(cfg_q[CfgWindowHysteresisLsb +: 40]),
     .limit_i(cfg_q[CfgLimitLsb +: 48]), .ramp_step_i(cfg_q[CfgRampStepLsb +: 32]),
+    .admit_fe_i(eng_fe), .admit_o(fp_admit),
     .dac_o(fp_dac), .limited_o(fp_limited), .dac_saturated_o(fp_dac_sat), .window_on_o(fp_on),
     .ramp_o(fp_ramp), .force_o(fp_force), .command_o(fp_command),
     .a_tab_o(fp_a1), .v_tab_o(fp_v1), .x_tab_o(fp_x1),

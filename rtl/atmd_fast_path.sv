@@ -8,6 +8,7 @@
 //   a1_i, a2_i (24 b) -> atmd_lowpass (Q4.44) -> atmd_integrator (Q10.46 v')
 //                     -> atmd_integrator (Q10.46 x') -> atmd_feedback_law (Q8.40)
 //   fe_meas_i (measured), fe_valid_i -> atmd_control_window -> on
+//   admit_fe_i -> atmd_control_window -> admit_o (combinational, for the swap)
 //   force, on -> atmd_output_stage -> dac_o (16 b)
 // Combinational from the strobe's inputs to dac_o; state advances on strobe_i.
 `default_nettype none
@@ -44,6 +45,8 @@ module atmd_fast_path (
   output logic               limited_o,
   output logic               dac_saturated_o,
   output logic               window_on_o,
+  input  logic signed [39:0] admit_fe_i,  // a new set's frequency
+  output logic               admit_o,     // inside the stays-on window
   output logic        [31:0] ramp_o,
   output logic signed [47:0] force_o,
   output logic signed [47:0] command_o,
@@ -85,7 +88,7 @@ module atmd_fast_path (
   atmd_control_window u_control_window (
     .clk_i, .rst_ni, .strobe_i, .fe_i(fe_meas_i), .valid_i(fe_valid_i), .feasible_i,
     .lo_i(window_lo_i), .hi_i(window_hi_i), .edge_tol_i(window_edge_tol_i),
-    .hysteresis_i(window_hysteresis_i), .on_o(window_on_o)
+    .hysteresis_i(window_hysteresis_i), .admit_fe_i, .on_o(window_on_o), .admit_o
   );
 
   atmd_output_stage u_output_stage (

@@ -37,8 +37,7 @@ class RtlControllerPort final : public atmd::ControllerPort {
     t.out.limited = row_.v[atmd_hls::kLimited] != 0;
     t.out.dac_saturated = row_.v[atmd_hls::kDacSaturated] != 0;
     t.out.dac_code = o.dac_code;
-    t.adc_clip = row_.v[atmd_hls::kAdcClip] != 0;
-    t.sensor.clip = t.adc_clip;
+    t.sensor.clip = row_.v[atmd_hls::kAdcClip] != 0;
     t.sensor.stuck = row_.v[atmd_hls::kSensorStuck] != 0;
     t.sensor.fault = row_.v[atmd_hls::kSensorFault] != 0;
     t.force_cmd = static_cast<double>(row_.v[atmd_hls::kForce]) / 1099511627776.0;  // Q8.40

@@ -53,6 +53,7 @@ Mismatch run(const atmd::LoopSetup& setup, double seconds) {
     rtl.gp_i = bits(c.gains.g_p);
     rtl.gv_i = bits(c.gains.g_v);
     rtl.fe_meas_i = bits(tr.fe);
+    rtl.admit_fe_i = bits(st.pending.fe);  // whatever set waits: the comparison is the test
     rtl.feasible_i = c.gains.feasible && cfg.enable && !hls.status().sensor_fault;
     rtl.fe_valid_i = tr.fe_valid;
     rtl.relative_i = cfg.relative;
@@ -80,6 +81,8 @@ Mismatch run(const atmd::LoopSetup& setup, double seconds) {
         {"ramp", static_cast<std::int64_t>(atmd_raw(tr.ramp)),
          static_cast<std::int64_t>(rtl.ramp_o)},
         {"window_on", tr.window_on, rtl.window_on_o},
+        {"admit", atmd_hls::window_admits<atmd_hls::DefaultFormats>(st.pending.fe, cfg),
+         rtl.admit_o},
         {"dac", out.dac, sext(static_cast<std::uint16_t>(rtl.dac_o), 16)},
         {"limited", hls.status().limited, rtl.limited_o},
         {"dac_saturated", hls.status().dac_saturated, rtl.dac_saturated_o},

@@ -29,7 +29,7 @@ TEST_P(RtlFaultLoop, SameCodeAndFlagsAsTheHlsCoreEveryPeriod) {
     const auto &ht = h.out.trace, &rt = r.out.trace;
     if (h.out.dac_code != r.out.dac_code || ht.sensor.fault != rt.sensor.fault ||
         ht.sensor.stuck != rt.sensor.stuck || ht.ref_lost != rt.ref_lost ||
-        ht.fe_valid != rt.fe_valid || ht.adc_clip != rt.adc_clip)
+        ht.fe_valid != rt.fe_valid || ht.sensor.clip != rt.sensor.clip)
       mismatch = k;
     faulty += ht.sensor.fault;
     lost += ht.ref_lost;

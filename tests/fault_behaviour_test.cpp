@@ -90,10 +90,7 @@ LoopRun run(const std::string& scenario) {
 
 double db(double passive, double active) { return 20.0 * std::log10(passive / active); }
 
-const ControllerConfig kCfg = [] {
-  ControllerConfig c = atmd_hls::scenario_loop("smoke").setup.controller;
-  return c;
-}();
+const ControllerConfig kCfg = atmd_hls::scenario_loop("smoke").setup.controller;
 const long kTimeout = std::lround(kCfg.ref_timeout_s / kCfg.Ts);  // 5000
 const long kRamp = std::lround(kCfg.ramp_time_s / kCfg.Ts);       // 5000
 // The ramp's own contribution to a DAC step: limit x ramp step, in codes

@@ -85,7 +85,6 @@ ControllerOutputs Controller::step(const ControllerInputs& in) {
   ControllerOutputs o;
   ControllerTrace& t = o.trace;
   t.sensor = sensors_.step(in.accel_table, in.accel_absorber);
-  t.adc_clip = t.sensor.clip;
   t.table = filter(0, in.accel_table * accel_scale_);
   t.absorber = filter(1, in.accel_absorber * accel_scale_);
 

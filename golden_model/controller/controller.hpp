@@ -31,7 +31,6 @@ struct ControllerTrace {
   double force_cmd = 0.0;
   OutputResult out;
   bool window_on = false;
-  bool adc_clip = false;      // an accelerometer code sits on a rail
   SensorStatus sensor;        // clip, stuck channel, fault (held): window closed
   double ref_filtered = 0.0;  // the prefiltered reference the period meter sees [V]
 };

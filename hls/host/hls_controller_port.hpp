@@ -50,7 +50,6 @@ class HlsControllerPortT final : public atmd::ControllerPort {
     t.out.limited = status_.limited;
     t.out.dac_saturated = status_.dac_saturated;
     t.out.dac_code = out_.dac;
-    t.adc_clip = status_.adc_clip;
     t.sensor.clip = status_.adc_clip;
     t.sensor.stuck = status_.sensor_stuck;
     t.sensor.fault = status_.sensor_fault;

@@ -85,13 +85,9 @@ Plan plan_for(const std::string& name) {
     p.seconds = 7.0;
   } else if (name == "stuck-sensor") {
     s.fe_of_t = [](double) { return 50.0; };
-    s.input_fault = [held = std::int32_t{0}](double t, std::int32_t& a1, std::int32_t& a2,
-                                             std::int32_t&) mutable {
-      if (t >= 1.0 && t < 1.5) {  // table channel frozen at its last code
-        if (held == 0) held = a1 == 0 ? 1 : a1;
-        a1 = held;
-      }
-      if (t >= 3.5 && t < 4.0) a2 = 0;  // absorber channel dead at mid-scale
+    s.input_fault = [](double t, std::int32_t& a1, std::int32_t& a2, std::int32_t&) {
+      if (t >= 1.0 && t < 1.5) a1 = 123457;  // table channel frozen at one code
+      if (t >= 3.5 && t < 4.0) a2 = 0;       // absorber channel dead at mid-scale
     };
     p.seconds = 5.5;
   } else if (name == "adc-clipping") {
@@ -146,7 +142,7 @@ Plan plan_for(const std::string& name) {
 
 ScenarioLoop scenario_loop(const std::string& name) {
   const Plan p = plan_for(name);
-  return ScenarioLoop{p.setup, p.seconds, !p.events.empty() || p.random_inputs};
+  return ScenarioLoop{p.setup, p.seconds};
 }
 
 namespace {

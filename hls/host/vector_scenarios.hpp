@@ -24,12 +24,11 @@ struct VectorScenario {
 const std::vector<VectorScenario>& vector_scenarios();
 
 // The closed-loop plant run behind a scenario, for running it with another
-// controller (the HLS or RTL core in the loop). `events`: the scenario also
-// has resets or configuration writes (or is open loop), not in the setup.
+// controller (the HLS or RTL core in the loop); a scenario's resets and
+// configuration writes are not part of it.
 struct ScenarioLoop {
   atmd::LoopSetup setup;
   double seconds = 1.0;
-  bool events = false;
 };
 ScenarioLoop scenario_loop(const std::string& name);
 
