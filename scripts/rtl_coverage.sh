@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Verilator line and toggle coverage of atmd_core over the CI regression
-# (680 000 periods) and the random differential test: a separate build in
+# (985 000 periods) and the random differential test: a separate build in
 # build/coverage/, the merged data and an annotated copy of the RTL there.
 set -euo pipefail
 cd "$(dirname "$0")/.."

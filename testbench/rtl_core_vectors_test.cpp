@@ -1,5 +1,5 @@
 // The core's bit-accuracy regression under ctest: vector sets from the
-// golden model (representative scenarios, at least 500 000 periods in all)
+// golden model (the CI subset of rtl_regression.hpp, 985 000 periods)
 // through the Verilated atmd_core, every output and trace signal every
 // period; the committed sets too; the latency bound; and a flipped bit in
 // an expected value must be caught at exactly its period and signal.
@@ -36,25 +36,19 @@ TEST_P(CiScenario, BitExactEveryPeriod) {
   expect_clean(atmd_hls::generate_vectors(GetParam().first, 1, GetParam().second));
 }
 
-// 900 000+ periods: the sweep's start, window entry and ramp, steps, events,
-// every fault through its detection, fade and (most) release, random inputs.
-INSTANTIATE_TEST_SUITE_P(
-    RtlCore, CiScenario,
-    ::testing::Values(std::make_pair("fig20-relative", 150000L), std::make_pair("fig15", 60000L),
-                      std::make_pair("engine", 60000L), std::make_pair("frequency-steps", 60000L),
-                      std::make_pair("reference-loss", 80000L),
-                      std::make_pair("noisy-reference", 30000L),
-                      std::make_pair("adc-clipping", 75000L),
-                      std::make_pair("stuck-sensor", 100000L), std::make_pair("grid-ramp", 80000L),
-                      std::make_pair("window-edges", 60000L),
-                      std::make_pair("random-inputs", 30000L), std::make_pair("reset-mid-run", 0L),
-                      std::make_pair("config-changes", 0L)),
-    [](const auto& info) {
-      std::string s = info.param.first;
-      for (char& c : s)
-        if (c == '-') c = '_';
-      return s;
-    });
+// The CI subset, shared with `atmd rtl regress --scenarios ci`.
+INSTANTIATE_TEST_SUITE_P(RtlCore, CiScenario, ::testing::ValuesIn([] {
+                           std::vector<std::pair<const char*, long> > v;
+                           for (const auto& j : atmd_tb::ci_regression_jobs())
+                             v.emplace_back(j.scenario, j.periods);
+                           return v;
+                         }()),
+                         [](const auto& info) {
+                           std::string s = info.param.first;
+                           for (char& c : s)
+                             if (c == '-') c = '_';
+                           return s;
+                         });
 
 TEST(RtlCore, CommittedSetsAtTheRealStrobeRate) {
   for (const char* f : {"smoke.csv", "smoke-events.csv"})

@@ -38,4 +38,14 @@ RegressionResult run_regression(const atmd_hls::VectorSet& set, const Regression
 
 std::string format_mismatch(const RegressionMismatch& m);
 
+// The CI subset (`atmd rtl regress --scenarios ci`, rtl_core_vectors_test):
+// scenario and periods (0: its full length), 985 000 periods in all: the
+// sweep's start, window entry and ramp, steps, events, every fault through
+// its detection and fade, random inputs.
+struct RegressionJob {
+  const char* scenario;
+  long periods;
+};
+const std::vector<RegressionJob>& ci_regression_jobs();
+
 }  // namespace atmd_tb

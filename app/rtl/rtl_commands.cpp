@@ -40,12 +40,10 @@ struct Job {
   long periods;
 };
 
-// The CI subset (testbench/rtl_core_vectors_test.cpp runs the same): 680 000 periods.
 std::vector<Job> ci_jobs() {
-  return {{"fig20-relative", 150000}, {"fig15", 60000},          {"engine", 60000},
-          {"frequency-steps", 60000}, {"reference-loss", 60000}, {"noisy-reference", 30000},
-          {"adc-clipping", 30000},    {"random-inputs", 30000},  {"reset-mid-run", 0},
-          {"config-changes", 0}};
+  std::vector<Job> j;
+  for (const auto& c : atmd_tb::ci_regression_jobs()) j.push_back({c.scenario, c.periods});
+  return j;
 }
 
 std::vector<Job> jobs_for(const std::string& which, long periods) {
