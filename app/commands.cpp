@@ -27,6 +27,7 @@
 #include "io/progress.hpp"
 #include "scenarios/beta_source.hpp"
 #include "scenarios/scenario.hpp"
+#include "scenarios/scenario_impl.hpp"
 #include "sim/closed_loop.hpp"
 
 namespace atmd {
@@ -292,10 +293,7 @@ int run_config(bool print_default, const std::string& check_file) {
 
 int run_bench(const CommonOptions& c, int repeats) {
   const ScenarioContext ctx = make_context(c);
-  LoopSetup s;
-  s.rig = ctx.cfg.rig;
-  s.boundary = ctx.cfg.boundary;
-  s.controller = ctx.cfg.rig_controller;
+  LoopSetup s = loop_setup(ctx.cfg, PlantKind::Rig);
   s.fe_of_t = [](double t) { return 40.0 + 20.0 * t / 60.0; };
   const long n = std::lround(60.0 / s.controller.Ts);
   auto median = [](std::vector<double> v) {
@@ -349,10 +347,7 @@ int run_bench(const CommonOptions& c, int repeats) {
 ScenarioResult hls_attenuation(const ScenarioContext& ctx) {
   ScenarioResult r;
   r.name = "hls";
-  LoopSetup s;
-  s.rig = ctx.cfg.rig;
-  s.boundary = ctx.cfg.boundary;
-  s.controller = ctx.cfg.rig_controller;
+  LoopSetup s = loop_setup(ctx.cfg, PlantKind::Rig);
   s.controller.beta_poly = characterized_beta_poly(ctx);
   std::ostringstream t;
   t << "HLS core (fixed point) vs float controller\n";
@@ -509,10 +504,7 @@ int run_vectors(const CommonOptions& c, const std::string& action,
 
 int run_hls_study(const CommonOptions& c) {
   const ScenarioContext ctx = make_context(c);
-  LoopSetup s;
-  s.rig = ctx.cfg.rig;
-  s.boundary = ctx.cfg.boundary;
-  s.controller = ctx.cfg.rig_controller;
+  LoopSetup s = loop_setup(ctx.cfg, PlantKind::Rig);
   s.controller.beta_poly = {-7.0, -0.3};  // the characterized eq. 9 (see `atmd scenario beta`)
   const auto rows = atmd_hls::word_length_study(s, ctx.threads);
   ScenarioResult r;

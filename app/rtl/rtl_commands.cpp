@@ -25,6 +25,7 @@
 #include "rtl_controller_port.hpp"
 #include "rtl_regression.hpp"
 #include "scenarios/beta_source.hpp"
+#include "scenarios/scenario_impl.hpp"
 #include "sim/closed_loop.hpp"
 #include "sim_vectors.hpp"
 
@@ -145,10 +146,7 @@ ScenarioResult rtl_regression_result(const ScenarioContext& ctx, const std::stri
 ScenarioResult rtl_loop_result(const ScenarioContext& ctx, double sweep_s) {
   ScenarioResult r;
   r.name = "rtl_in_the_loop";
-  LoopSetup s;
-  s.rig = ctx.cfg.rig;
-  s.boundary = ctx.cfg.boundary;
-  s.controller = ctx.cfg.rig_controller;
+  LoopSetup s = loop_setup(ctx.cfg, PlantKind::Rig);
   s.controller.beta_poly = characterized_beta_poly(ctx);
   std::ostringstream t;
   t << "RTL in the loop (Verilated atmd_core drives the rig plant; the HLS core alongside)\n";
