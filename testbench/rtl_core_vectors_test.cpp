@@ -7,10 +7,12 @@
 
 #include <cstdio>
 
+#include "host/pack_config.hpp"
 #include "host/register_map.hpp"
 #include "host/vector_format.hpp"
 #include "host/vector_scenarios.hpp"
 #include "rtl_regression.hpp"
+#include "verilator_harness.hpp"
 
 namespace atmd_tb {
 namespace {
@@ -88,6 +90,50 @@ TEST(RtlCore, RegistersReadBackAndUnmappedAddressesAnswerSlverr) {
   // A field's bits beyond its width are not stored (the enable flag is 1 bit).
   core.axi_write(atmd_hls::config_fields()[0].address, 0xFFFFFFFFu);
   EXPECT_EQ(core.axi_read(atmd_hls::config_fields()[0].address), 1u);
+}
+
+// STATUS and the trace registers after a run read what the HLS model
+// computed for the last period (and what the ports show).
+TEST(RtlCore, StatusAndTraceRegistersReadTheLastPeriod) {
+  const atmd_hls::VectorSet set = atmd_hls::generate_vectors("smoke", 1, 3000);
+  RtlCore core;
+  core.power_on(atmd_hls::pack_config<atmd_hls::DefaultFormats>(set.configs[0]));
+  atmd_hls::VectorRow got{};
+  for (const auto& r : set.rows)
+    core.step(static_cast<std::int32_t>(r.v[atmd_hls::kAccelTable]),
+              static_cast<std::int32_t>(r.v[atmd_hls::kAccelAbsorber]),
+              static_cast<std::int32_t>(r.v[atmd_hls::kReference]), got);
+  const atmd_hls::VectorRow& want = set.rows.back();
+  auto addr = [](const char* name) {
+    for (const auto& r : atmd_hls::status_registers())
+      if (std::string(r.name) == name) return r.address;
+    ADD_FAILURE() << name;
+    return 0u;
+  };
+  auto wide = [&](const char* name, int bits) {
+    const std::uint64_t lo = core.axi_read(addr(name)), hi = core.axi_read(addr(name) + 4);
+    return sext(lo | (hi << 32), bits);
+  };
+  EXPECT_EQ(wide("fe", 40), want.v[atmd_hls::kFe]);
+  EXPECT_EQ(wide("period", 48), want.v[atmd_hls::kPeriod]);
+  EXPECT_EQ(wide("g_p", 48), want.v[atmd_hls::kGp]);
+  EXPECT_EQ(wide("g_v", 48), want.v[atmd_hls::kGv]);
+  EXPECT_EQ(wide("beta", 64), want.v[atmd_hls::kBeta]);
+  EXPECT_EQ(core.axi_read(addr("periods")), 3000u);
+  const std::uint32_t cycles = core.axi_read(addr("engine_cycles"));
+  EXPECT_GT(cycles, 0u);
+  EXPECT_LE(cycles, static_cast<std::uint32_t>(atmd_hls::kEngineMaxCycles));
+  const std::uint32_t status = core.axi_read(atmd_hls::kRegStatus);
+  const std::pair<int, int> bits[] = {{0, atmd_hls::kActive},         {1, atmd_hls::kLimited},
+                                      {2, atmd_hls::kDacSaturated},   {3, atmd_hls::kAdcClip},
+                                      {4, atmd_hls::kRefLost},        {5, atmd_hls::kFeValid},
+                                      {6, atmd_hls::kConfigRejected}, {7, atmd_hls::kMathError},
+                                      {13, atmd_hls::kSensorStuck},   {14, atmd_hls::kSensorFault}};
+  for (const auto& [bit, col] : bits)
+    EXPECT_EQ((status >> bit) & 1u, static_cast<std::uint32_t>(want.v[col])) << "bit " << bit;
+  EXPECT_EQ((status >> 8) & 1u, core.model().window_on_o);
+  EXPECT_EQ(status >> 15, 0u);              // no bits beyond the map
+  EXPECT_EQ(want.v[atmd_hls::kActive], 1);  // the run got to control
 }
 
 }  // namespace
