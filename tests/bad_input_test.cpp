@@ -182,6 +182,12 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"wrong_type_object", "{\n \"rig\": 5}", "2: key 'rig': must be an object"},
         Case{"window_inverted", "{\"rig_controller\": {\n \"window_lo_hz\": 56}}",
              "2: key 'rig_controller.window_hi_hz': must exceed window_lo_hz"},
+        Case{"prefilter_shift_too_large", "{\"rig_controller\": {\n \"ref_prefilter_shift\": 13}}",
+             "2: key 'rig_controller.ref_prefilter_shift': must be in 0..12"},
+        Case{"stuck_time_too_short", "{\"rig_controller\": {\n \"sensor_stuck_s\": 1e-5}}",
+             "2: key 'rig_controller.sensor_stuck_s': must be in [16 Ts, 65535 Ts]"},
+        Case{"hold_beyond_counter", "{\"rig_controller\": {\n \"sensor_hold_s\": 2.0}}",
+             "2: key 'rig_controller.sensor_hold_s': must be in [Ts, 65535 Ts]"},
         // nlohmann would keep the second value silently.
         Case{"duplicate_key", "{\n \"rig\": {\n  \"m1\": 2,\n  \"m1\": 3\n }\n}\n",
              "4: key 'rig.m1': set twice"}),
