@@ -22,6 +22,7 @@ target_compile_options(atmd_hls PUBLIC -Wno-unused-label -Wno-unknown-pragmas)
 add_library(atmd_hls_host STATIC host/pack_config.cpp
                           host/float_compare.cpp host/word_length_study.cpp
                           host/vector_format.cpp host/vector_scenarios.cpp
-                          host/register_map.cpp)
+                          host/register_map.cpp
+                          host/fast_path_program.cpp host/fast_path_machine.cpp)
 target_include_directories(atmd_hls_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(atmd_hls_host PUBLIC atmd_hls atmd_golden PRIVATE atmd_warnings)
