@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "host/fast_path_program.hpp"
 #include "host/register_map.hpp"
 #include "io/atomic_file.hpp"
 #include "io/errors.hpp"
@@ -43,7 +44,9 @@ int run_rtl_generate(const std::string& root) {
   } files[] = {{"atmd_regmap.svh", atmd_hls::regmap_svh()},
                {"atmd_regmap_defines.svh", atmd_hls::regmap_defines_svh()},
                {"atmd_regs.h", atmd_hls::regmap_c_header()},
-               {"atmd_coefficient_program.svh", atmd_hls::coefficient_rom_sv()}};
+               {"atmd_coefficient_program.svh", atmd_hls::coefficient_rom_sv()},
+               {"atmd_fast_path_uop.svh", atmd_hls::fastpath::uop_sv()},
+               {"atmd_fast_path_rom.svh", atmd_hls::fastpath::rom_sv()}};
   for (const auto& f : files) {
     write_file_atomically(gen / f.name, f.text);
     std::printf("  %s\n", (gen / f.name).string().c_str());

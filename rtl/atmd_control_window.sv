@@ -13,6 +13,7 @@ module atmd_control_window (
   input  logic               clk_i,
   input  logic               rst_ni,
   input  logic               strobe_i,
+  input  logic               clear_i,     // synchronous: off (a restart)
   input  logic signed [39:0] fe_i,
   input  logic               valid_i,
   input  logic               feasible_i,  // stable gains and master enable
@@ -22,6 +23,7 @@ module atmd_control_window (
   input  logic signed [39:0] hysteresis_i,
   input  logic signed [39:0] admit_fe_i,
   output logic               on_o,
+  output logic               on_q_o,
   output logic               admit_o
 );
 
@@ -51,10 +53,14 @@ module atmd_control_window (
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       on_q <= 1'b0;
+    end else if (clear_i) begin
+      on_q <= 1'b0;
     end else if (strobe_i) begin
       on_q <= on_o;
     end
   end
+
+  assign on_q_o = on_q;
 
 endmodule
 

@@ -5,26 +5,28 @@
 //   strobe_i -> in_q (ADC codes held) -- Latency clocks --> update:
 //     atmd_period_meter (fe) ---------------------------------+
 //     atmd_fast_path (low-pass, integrators, feedback law,     |
-//       window, output stage) with the coefficient set in force|
-//     outputs registered, valid_o for one clock                 |
+//       window, output stage; started at the strobe, the window |
+//       decision at the update), outputs registered at its done |
 //   atmd_coefficient_engine: started on a new estimate, a COMMIT or a
 //     RESTART; its set is swapped in whole kCoefficientLatency (4) periods
 //     later, at an update (as the HLS model's countdown).
 //   atmd_axil_regs: shadow configuration, CTRL, status and trace reads;
 //     atmd_config_check: a COMMIT applies the shadow only if it is valid.
 //
-// Timing: the datapath is combinational from in_q and the state registers
-// to the state and output registers, which load at the update, Latency
-// clocks after the strobe; in between nothing it reads changes, so it is a
-// Latency-cycle path (constrain it as multicycle). valid_o rises Latency
-// clocks after the clock edge that samples strobe_i (40 by default: 1 us at
-// 40 MHz). Strobes must be at least 750 clocks apart (the engine's 3000-clock
-// budget over four periods); 800 at 40 MHz and 50 kHz.
+// Timing: at the strobe the ADC codes are taken, the coefficient set is
+// swapped and atmd_fast_path starts (its program runs on one multiplier,
+// every path one clock). The period meter, sensor monitor and the window
+// decision update Latency clocks later; they are still combinational from
+// in_q and their state (a Latency-cycle path: constrain it as multicycle
+// until they move onto the shared multiplier too). valid_o rises 161
+// clocks after the clock edge that samples strobe_i (the fast path's 160
+// and the output register). Strobes must be at least 750 clocks apart (the
+// engine's 3000-clock budget over four periods); 800 at 40 MHz and 50 kHz.
 `default_nettype none
 `include "atmd_regmap_defines.svh"
 
 module atmd_core #(
-  parameter int Latency = 40  // clocks from strobe to outputs, 2..80
+  parameter int Latency = 40  // clocks from strobe to the meter's update, 2..127
 ) (
   input  logic               clk_i,
   input  logic               rst_ni,
@@ -123,7 +125,8 @@ module atmd_core #(
 
   localparam int LastLatI = Latency - 1;
   localparam logic [6:0] LastLat = LastLatI[6:0];
-  assign update = busy_q && (lat_q == LastLat) && !restart;
+  logic               meter_pending_q;  // this sample's update still to come
+  assign update = meter_pending_q && (lat_q == LastLat) && !restart;
 
   // The datapath's blocks restart through their reset, held low for one
   // clock from a register (glitch-free) after a RESTART.
@@ -202,10 +205,12 @@ module atmd_core #(
   // While the output is on (ramp_nz_q: last period's ramp > 0), only a set
   // whose frequency is inside the stays-on window is taken; one outside is
   // dropped (the window's admit_o; hls: window_admits).
-  logic late, admit, fp_admit, ramp_nz_q;
+  logic late, late_q, admit, fp_admit, ramp_nz_q, sample;
+  // A sample starts: the strobe taken (the fast path starts in this clock).
+  assign sample = strobe_i && !busy_q && !restart;
   assign admit = !ramp_nz_q || fp_admit;
-  assign swap = countdown_q == 3'd1 && !eng_busy && admit;
-  assign late = countdown_q == 3'd1 && eng_busy;  // flagged, admitted or not
+  assign swap = sample && countdown_q == 3'd1 && !eng_busy && admit;
+  assign late = sample && countdown_q == 3'd1 && eng_busy;  // flagged, admitted or not
 
   always_comb begin
     if (swap) begin
@@ -265,18 +270,21 @@ module atmd_core #(
   logic signed [47:0] fp_force, fp_command, fp_a1, fp_a2;
   logic signed [55:0] fp_v1, fp_x1, fp_v2, fp_x2;
 
+  logic fp_busy, fp_done;
+
   atmd_fast_path u_fast_path (
-    .clk_i, .rst_ni(dp_rst_n), .strobe_i(update), .a1_i(acc_tab_q), .a2_i(acc_abs_q),
+    .clk_i, .rst_ni, .start_i(sample), .clear_i(restart || boot_q), .go_i(update),
+    .a1_i(accel_table_i), .a2_i(accel_absorber_i),
     .b0_i(set_b0), .a1c_i(set_a1), .a2c_i(set_a2), .pole_i(set_pole), .gain_i(set_gain),
     .gp_i(set_gp), .gv_i(set_gv), .fe_meas_i(meter_fe),
-    .feasible_i(set_feasible && cfg_q[CfgEnableLsb] && !sensor_fault),
+    .feasible_i(act_feasible_q && cfg_q[CfgEnableLsb] && !sensor_fault),
     .fe_valid_i(meter_valid), .relative_i(cfg_q[CfgRelativeLsb]),
     .position_i(cfg_q[CfgPositionFeedbackLsb]),
     .window_lo_i(cfg_q[CfgWindowLoLsb +: 40]), .window_hi_i(cfg_q[CfgWindowHiLsb +: 40]),
     .window_edge_tol_i(cfg_q[CfgWindowEdgeTolLsb +: 40]),
     .window_hysteresis_i(cfg_q[CfgWindowHysteresisLsb +: 40]),
     .limit_i(cfg_q[CfgLimitLsb +: 48]), .ramp_step_i(cfg_q[CfgRampStepLsb +: 32]),
-    .admit_fe_i(eng_fe), .admit_o(fp_admit),
+    .admit_fe_i(eng_fe), .admit_o(fp_admit), .busy_o(fp_busy), .done_o(fp_done),
     .dac_o(fp_dac), .limited_o(fp_limited), .dac_saturated_o(fp_dac_sat), .window_on_o(fp_on),
     .ramp_o(fp_ramp), .force_o(fp_force), .command_o(fp_command),
     .a_tab_o(fp_a1), .v_tab_o(fp_v1), .x_tab_o(fp_x1),
@@ -304,36 +312,44 @@ module atmd_core #(
       countdown_q <= CoefficientLatency;
       periods_q <= '0;
       ramp_nz_q <= 1'b0;
+      meter_pending_q <= 1'b0;
+      late_q <= 1'b0;
     end else begin
       dp_rst_nq <= !restart;
       boot_q <= 1'b0;
       if (commit) commit_pending_q <= 1'b1;
       if (restart) begin
         busy_q <= 1'b0;  // a sample in flight is dropped
+        meter_pending_q <= 1'b0;
         commit_pending_q <= 1'b0;
         countdown_q <= CoefficientLatency;
         rejected_q <= load && !shadow_valid;
         ramp_nz_q <= 1'b0;
         if (load_valid) cfg_q <= shadow;
       end else begin
-        if (strobe_i && !busy_q) begin
+        if (sample) begin
           busy_q <= 1'b1;
+          meter_pending_q <= 1'b1;
+          late_q <= late;
           lat_q <= '0;
           acc_tab_q <= accel_table_i;
           acc_abs_q <= accel_absorber_i;
           ref_q <= reference_i;
-        end else if (busy_q) begin
+        end else if (meter_pending_q) begin
           lat_q <= lat_q + 7'd1;
         end
-        if (update) begin
+        if (fp_done) begin
           busy_q <= 1'b0;
-          periods_q <= periods_q + 32'd1;
           ramp_nz_q <= fp_ramp != 32'd0;
+        end
+        if (update) begin
+          meter_pending_q <= 1'b0;
+          periods_q <= periods_q + 32'd1;
           commit_pending_q <= commit;  // a COMMIT in this very clock waits for the next
           rejected_q <= rejected_d;
           if (apply_commit) cfg_q <= shadow;
           if (request) countdown_q <= CoefficientLatency;
-          else if (countdown_q != 3'd0 && !late) countdown_q <= countdown_q - 3'd1;
+          else if (countdown_q != 3'd0 && !late_q) countdown_q <= countdown_q - 3'd1;
         end
       end
     end
@@ -358,7 +374,7 @@ module atmd_core #(
       act_feasible_q <= 1'b0;
       act_clamped_q <= 1'b0;
       act_math_q <= 1'b0;
-    end else if (update) begin
+    end else if (sample) begin
       act_fe_q <= set_fe;
       act_b0_q <= set_b0;
       act_a1_q <= set_a1;
@@ -400,12 +416,25 @@ module atmd_core #(
       ramp_o <= '0;
       window_on_o <= 1'b0;
     end else begin
-      valid_o <= update;
-      if (update) begin
+      valid_o <= fp_done;
+      // The fast path's outputs at its done, the rest at the update.
+      if (fp_done) begin
         dac_o <= fp_dac;
         active_o <= fp_ramp != 32'd0;
         limited_o <= fp_limited;
         dac_saturated_o <= fp_dac_sat;
+        a1_o <= fp_a1;
+        v1_o <= fp_v1;
+        x1_o <= fp_x1;
+        a2_o <= fp_a2;
+        v2_o <= fp_v2;
+        x2_o <= fp_x2;
+        force_o <= fp_force;
+        command_o <= fp_command;
+        ramp_o <= fp_ramp;
+        window_on_o <= fp_on;
+      end
+      if (update) begin
         adc_clip_o <= adc_clip;
         ref_lost_o <= meter_lost;
         fe_valid_o <= meter_valid;
@@ -415,27 +444,17 @@ module atmd_core #(
         sensor_fault_o <= sensor_fault;
         fe_o <= meter_fe;
         period_o <= meter_period;
-        a1_o <= fp_a1;
-        v1_o <= fp_v1;
-        x1_o <= fp_x1;
-        a2_o <= fp_a2;
-        v2_o <= fp_v2;
-        x2_o <= fp_x2;
         gamma_o <= set_gamma;
         alpha_o <= set_alpha;
         beta_o <= set_beta;
         gp_o <= set_gp;
         gv_o <= set_gv;
-        force_o <= fp_force;
-        command_o <= fp_command;
-        ramp_o <= fp_ramp;
-        window_on_o <= fp_on;
       end
     end
   end
 
   // Idle (busy_o low, AXI quiet): clocks change no state; benches skip them.
-  assign busy_o = busy_q || eng_busy || boot_q || !dp_rst_nq;
+  assign busy_o = busy_q || eng_busy || boot_q || !dp_rst_nq || fp_busy;
 
   assign status_word = {sensor_fault_o, sensor_stuck_o, act_clamped_q, countdown_q != 3'd0, commit_pending_q, eng_busy, window_on_o,
                         math_error_o, config_rejected_o, fe_valid_o, ref_lost_o, adc_clip_o,

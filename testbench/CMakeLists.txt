@@ -5,14 +5,6 @@ add_executable(rtl_blocks_test rtl_blocks_test.cpp)
 target_link_libraries(rtl_blocks_test PRIVATE atmd_hls_host GTest::gtest_main)
 target_include_directories(rtl_blocks_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 set(ATMD_VERILATOR_ARGS -Wall -Wno-fatal --x-assign unique --x-initial unique)
-verilate(rtl_blocks_test SOURCES ${CMAKE_SOURCE_DIR}/rtl/atmd_lowpass.sv
-         TOP_MODULE atmd_lowpass PREFIX Vatmd_lowpass VERILATOR_ARGS ${ATMD_VERILATOR_ARGS})
-verilate(rtl_blocks_test SOURCES ${CMAKE_SOURCE_DIR}/rtl/atmd_integrator.sv
-         TOP_MODULE atmd_integrator PREFIX Vatmd_integrator_a
-         VERILATOR_ARGS ${ATMD_VERILATOR_ARGS} -GIN_W=48 -GIN_F=44)
-verilate(rtl_blocks_test SOURCES ${CMAKE_SOURCE_DIR}/rtl/atmd_integrator.sv
-         TOP_MODULE atmd_integrator PREFIX Vatmd_integrator_v
-         VERILATOR_ARGS ${ATMD_VERILATOR_ARGS} -GIN_W=56 -GIN_F=46)
 verilate(rtl_blocks_test SOURCES ${CMAKE_SOURCE_DIR}/rtl/atmd_reciprocal.sv
          TOP_MODULE atmd_reciprocal PREFIX Vatmd_reciprocal_slow
          VERILATOR_ARGS ${ATMD_VERILATOR_ARGS} -GW=64 -GF=44)
@@ -31,11 +23,13 @@ gtest_discover_tests(rtl_blocks_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl)
 
 add_executable(rtl_fast_path_test rtl_fast_path_test.cpp)
 target_link_libraries(rtl_fast_path_test PRIVATE atmd_hls_host GTest::gtest_main)
-verilate(rtl_fast_path_test
-         SOURCES ${CMAKE_SOURCE_DIR}/rtl/atmd_lowpass.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_integrator.sv
-                 ${CMAKE_SOURCE_DIR}/rtl/atmd_feedback_law.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_control_window.sv
-                 ${CMAKE_SOURCE_DIR}/rtl/atmd_output_stage.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_fast_path.sv
-         TOP_MODULE atmd_fast_path PREFIX Vatmd_fast_path VERILATOR_ARGS ${ATMD_VERILATOR_ARGS})
+set(ATMD_RTL_INCLUDE -I${CMAKE_SOURCE_DIR}/rtl/generated ${CMAKE_SOURCE_DIR}/rtl/lint_waivers.vlt)
+set(ATMD_FAST_PATH_RTL
+    ${CMAKE_SOURCE_DIR}/rtl/atmd_ram_1r1w.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_mac.sv
+    ${CMAKE_SOURCE_DIR}/rtl/atmd_control_window.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_fast_path.sv)
+verilate(rtl_fast_path_test SOURCES ${ATMD_FAST_PATH_RTL}
+         TOP_MODULE atmd_fast_path PREFIX Vatmd_fast_path
+         VERILATOR_ARGS ${ATMD_VERILATOR_ARGS} ${ATMD_RTL_INCLUDE})
 gtest_discover_tests(rtl_fast_path_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl TIMEOUT 900)
 
 add_executable(rtl_period_meter_test rtl_period_meter_test.cpp)
@@ -44,8 +38,6 @@ verilate(rtl_period_meter_test
          SOURCES ${CMAKE_SOURCE_DIR}/rtl/atmd_reciprocal.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_period_meter.sv
          TOP_MODULE atmd_period_meter PREFIX Vatmd_period_meter VERILATOR_ARGS ${ATMD_VERILATOR_ARGS})
 gtest_discover_tests(rtl_period_meter_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl TIMEOUT 900)
-
-set(ATMD_RTL_INCLUDE -I${CMAKE_SOURCE_DIR}/rtl/generated ${CMAKE_SOURCE_DIR}/rtl/lint_waivers.vlt)
 
 add_executable(rtl_coefficient_engine_test rtl_coefficient_engine_test.cpp)
 target_link_libraries(rtl_coefficient_engine_test PRIVATE atmd_hls_host GTest::gtest_main)
@@ -59,9 +51,7 @@ gtest_discover_tests(rtl_coefficient_engine_test DISCOVERY_TIMEOUT 60 PROPERTIES
 # test, the atmd-rtl tool (regression, RTL in the loop, benchmark).
 set(ATMD_CORE_RTL
     ${CMAKE_SOURCE_DIR}/rtl/atmd_reciprocal.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_period_meter.sv
-    ${CMAKE_SOURCE_DIR}/rtl/atmd_lowpass.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_integrator.sv
-    ${CMAKE_SOURCE_DIR}/rtl/atmd_feedback_law.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_control_window.sv
-    ${CMAKE_SOURCE_DIR}/rtl/atmd_output_stage.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_fast_path.sv
+    ${ATMD_FAST_PATH_RTL}
     ${CMAKE_SOURCE_DIR}/rtl/atmd_coefficient_engine.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_config_check.sv
     ${CMAKE_SOURCE_DIR}/rtl/atmd_axil_regs.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_reference_prefilter.sv
     ${CMAKE_SOURCE_DIR}/rtl/atmd_sensor_monitor.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_core.sv)

@@ -25,7 +25,7 @@ void expect_clean(const atmd_hls::VectorSet& set, RtlCore::Pacing pacing = RtlCo
   const RegressionResult r = run_regression(set, o);
   if (r.mismatch) ADD_FAILURE() << format_mismatch(*r.mismatch);
   EXPECT_EQ(r.periods, static_cast<long>(set.rows.size()));
-  EXPECT_LE(r.max_latency, 80);
+  EXPECT_LE(r.max_latency, 200);  // the 5 us output latency the plant models
   g_total += r.periods;
   std::printf("%-18s %8ld periods, %10llu clocks, latency %d clocks, 0 mismatches\n",
               set.scenario.c_str(), r.periods, static_cast<unsigned long long>(r.clocks),

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "host/fast_path_program.hpp"
 #include "host/register_map.hpp"
 
 namespace atmd_hls {
@@ -24,6 +25,8 @@ TEST(RtlSources, GeneratedFilesAreUpToDate) {
   EXPECT_EQ(read("rtl/generated/atmd_regmap_defines.svh"), regmap_defines_svh());
   EXPECT_EQ(read("rtl/generated/atmd_regs.h"), regmap_c_header());
   EXPECT_EQ(read("rtl/generated/atmd_coefficient_program.svh"), coefficient_rom_sv());
+  EXPECT_EQ(read("rtl/generated/atmd_fast_path_uop.svh"), fastpath::uop_sv());
+  EXPECT_EQ(read("rtl/generated/atmd_fast_path_rom.svh"), fastpath::rom_sv());
 }
 
 TEST(RtlSources, ReadmeRegisterTableIsUpToDate) {

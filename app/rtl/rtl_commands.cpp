@@ -132,13 +132,13 @@ ScenarioResult rtl_regression_result(const ScenarioContext& ctx, const std::stri
                                       {"mismatch", d.res.mismatch.has_value()}});
   }
   t << "  total " << total << " periods, " << mismatches << " mismatching scenario(s), latency "
-    << latency << " clocks strobe -> valid (limit 80), " << static_cast<long>(wall) << " s with "
+    << latency << " clocks strobe -> valid (limit 200), " << static_cast<long>(wall) << " s with "
     << ctx.threads << " thread(s)\n";
   r.summary["periods"] = total;
   r.summary["mismatches"] = mismatches;
   r.summary["latency_clocks"] = latency;
   r.summary["seconds"] = wall;
-  r.passed = mismatches == 0 && latency <= 80;
+  r.passed = mismatches == 0 && latency <= 200;
   r.text = t.str();
   return r;
 }

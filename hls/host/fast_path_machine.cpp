@@ -204,13 +204,12 @@ void Machine::clock(const MachineInputs& in) {
   int pc_n = pc_;
   bool running_n = running;
   bool done_n = false;
-  if (running) {
-    const Uop u = P.rom.at(pc_);
-    if (!(u.wait && !go_seen_)) {
-      u1_n = u;
-      pc_n = pc_ + 1;
-      if (u.done) running_n = false;
-    }
+  // The RTL knows the wait and the last micro-ops by address (the ROM's
+  // word arrives a clock after its address).
+  if (running && !(pc_ == P.wait_pc && !go_seen_)) {
+    u1_n = P.rom.at(pc_);
+    pc_n = pc_ + 1;
+    if (pc_ == P.sample_length - 1 || pc_ == static_cast<int>(P.rom.size()) - 1) running_n = false;
   }
   done_n = s1.done && !clear_mode_;
 

@@ -5,7 +5,7 @@
 // output_stage.hpp) written out product by product; the cycle-accurate model
 // (fast_path_machine.hpp) runs it and tests require the same bits as the
 // structured code, and the RTL executes the same words from a ROM generated
-// from this table (rtl/generated/atmd_fast_path_program.svh).
+// from this table (rtl/generated/atmd_fast_path_rom.svh).
 //
 // Datapath (one micro-op per clock, no decisions in the machine):
 //   A operand: a 15-bit limb (16-bit signed word; lower limbs have bit 15
@@ -34,7 +34,7 @@ namespace fastpath {
 
 constexpr int kLimbBits = 15;  // A limb; a B limb pair is 30 bits
 constexpr int kAccBits = 56;
-constexpr int kSlots = 4;  // kept result columns
+constexpr int kSlots = 3;  // kept result columns
 constexpr int kRamWords = 64;
 constexpr int kOutLatency = 6;  // clocks from a fin micro-op to OUT readable
 
@@ -101,6 +101,7 @@ struct Program {
   std::vector<Uop> rom;
   int sample_entry = 0, clear_entry = 0;
   int sample_length = 0;  // micro-ops of the sample program, start to done
+  int wait_pc = 0;        // the micro-op that waits for the window decision
 };
 
 // The one program, generated once (a schedule: hazards checked, asserted).
@@ -111,7 +112,9 @@ constexpr int kUopBits = 64;
 std::uint64_t encode(const Uop& u);
 Uop decode(std::uint64_t w);
 
-// rtl/generated/atmd_fast_path_program.svh
+// rtl/generated/atmd_fast_path_uop.svh (field layout, entry points) and
+// atmd_fast_path_rom.svh (the ROM's initial contents).
+std::string uop_sv();
 std::string rom_sv();
 
 }  // namespace fastpath

@@ -1,0 +1,30 @@
+// Simple dual-port RAM, one write and one registered read port, no reset:
+// the form Yosys and the vendor tools infer as block RAM (iCE40 EBR,
+// Xilinx RAMB18 or distributed RAM). A read in the clock of a write to the
+// same address returns the old word; the fast path's program never does
+// that (hls/host/fast_path_program.cpp checks it).
+`default_nettype none
+
+module atmd_ram_1r1w #(
+  parameter int Words = 64,
+  parameter int Width = 16,
+  localparam int AddrW = $clog2(Words)
+) (
+  input  logic             clk_i,
+  input  logic             we_i,
+  input  logic [AddrW-1:0] waddr_i,
+  input  logic [Width-1:0] wdata_i,
+  input  logic [AddrW-1:0] raddr_i,
+  output logic [Width-1:0] rdata_o
+);
+
+  logic [Width-1:0] mem_q [Words];
+
+  always_ff @(posedge clk_i) begin
+    if (we_i) mem_q[waddr_i] <= wdata_i;
+    rdata_o <= mem_q[raddr_i];
+  end
+
+endmodule
+
+`default_nettype wire
