@@ -135,7 +135,7 @@ module atmd_coefficient_engine (
   atmd_reciprocal #(.W(64), .F(44)) u_reciprocal (.x_i(recip_x), .y_o(recip_y), .bad_o(recip_bad));
 
   always_comb begin
-    prod = {{64{a[63]}}, a} * {{64{b[63]}}, b};
+    prod = a * b;  // exact: 64 x 64 signed, widened by the context (one DSP array, not 128 x 128)
     p1w = round_sat(prod, 44, 64);
     pw = neg ? -p1w : p1w;
     p = sat64(pw);

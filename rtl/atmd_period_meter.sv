@@ -107,7 +107,7 @@ module atmd_period_meter (
     crossing = armed_d && have_prev_q && prev_q < 0 && ref_i >= 0;
 
     // The crossing's interpolation (computed every sample, used on a crossing).
-    r_inv = {{64{ref_i[23]}}, ref_i} * {{24{inv[63]}}, inv};                 // Q27.61
+    r_inv = ref_i * inv;  // Q27.61, exact: signed operands widened by the context
     offset_r = (-r_inv + (88'sd1 <<< 28)) >>> 29;                             // Q.32
     if (offset_r > ((88'sd1 <<< 47) - 88'sd1)) offset = 48'sh7fff_ffff_ffff;
     else if (offset_r < -(88'sd1 <<< 47)) offset = -48'sh7fff_ffff_ffff - 48'sd1;
@@ -137,7 +137,7 @@ module atmd_period_meter (
           for (int k = 0; k < 8; k++) begin
             if (4'(k) < n_avg) sum = sum + {{4{periods_d[k][47]}}, periods_d[k]};
           end
-          mean_exact = {{44{sum[51]}}, sum} * {{32{inv_n[63]}}, inv_n};  // Q.76
+          mean_exact = sum * inv_n;  // Q.76, exact
           mean_r = (mean_exact + (96'sd1 <<< 43)) >>> 44;
           if (mean_r > ((96'sd1 <<< 47) - 96'sd1)) period_avg_d = 48'sh7fff_ffff_ffff;
           else if (mean_r < -(96'sd1 <<< 47)) period_avg_d = -48'sh7fff_ffff_ffff - 48'sd1;
@@ -166,7 +166,7 @@ module atmd_period_meter (
   assign mean_slow = {{4{period_avg_d[47]}}, period_avg_d, 12'd0};  // Q16.32 -> Q20.44, exact
 
   always_comb begin
-    fe_exact = {{64{fs_i[63]}}, fs_i} * {{64{inv_p[63]}}, inv_p};  // Q.88
+    fe_exact = fs_i * inv_p;  // Q.88, exact
     fe_r = (fe_exact + (128'sd1 <<< 55)) >>> 56;
     fe_d = fe_q;
     if (updated_d) begin
