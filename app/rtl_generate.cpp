@@ -45,6 +45,7 @@ int run_rtl_generate(const std::string& root) {
                {"atmd_regmap_defines.svh", atmd_hls::regmap_defines_svh()},
                {"atmd_regs.h", atmd_hls::regmap_c_header()},
                {"atmd_coefficient_program.svh", atmd_hls::coefficient_rom_sv()},
+               {"atmd_config_rules.svh", atmd_hls::config_rules_svh()},
                {"atmd_fast_path_uop.svh", atmd_hls::fastpath::uop_sv()},
                {"atmd_fast_path_rom.svh", atmd_hls::fastpath::rom_sv()}};
   for (const auto& f : files) {

@@ -17,6 +17,7 @@
 
 #include "coefficient_engine.hpp"
 #include "coefficients.hpp"
+#include "config_rules.hpp"
 #include "control_window.hpp"
 #include "core_config.hpp"
 #include "feedback_law.hpp"
@@ -90,21 +91,6 @@ struct CoreStateT {
 
 typedef CoreStateT<DefaultFormats> CoreState;
 typedef CoreTraceT<DefaultFormats> CoreTrace;
-
-// Checks a configuration write; false: rejected, the running one stays.
-template <class F>
-bool config_valid(const CoreConfigT<F>& c) {
-  typedef typename F::slow_t S;
-  return c.k2_n > 0 && c.m2_n > 0 && c.fa_hz > 0 && c.fa_inv2 > 0 && c.theta0 > 0 && c.fs_hz > 0 &&
-         c.period_average >= 1 && c.period_average <= 8 && c.period_min > 0 &&
-         c.period_max > c.period_min && c.timeout_samples > 0 && c.timeout_samples < 32768 &&
-         c.window_hi > c.window_lo && c.window_lo > 0 && c.window_edge_tol >= 0 &&
-         c.window_hysteresis >= c.window_edge_tol && c.ramp_step > 0 && c.limit > 0 &&
-         c.lpf_k_min > 0 && c.lpf_k_max > c.lpf_k_min && c.hpf_x > 0 && c.hpf_x < S(1) &&
-         c.m1_n > 0 && c.k1_n > 0 && c.c1_n >= 0 && c.c2_n >= 0 && c.sigma_n >= 0 && c.amp_dc > 0 &&
-         c.tau_n >= 0 && c.wac_n >= 0 && c.ref_hysteresis >= 0 && c.ref_prefilter_shift <= 12 &&
-         c.sensor_stuck_periods >= 16 && c.sensor_hold_periods >= 1;
-}
 
 // The slow path as structured code: the specification the engine's program
 // is written from (tests require the same bits from both).

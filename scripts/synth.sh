@@ -171,10 +171,36 @@ EOF
     rm -f "$dir/nextpnr_report.json"
     # Exit status kept in the results: a design that does not fit is a result.
     set +e
-    nextpnr-ice40 --up5k --package sg48 --freq 40 --timing-allow-fail --seed 1 \
+    # The committed constraints: the 40 MHz clock, and the wrapper's pins
+    # when it has all eight output lanes (a small block's wrapper has fewer).
+    local -a cons=(--pre-pack "$root/rtl/constraints/atmd_clocks.py")
+    grep -q '\[7:0\] *fold_o' "$dir/wrapper_pins.sv" &&
+      cons+=(--pcf "$root/rtl/constraints/atmd_up5k_sg48.pcf")
+    nextpnr-ice40 --up5k --package sg48 --freq 40 --timing-allow-fail --seed 1 "${cons[@]}" \
       --json "$dir/ice40.json" --asc "$dir/ice40.asc" --report "$dir/nextpnr_report.json" \
       > "$dir/nextpnr.log" 2>&1
     echo $? > "$dir/nextpnr.rc"
+    # Placed: two more seeds, each seed's fmax (timing is checked on all three).
+    if [ "$(cat "$dir/nextpnr.rc")" = 0 ]; then
+      local seed
+      for seed in 2 3; do
+        nextpnr-ice40 --up5k --package sg48 --freq 40 --timing-allow-fail --seed $seed "${cons[@]}" \
+          --json "$dir/ice40.json" --report "$dir/nextpnr_report_seed$seed.json" \
+          > "$dir/nextpnr_seed$seed.log" 2>&1
+      done
+      $py - "$dir" <<'EOF3'
+import json, sys
+d = sys.argv[1]
+for seed, f in ((1, "nextpnr_report.json"), (2, "nextpnr_report_seed2.json"),
+                (3, "nextpnr_report_seed3.json")):
+    try:
+        r = json.load(open(f"{d}/{f}"))
+        fm = min(v["achieved"] for v in r["fmax"].values())
+        print(f"  seed {seed}: fmax {fm:.1f} MHz (40 MHz constraint {'met' if fm >= 40 else 'MISSED'})")
+    except (OSError, KeyError, ValueError):
+        print(f"  seed {seed}: no timing report")
+EOF3
+    fi
     set -e
   fi
   echo $(( $(date +%s) - t0 )) > "$dir/seconds"

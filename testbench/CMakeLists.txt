@@ -71,6 +71,10 @@ target_link_libraries(rtl_core_vectors_test PRIVATE atmd_rtl_core GTest::gtest_m
 target_compile_definitions(rtl_core_vectors_test PRIVATE ATMD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(rtl_core_vectors_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl TIMEOUT 1800)
 
+add_executable(rtl_config_bounds_test rtl_config_bounds_test.cpp)
+target_link_libraries(rtl_config_bounds_test PRIVATE atmd_rtl_core atmd_golden GTest::gtest_main)
+gtest_discover_tests(rtl_config_bounds_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl TIMEOUT 900)
+
 # The atmd CLI's RTL commands (regress, loop, bench, and the RTL part of the
 # demo) link the Verilated core; a build without the benches has none.
 add_library(atmd_rtl_commands STATIC ${CMAKE_SOURCE_DIR}/app/rtl/rtl_commands.cpp)

@@ -25,6 +25,7 @@ TEST(RtlSources, GeneratedFilesAreUpToDate) {
   EXPECT_EQ(read("rtl/generated/atmd_regmap_defines.svh"), regmap_defines_svh());
   EXPECT_EQ(read("rtl/generated/atmd_regs.h"), regmap_c_header());
   EXPECT_EQ(read("rtl/generated/atmd_coefficient_program.svh"), coefficient_rom_sv());
+  EXPECT_EQ(read("rtl/generated/atmd_config_rules.svh"), config_rules_svh());
   EXPECT_EQ(read("rtl/generated/atmd_fast_path_uop.svh"), fastpath::uop_sv());
   EXPECT_EQ(read("rtl/generated/atmd_fast_path_rom.svh"), fastpath::rom_sv());
 }

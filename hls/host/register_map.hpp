@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "config_rules.hpp"
 #include "core_config.hpp"
 
 namespace atmd_hls {
@@ -70,5 +71,7 @@ std::string regmap_defines_svh();
 std::string regmap_c_header();
 std::string regmap_markdown();
 std::string coefficient_rom_sv();
+// rtl/generated/atmd_config_rules.svh: the range rules of hls/config_rules.hpp.
+std::string config_rules_svh();
 
 }  // namespace atmd_hls

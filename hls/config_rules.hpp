@@ -1,0 +1,232 @@
+#pragma once
+// The configuration's range checks as one table (C++14): config_valid()
+// (atmd_core.hpp) evaluates it, `atmd rtl-generate` writes the RTL checker
+// from it (rtl/generated/atmd_config_rules.svh, in atmd_config_check.sv), and
+// the tests put every field just outside, on and just inside each of its
+// bounds against both (tests/config_rules_test.cpp,
+// testbench/rtl_config_bounds_test.cpp). A rule compares a field's stored
+// bits (signed formats sign-extended, unsigned zero-extended) with a
+// constant in the same bits, or with another field.
+#include <stdint.h>
+
+#include "core_config.hpp"
+
+namespace atmd_hls {
+namespace cfgcheck {
+
+enum Field {
+  kK2N,
+  kM2N,
+  kFaHz,
+  kFaInv2,
+  kTheta0,
+  kFsHz,
+  kPeriodAverage,
+  kPeriodMin,
+  kPeriodMax,
+  kTimeoutSamples,
+  kWindowLo,
+  kWindowHi,
+  kWindowEdgeTol,
+  kWindowHysteresis,
+  kRampStep,
+  kLimit,
+  kLpfKMin,
+  kLpfKMax,
+  kHpfX,
+  kM1N,
+  kK1N,
+  kC1N,
+  kC2N,
+  kSigmaN,
+  kAmpDc,
+  kTauN,
+  kWacN,
+  kRefHysteresis,
+  kRefPrefilterShift,
+  kSensorStuckPeriods,
+  kSensorHoldPeriods,
+  kFieldCount
+};
+
+// The names of CoreConfig and the register map (hls/host/register_map.cpp).
+const char* const kFieldNames[kFieldCount] = {"k2_n",
+                                              "m2_n",
+                                              "fa_hz",
+                                              "fa_inv2",
+                                              "theta0",
+                                              "fs_hz",
+                                              "period_average",
+                                              "period_min",
+                                              "period_max",
+                                              "timeout_samples",
+                                              "window_lo",
+                                              "window_hi",
+                                              "window_edge_tol",
+                                              "window_hysteresis",
+                                              "ramp_step",
+                                              "limit",
+                                              "lpf_k_min",
+                                              "lpf_k_max",
+                                              "hpf_x",
+                                              "m1_n",
+                                              "k1_n",
+                                              "c1_n",
+                                              "c2_n",
+                                              "sigma_n",
+                                              "amp_dc",
+                                              "tau_n",
+                                              "wac_n",
+                                              "ref_hysteresis",
+                                              "ref_prefilter_shift",
+                                              "sensor_stuck_periods",
+                                              "sensor_hold_periods"};
+
+enum Op { kGt, kGe, kLt, kLe };
+
+struct Rule {
+  Field field;
+  Op op;
+  int other;      // a Field, or -1: compare with `bound`
+  int64_t bound;  // stored bits
+};
+
+const int64_t kOneQ44 = int64_t(1) << 44;  // 1.0 in the slow format Q20.44
+
+const Rule kRules[] = {
+    {kK2N, kGt, -1, 0},
+    {kM2N, kGt, -1, 0},
+    {kFaHz, kGt, -1, 0},
+    {kFaInv2, kGt, -1, 0},
+    {kTheta0, kGt, -1, 0},
+    {kFsHz, kGt, -1, 0},
+    {kPeriodAverage, kGe, -1, 1},
+    {kPeriodAverage, kLe, -1, 8},
+    {kPeriodMin, kGt, -1, 0},
+    {kPeriodMax, kGt, kPeriodMin, 0},
+    {kTimeoutSamples, kGt, -1, 0},
+    {kTimeoutSamples, kLt, -1, 32768},  // the period meter's 16-bit sample counter
+    {kWindowHi, kGt, kWindowLo, 0},
+    {kWindowLo, kGt, -1, 0},
+    {kWindowEdgeTol, kGe, -1, 0},
+    {kWindowHysteresis, kGe, kWindowEdgeTol, 0},
+    {kRampStep, kGt, -1, 0},
+    {kLimit, kGt, -1, 0},
+    {kLpfKMin, kGt, -1, 0},
+    {kLpfKMax, kGt, kLpfKMin, 0},
+    {kHpfX, kGt, -1, 0},
+    {kHpfX, kLt, -1, kOneQ44},  // the integrator pole exp(-hpf_x) stays in (0.37, 1)
+    {kM1N, kGt, -1, 0},
+    {kK1N, kGt, -1, 0},
+    {kC1N, kGe, -1, 0},
+    {kC2N, kGe, -1, 0},
+    {kSigmaN, kGe, -1, 0},
+    {kAmpDc, kGt, -1, 0},
+    {kTauN, kGe, -1, 0},
+    {kWacN, kGe, -1, 0},
+    {kRefHysteresis, kGe, -1, 0},
+    {kRefPrefilterShift, kLe, -1, 12},
+    {kSensorStuckPeriods, kGe, -1, 16},
+    {kSensorHoldPeriods, kGe, -1, 1},
+};
+const int kRuleCount = sizeof(kRules) / sizeof(kRules[0]);
+
+template <class F>
+int64_t field_raw(const CoreConfigT<F>& c, int f) {
+#pragma HLS INLINE
+  switch (f) {
+    case kK2N:
+      return static_cast<int64_t>(atmd_raw(c.k2_n));
+    case kM2N:
+      return static_cast<int64_t>(atmd_raw(c.m2_n));
+    case kFaHz:
+      return static_cast<int64_t>(atmd_raw(c.fa_hz));
+    case kFaInv2:
+      return static_cast<int64_t>(atmd_raw(c.fa_inv2));
+    case kTheta0:
+      return static_cast<int64_t>(atmd_raw(c.theta0));
+    case kFsHz:
+      return static_cast<int64_t>(atmd_raw(c.fs_hz));
+    case kPeriodAverage:
+      return static_cast<int64_t>(c.period_average);
+    case kPeriodMin:
+      return static_cast<int64_t>(atmd_raw(c.period_min));
+    case kPeriodMax:
+      return static_cast<int64_t>(atmd_raw(c.period_max));
+    case kTimeoutSamples:
+      return static_cast<int64_t>(c.timeout_samples);
+    case kWindowLo:
+      return static_cast<int64_t>(atmd_raw(c.window_lo));
+    case kWindowHi:
+      return static_cast<int64_t>(atmd_raw(c.window_hi));
+    case kWindowEdgeTol:
+      return static_cast<int64_t>(atmd_raw(c.window_edge_tol));
+    case kWindowHysteresis:
+      return static_cast<int64_t>(atmd_raw(c.window_hysteresis));
+    case kRampStep:
+      return static_cast<int64_t>(atmd_raw(c.ramp_step));
+    case kLimit:
+      return static_cast<int64_t>(atmd_raw(c.limit));
+    case kLpfKMin:
+      return static_cast<int64_t>(atmd_raw(c.lpf_k_min));
+    case kLpfKMax:
+      return static_cast<int64_t>(atmd_raw(c.lpf_k_max));
+    case kHpfX:
+      return static_cast<int64_t>(atmd_raw(c.hpf_x));
+    case kM1N:
+      return static_cast<int64_t>(atmd_raw(c.m1_n));
+    case kK1N:
+      return static_cast<int64_t>(atmd_raw(c.k1_n));
+    case kC1N:
+      return static_cast<int64_t>(atmd_raw(c.c1_n));
+    case kC2N:
+      return static_cast<int64_t>(atmd_raw(c.c2_n));
+    case kSigmaN:
+      return static_cast<int64_t>(atmd_raw(c.sigma_n));
+    case kAmpDc:
+      return static_cast<int64_t>(atmd_raw(c.amp_dc));
+    case kTauN:
+      return static_cast<int64_t>(atmd_raw(c.tau_n));
+    case kWacN:
+      return static_cast<int64_t>(atmd_raw(c.wac_n));
+    case kRefHysteresis:
+      return static_cast<int64_t>(atmd_raw(c.ref_hysteresis));
+    case kRefPrefilterShift:
+      return static_cast<int64_t>(c.ref_prefilter_shift);
+    case kSensorStuckPeriods:
+      return static_cast<int64_t>(c.sensor_stuck_periods);
+    default:
+      return static_cast<int64_t>(c.sensor_hold_periods);
+  }
+}
+
+template <class F>
+bool rule_holds(const Rule& r, const CoreConfigT<F>& c) {
+#pragma HLS INLINE
+  const int64_t v = field_raw(c, r.field);
+  const int64_t b = r.other < 0 ? r.bound : field_raw(c, r.other);
+  switch (r.op) {
+    case kGt:
+      return v > b;
+    case kGe:
+      return v >= b;
+    case kLt:
+      return v < b;
+    default:
+      return v <= b;
+  }
+}
+
+}  // namespace cfgcheck
+
+// Checks a configuration write; false: rejected, the running one stays.
+template <class F>
+bool config_valid(const CoreConfigT<F>& c) {
+  bool ok = true;
+RULES:
+  for (int k = 0; k < cfgcheck::kRuleCount; ++k)
+    ok = ok && cfgcheck::rule_holds(cfgcheck::kRules[k], c);
+  return ok;
+}
+
+}  // namespace atmd_hls

@@ -1,0 +1,22 @@
+# Timing constraints of atmd_core for Vivado (out of context or in a design).
+# The core has one clock, clk_i; 40 MHz is the reference (a 50 kHz strobe is
+# every 800 clocks). Instantiated under another name, replace the port with
+# the pin or net that drives clk_i.
+create_clock -name atmd_clk -period 25.000 [get_ports clk_i]
+
+# The core's inputs: strobe_i and the ADC codes are sampled in the clock
+# domain of clk_i (the codes stable from the strobe until sampled, see the
+# integration notes in README.md); the AXI4-Lite port is synchronous to clk_i.
+# As an out-of-context block, its inputs and outputs get half a period.
+set_input_delay -clock atmd_clk 12.500 [get_ports -filter {DIRECTION == IN && NAME != clk_i}]
+set_output_delay -clock atmd_clk 12.500 [get_ports -filter {DIRECTION == OUT}]
+
+# Still open (issue "The core on real FPGA fabric"): the period meter and
+# the sensor monitor update Latency (40) clocks after the strobe from a
+# combinational datapath, a 40-cycle multicycle path; the coefficient engine's
+# reciprocal is combinational within one clock. The fast path (atmd_fast_path,
+# atmd_mac) is registered at every stage and needs no exception.
+set_multicycle_path -setup 40 -from [get_cells -hier -filter {NAME =~ *ref_q_reg*}] \
+  -to [get_cells -hier -filter {NAME =~ *u_period_meter/*_reg*}]
+set_multicycle_path -hold 39 -from [get_cells -hier -filter {NAME =~ *ref_q_reg*}] \
+  -to [get_cells -hier -filter {NAME =~ *u_period_meter/*_reg*}]
