@@ -18,8 +18,8 @@
 // every path one clock). The period meter, sensor monitor and the window
 // decision update Latency clocks later; they are still combinational from
 // in_q and their state (a Latency-cycle path: constrain it as multicycle
-// until they move onto the shared multiplier too). valid_o rises 161
-// clocks after the clock edge that samples strobe_i (the fast path's 160
+// until they move onto the shared multiplier too). valid_o rises 171
+// clocks after the clock edge that samples strobe_i (the fast path's 170
 // and the output register). Strobes must be at least 750 clocks apart (the
 // engine's 3000-clock budget over four periods); 800 at 40 MHz and 50 kHz.
 `default_nettype none

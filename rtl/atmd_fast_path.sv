@@ -14,11 +14,13 @@
 //        OUT limb to the RAM), trace captures from OUT
 //     2: A operand (15-bit limb of the RAM word, OUT, the low-pass sum or
 //        the ramp)
-//     3-6: atmd_mac: product, column accumulate, align, saturate -> OUT
+//     3-7: atmd_mac: product (two clocks), column accumulate (carry-saving
+//        digits), resolve (two clocks), align, saturate -> OUT, 9 clocks
+//        after the micro-op
 //   go_i: the window decision (fe_meas_i, fe_valid_i, feasible_i valid),
 //     the ramp steps; the output stage's micro-op waits for it
 //   done_o: one clock, with every output registered; SampleLength + 2
-//     clocks after start_i (160).
+//     clocks after start_i (170).
 //   clear_i: filters, integrators, window and ramp cleared (RESTART): the
 //     clear program writes zeros to the 32 state words; busy_o until done.
 // Every register-to-register path is one clock: no multicycle path.
@@ -177,7 +179,8 @@ module atmd_fast_path (
   logic signed [47:0] clamp_q;     // clamp(OUT, -limit, limit), a clock behind OUT
   logic               clamp_lim_q;
   logic signed [63:0] bsrc;
-  logic signed [30:0] b2_q, b3_q;
+  logic signed [30:0] b2_q;
+  logic signed [30:0] b3_q;  // +-B, or 0 without a product: no negation after the multiplier
   logic signed [15:0] a3_q;
 
   always_comb begin
@@ -220,7 +223,9 @@ module atmd_fast_path (
     end else begin
       b2_q <= {1'b0, bsrc[30 * u1[Uop_b_pair_Lsb +: Uop_b_pair_W] +: 30]};
     end
-    b3_q <= b2_q;
+    if (!u2_q[Uop_mac_Lsb]) b3_q <= '0;
+    else if (u2_q[Uop_neg_Lsb]) b3_q <= -b2_q;
+    else b3_q <= b2_q;
     u2_q <= u1;
     u3_q <= u2_q;
   end
@@ -294,7 +299,7 @@ module atmd_fast_path (
   // ---------------------------------------------------------------------------
   atmd_mac u_mac (
     .clk_i, .rst_ni, .a_i(a3_q), .b_i(b3_q),
-    .mac_i(u3_q[Uop_mac_Lsb +: Uop_mac_W]), .neg_i(u3_q[Uop_neg_Lsb +: Uop_neg_W]), .first_i(u3_q[Uop_first_Lsb +: Uop_first_W]),
+    .first_i(u3_q[Uop_first_Lsb +: Uop_first_W]),
     .rnd_i(u3_q[Uop_rnd_Lsb +: Uop_rnd_W]), .rpos_i(u3_q[Uop_rpos_Lsb +: Uop_rpos_W]), .emit_i(u3_q[Uop_emit_Lsb +: Uop_emit_W]),
     .keep_i(u3_q[Uop_keep_Lsb +: Uop_keep_W]), .slot_i(u3_q[Uop_slot_Lsb +: Uop_slot_W]), .fin_i(u3_q[Uop_fin_Lsb +: Uop_fin_W]),
     .k_i(u3_q[Uop_k_Lsb +: Uop_k_W]), .fs_i(u3_q[Uop_fs_Lsb +: Uop_fs_W]), .outw48_i(u3_q[Uop_outw_Lsb +: Uop_outw_W]),

@@ -1,5 +1,5 @@
 // The core's bit-accuracy regression under ctest: vector sets from the
-// golden model (the CI subset of rtl_regression.hpp, 985 000 periods)
+// golden model (the CI subset of rtl_regression.hpp, 1 135 000 periods)
 // through the Verilated atmd_core, every output and trace signal every
 // period; the committed sets too; the latency bound; and a flipped bit in
 // an expected value must be caught at exactly its period and signal.

@@ -39,9 +39,10 @@ RegressionResult run_regression(const atmd_hls::VectorSet& set, const Regression
 std::string format_mismatch(const RegressionMismatch& m);
 
 // The CI subset (`atmd rtl regress --scenarios ci`, rtl_core_vectors_test):
-// scenario and periods (0: its full length), 985 000 periods in all: the
-// sweep's start, window entry and ramp, steps, events, every fault through
-// its detection and fade, random inputs.
+// scenario and periods (0: its full length), 1 135 000 periods in all: the
+// sweep's start (fig20-relative, 1 s), the window's entry and ramp
+// (window-entry), the current limit and the DAC beyond full scale (limits),
+// steps, events, every fault through its detection and fade, random inputs.
 struct RegressionJob {
   const char* scenario;
   long periods;

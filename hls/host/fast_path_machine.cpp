@@ -39,7 +39,7 @@ void Machine::reset() {
   done = false;
   go_seen_ = false;
   par_ = false;
-  u1_ = u2_ = u3_ = u4_ = Uop{};
+  u1_ = u2_ = u3_ = u3b_ = u4_ = Uop{};
   fin_v_ = r_v_ = false;
   dac = 0;
   limited = dac_saturated = window_on = false;
@@ -166,12 +166,15 @@ void Machine::clock(const MachineInputs& in) {
     default:
       break;
   }
-  // Stage 3: the product.
+  // Stage 3: the product (the RTL's two 16 x 16 products), 3b: their sum.
+  // The RTL negates B before the multiplier, which must then fit 31 bits.
+  if (u3_.mac && u3_.neg && (b3_ <= -(std::int64_t(1) << 30) || b3_ >= (std::int64_t(1) << 30)))
+    throw std::logic_error("fast path: a negated B operand beyond 31 bits");
   const wide_t p_n = static_cast<wide_t>(a3_) * b3_;
   // Stage 4: accumulate, retire a column, or finish.
   const Uop& s4 = u4_;
   wide_t base = s4.first ? (s4.rnd ? (wide_t(1) << s4.rpos) : 0) : acc_;
-  wide_t prod = s4.mac ? (s4.neg ? -p_ : p_) : 0;
+  wide_t prod = s4.mac ? (s4.neg ? -p2_ : p2_) : 0;
   const wide_t acc_d = base + prod;
   if (acc_d != sat(acc_d, kAccBits)) throw std::logic_error("fast path: accumulator overflow");
   wide_t acc_n = acc_d;
@@ -281,6 +284,7 @@ void Machine::clock(const MachineInputs& in) {
   b3_ = b2_;
   b2_ = b2_n;
   a3_ = a3_n;
+  p2_ = p_;
   p_ = p_n;
   acc_ = acc_n;
   for (int s = 0; s < kSlots; ++s) slots_[s] = slots_n[s];
@@ -301,7 +305,8 @@ void Machine::clock(const MachineInputs& in) {
   out_ = out_n;
   clamp_ = clamp_n;
   clamp_lim_ = lim_n;
-  u4_ = u3_;
+  u4_ = u3b_;
+  u3b_ = u3_;
   u3_ = u2_;
   u2_ = u1_;
   u1_ = u1_n;

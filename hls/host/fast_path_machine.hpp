@@ -63,10 +63,10 @@ class Machine {
   std::int32_t x1_[2] = {0, 0}, x2_[2] = {0, 0};
   std::int64_t sum_[2] = {0, 0};
   // Pipeline
-  Uop u1_, u2_, u3_, u4_;
+  Uop u1_, u2_, u3_, u3b_, u4_;
   std::int16_t rdata_ = 0;
   std::int64_t b2_ = 0, b3_ = 0, a3_ = 0;
-  wide_t p_ = 0, acc_ = 0, fin_ = 0, r_ = 0;
+  wide_t p_ = 0, p2_ = 0, acc_ = 0, fin_ = 0, r_ = 0;
   std::uint16_t slots_[kSlots] = {};
   std::uint8_t fin_k_ = 0, fin_fs_ = 0, fin_outw_ = 0, r_outw_ = 0;
   bool fin_lsh2_ = false, r_lsh2_ = false, fin_v_ = false, r_v_ = false;

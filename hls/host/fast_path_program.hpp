@@ -20,7 +20,9 @@
 //     no adder is wider than ACC.
 //   "fin": the exact sum is ACC 2^(15 k) + slots[0..k-1] (relative to the
 //     first kept column); shifted right by fs, saturated to 48 or 56 bits
-//     (optionally times 4), it becomes OUT, six clocks after the micro-op.
+//     (optionally times 4), it becomes OUT, nine clocks after the micro-op
+//     (the product takes two clocks, two 16 x 16 multipliers then their
+//     sum; the accumulator's carry-saving digits two more to resolve).
 //   Rounding (AP_RND): 2^rpos added with the job's first product.
 // Data RAM (64 x 16): per channel c (base 16 c) the low-pass output y in two
 // slots (ping-pong by period parity: y1 in one, y2 in the other, the new y
@@ -36,7 +38,7 @@ constexpr int kLimbBits = 15;  // A limb; a B limb pair is 30 bits
 constexpr int kAccBits = 56;
 constexpr int kSlots = 3;  // kept result columns
 constexpr int kRamWords = 64;
-constexpr int kOutLatency = 6;  // clocks from a fin micro-op to OUT readable
+constexpr int kOutLatency = 9;  // clocks from a fin micro-op to OUT readable
 
 enum ASrc : std::uint8_t { kARam = 0, kAOut = 1, kASum0 = 2, kASum1 = 3, kARamp = 4 };
 enum BSrc : std::uint8_t {

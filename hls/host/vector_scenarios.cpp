@@ -108,6 +108,23 @@ Plan plan_for(const std::string& name) {
     s.fe_of_t = [](double) { return 48.0; };
     p.events = {{1.0, Event::Reset, 0}};
     p.seconds = 2.0;
+  } else if (name == "window-entry") {
+    // The Fig. 20 sweep's window entry and ramp in 3 s (1 Hz/s from 44 Hz):
+    // the window switches on at the lower edge and the output ramps up.
+    s.fe_of_t = [](double t) { return 44.0 + t; };
+    p.seconds = 3.0;
+  } else if (name == "limits") {
+    // The current limit and the DAC's range: at 59 Hz (window widened to
+    // 40-60 Hz) the 1 A limit binds; from 1 s the limit is 1.6 A, beyond
+    // the DAC's full scale (1 A), so the code saturates at the rails.
+    s.controller.window_lo_hz = 40.0;
+    s.controller.window_hi_hz = 60.0;
+    s.fe_of_t = [](double) { return 59.0; };
+    atmd::ControllerConfig b = s.controller;
+    b.i_limit_a = 1.6;
+    p.configs = {s.controller, b};
+    p.events = {{1.0, Event::Config, 1}};
+    p.seconds = 2.0;
   } else if (name == "config-changes") {
     s.fe_of_t = [](double) { return 51.0; };
     atmd::ControllerConfig b = s.controller;
@@ -201,6 +218,8 @@ const std::vector<VectorScenario>& vector_scenarios() {
       {"random-inputs", "uniformly random full-scale ADC codes, open loop", 50000},
       {"reset-mid-run", "core reset at 1 s", 100000},
       {"config-changes", "measurement switched, window moved away and back", 100000},
+      {"window-entry", "44 -> 47 Hz at 1 Hz/s: the window switches on, the ramp", 150000},
+      {"limits", "59 Hz, window 40-60 Hz: the 1 A limit, then 1.6 A beyond the DAC range", 100000},
       {"smoke", "0.2 s: start-up, ramp and a 50 -> 51 Hz step (committed)", 10000},
       {"smoke-events", "0.2 s: a configuration write and a reset (committed)", 10000},
   };
