@@ -6,7 +6,8 @@
 //   admit_o: admit_fe_i inside [lo - hysteresis, hi + hysteresis], whether a
 //   new coefficient set may replace the one in force while the output is on
 //   (hls: window_admits)
-// Frequencies Q8.32 Hz (40 b); the bounds are formed exactly in 41 bits.
+// Frequencies Q8.32 Hz (40 b); the bounds are formed exactly in 41 bits,
+// a clock after lo_i .. hysteresis_i (hold them a clock before strobe_i).
 `default_nettype none
 
 module atmd_control_window (
@@ -30,14 +31,19 @@ module atmd_control_window (
   logic on_q;
   logic signed [40:0] fe, admit_fe, lo_in, hi_in, lo_out, hi_out;
 
-  // Bounds and admit_o apart from on_o's block: the core's swap depends on
-  // admit_o and on_o on the swapped set, so one block would be a false loop.
+  // The bounds from the configuration, registered every clock (the
+  // configuration is stable for many clocks before a decision: it changes
+  // at a period's update or a restart), so a decision is one compare.
+  // admit_o apart from on_o's block: the core's swap depends on admit_o and
+  // on_o on the swapped set, so one block would be a false loop.
   assign fe = {fe_i[39], fe_i};
   assign admit_fe = {admit_fe_i[39], admit_fe_i};
-  assign lo_in = {lo_i[39], lo_i} - {edge_tol_i[39], edge_tol_i};
-  assign hi_in = {hi_i[39], hi_i} + {edge_tol_i[39], edge_tol_i};
-  assign lo_out = {lo_i[39], lo_i} - {hysteresis_i[39], hysteresis_i};
-  assign hi_out = {hi_i[39], hi_i} + {hysteresis_i[39], hysteresis_i};
+  always_ff @(posedge clk_i) begin
+    lo_in <= {lo_i[39], lo_i} - {edge_tol_i[39], edge_tol_i};
+    hi_in <= {hi_i[39], hi_i} + {edge_tol_i[39], edge_tol_i};
+    lo_out <= {lo_i[39], lo_i} - {hysteresis_i[39], hysteresis_i};
+    hi_out <= {hi_i[39], hi_i} + {hysteresis_i[39], hysteresis_i};
+  end
   assign admit_o = admit_fe >= lo_out && admit_fe <= hi_out;
 
   always_comb begin
