@@ -5,7 +5,8 @@
 //
 //   in.accel_* (24 bit) -> lowpass -> integrate -> integrate   per channel
 //   in.accel_* -> sensor_monitor (clip, stuck) -> fault closes the window
-//   in.reference -> reference_prefilter -> period_meter -> fe --+
+//   in.reference -> reference_prefilter -> period_meter -> fe (a period
+//            late: period_meter.hpp) --+
 //            slow path on each new fe or config: the coefficient engine
 //            (coefficient_engine.hpp) runs the program of coefficients,
 //            chain_model, stability_guard, scheduler -> pending set, swapped
@@ -168,15 +169,18 @@ CHANNELS:
     e.x = integrate<F>(e.v, c.pole, c.gain, st.pos[ch]);
   }
 
+  // The estimate as of the last period (period_meter.hpp: the RTL's meter
+  // takes a period for a crossing's arithmetic), then this sample's step.
+  const PeriodEstimateT<F> est = period_meter_estimate(st.meter);
   period_meter(reference_prefilter<F>(r, cfg.ref_prefilter_shift, st.prefilter), cfg, st.meter);
-  if (st.meter.updated) {
-    st.pending = compute_coefficients(st.meter.fe, cfg);
+  if (est.updated) {
+    st.pending = compute_coefficients(est.fe, cfg);
     st.countdown = kCoefficientLatency;
   }
-  tr.fe = st.meter.fe;
-  tr.period = st.meter.period_avg;
-  tr.fe_valid = st.meter.valid;
-  tr.ref_lost = st.meter.ref_lost;
+  tr.fe = est.fe;
+  tr.period = est.period;
+  tr.fe_valid = est.valid;
+  tr.ref_lost = est.ref_lost;
   tr.gamma_n = c.gains.gamma_n;
   tr.alpha_n = c.gains.alpha_n;
   tr.beta_n = c.gains.beta_n;
@@ -184,7 +188,7 @@ CHANNELS:
   tr.g_v = c.gains.g_v;
 
   const bool on =
-      control_window(st.meter.fe, st.meter.valid, c.gains.feasible && cfg.enable && !sensor.fault,
+      control_window(est.fe, est.valid, c.gains.feasible && cfg.enable && !sensor.fault,
                      cfg, st.window_on);
   tr.window_on = on;
   tr.force_cmd = feedback_law<F>(cfg.relative, cfg.position_feedback, c.gains.g_p, c.gains.g_v,
@@ -196,15 +200,15 @@ CHANNELS:
   out.active = st.ramp > 0;
   status.limited = o.limited;
   status.dac_saturated = o.dac_saturated;
-  status.ref_lost = st.meter.ref_lost;
-  status.fe_valid = st.meter.valid;
-  status.math_error = c.math_error || st.meter.math_error;
+  status.ref_lost = est.ref_lost;
+  status.fe_valid = est.valid;
+  status.math_error = c.math_error || est.math_error;
   // A configuration write is latched after this period's outputs: it acts
   // from the next period on, and never half-way through one.
   if (in.config_write) {
     if (config_valid(cfg_in)) {
       st.cfg = cfg_in;
-      const typename F::freq_t fe = st.meter.valid ? st.meter.fe : st.active.fe;
+      const typename F::freq_t fe = est.valid ? est.fe : st.active.fe;
       st.pending = compute_coefficients(fe, st.cfg);
       st.countdown = kCoefficientLatency;
       st.config_rejected = false;

@@ -15,6 +15,11 @@ namespace atmd_hls {
 // Clocks the engine may take: kCoefficientLatency (4) periods of 800 clocks
 // at 40 MHz, less a margin for the request and the swap.
 const int kEngineMaxCycles = 3000;
+// Clocks of one reciprocal instruction in the RTL (rtl/atmd_reciprocal.sv
+// runs its Newton steps over clocks; the engine waits). Every other
+// instruction takes one. A run is cut where the next instruction would pass
+// kEngineMaxCycles, so the budget holds for any program path.
+const int kEngineRecipClocks = 48;
 
 template <class F>
 struct CoefficientSet {
@@ -137,7 +142,7 @@ bool engine_cfg_bit(int k, const CoreConfigT<F>& c) {
 
 // What a run reports besides the set (tests and benchmarks).
 struct EngineRun {
-  int cycles;
+  int cycles;  // clocks, the reciprocals' included
   bool halted;
   bool read_unwritten;  // a scratch register was read before written (host only)
 };
@@ -165,9 +170,12 @@ INIT:
   bool bad = false, halted = false;
   int pc = 0, cycles = 0;
 EXECUTE:
-  for (int cycle = 0; cycle < kEngineMaxCycles; ++cycle) {
+  for (int cycle = 0; cycle < kEngineMaxCycles; ++cycle) {  // >= 1 clock each
     const engine::Instr& in = engine::kProgram.code[pc];
-    cycles = cycle + 1;
+    const int cost =
+        (in.op == engine::kOpRecip || in.op == engine::kOpRecipSigned) ? kEngineRecipClocks : 1;
+    if (cycles + cost > kEngineMaxCycles) break;  // out of clocks: flagged below
+    cycles += cost;
     if (in.op == engine::kOpHalt) {
       halted = true;
       break;

@@ -9,6 +9,11 @@
 //     fe = fs * (1 / mean)                      (Q8.32 Hz, via reciprocal)
 // A period outside [period_min, period_max] restarts the average; no crossing
 // for timeout_samples drops validity (reference lost), the last fe is held.
+//
+// The core acts on the estimate one period late (period_meter_estimate
+// before period_meter): the RTL computes a crossing's two divisions and
+// three products over the period after it, on one sequential multiplier,
+// instead of inside the sample's computation.
 #include <stdint.h>
 
 #include "core_config.hpp"
@@ -30,6 +35,27 @@ struct PeriodMeterState {
   period_t period_avg;
   bool valid, ref_lost, updated, math_error;
 };
+
+// What the rest of the core sees of the meter.
+template <class F>
+struct PeriodEstimateT {
+  typename F::freq_t fe;
+  typename F::period_t period;
+  bool valid, ref_lost, updated, math_error;
+};
+
+template <class F>
+PeriodEstimateT<F> period_meter_estimate(const PeriodMeterState<F>& s) {
+#pragma HLS INLINE
+  PeriodEstimateT<F> e;
+  e.fe = s.fe;
+  e.period = s.period_avg;
+  e.valid = s.valid;
+  e.ref_lost = s.ref_lost;
+  e.updated = s.updated;
+  e.math_error = s.math_error;
+  return e;
+}
 
 template <class F>
 void period_meter_reset(PeriodMeterState<F>& s) {

@@ -1,13 +1,16 @@
 // The coefficient engine: the slow path as a program on one multiplier,
 // bit-exact to hls/coefficient_engine.hpp (which interprets the same ROM,
 // generated into rtl/generated/atmd_coefficient_program.svh). One
-// instruction per clock; a run takes at most 1850 clocks (tested), within
-// the 3000-clock budget of the four periods its result has to land in.
+// instruction per clock, a reciprocal RecipClocks (48); a run takes at most
+// the clocks tests/hls_coefficient_engine_test.cpp bounds, within the
+// 3000-clock budget of the four periods its result has to land in.
+// cycles_o counts instructions (hls: EngineRun::cycles).
 //
 //   rom[pc] -> operand A, B (constants | inputs: fe, configuration | 80 scratch, Q20.44)
 //   A * B (128 b exact) -> round half up at 2^-44, saturate to 64 b = p1
 //   p = neg ? sat(-p1) : p1 -> write | acc (72 b, exact) op | store sat(acc +- p)
-//   1/A (atmd_reciprocal, 64 b Q20.44), quantize A * B to Q2.38 or Q1.47,
+//   1/A (atmd_reciprocal over RecipClocks clocks, the engine stalled; 64 b
+//   Q20.44), quantize A * B to Q2.38 or Q1.47,
 //   compare A, B or a configuration bit -> pc
 // start_i (re)starts a run with fe_i; the results hold until the next start.
 `default_nettype none
@@ -42,6 +45,7 @@ module atmd_coefficient_engine (
   `include "atmd_coefficient_program.svh"
 
   localparam int MaxCycles = 3000;  // hls: kEngineMaxCycles
+  localparam int RecipClocks = 48;  // hls: kEngineRecipClocks (atmd_reciprocal, start to done)
   localparam int Scratch = 80;
 
   localparam logic [3:0] OpMul = 4'd0, OpRecip = 4'd1, OpRecipSigned = 4'd2, OpQuant = 4'd3,
@@ -132,7 +136,19 @@ module atmd_coefficient_engine (
     recip_x = recip_neg ? sat64(-{{64{a[63]}}, a}) : a;
   end
 
-  atmd_reciprocal #(.W(64), .F(44)) u_reciprocal (.x_i(recip_x), .y_o(recip_y), .bad_o(recip_bad));
+  // The reciprocal instruction: started at its first clock, the engine
+  // stalled until its done (rec_wait_q: started, not yet done).
+  logic is_recip, rec_start, rec_done, rec_wait_q, stall, cut;
+  logic [15:0] cost;
+  assign is_recip = op == OpRecip || op == OpRecipSigned;
+  assign rec_start = running_q && is_recip && !rec_wait_q && !start_i && !cut;
+  assign stall = is_recip && !rec_done;
+  /* verilator lint_off PINCONNECTEMPTY */
+  atmd_reciprocal u_reciprocal (
+    .clk_i, .rst_ni, .clear_i(start_i), .start_i(rec_start), .x_i(recip_x), .f_i(6'd44),
+    .busy_o(), .done_o(rec_done), .y_o(recip_y), .bad_o(recip_bad)
+  );
+  /* verilator lint_on PINCONNECTEMPTY */
 
   always_comb begin
     prod = a * b;  // exact: 64 x 64 signed, widened by the context (one DSP array, not 128 x 128)
@@ -189,8 +205,10 @@ module atmd_coefficient_engine (
     endcase
   end
 
-  logic last;
-  assign last = (op == OpHalt) || ({16'd0, cycle_q} + 32'd1 == MaxCycles);
+  // A run is cut before an instruction that would pass MaxCycles clocks
+  // (hls: the same rule), so the budget holds on any path.
+  assign cost = is_recip ? RecipClocks[15:0] : 16'd1;
+  assign cut = !rec_wait_q && ({16'd0, cycle_q} + {16'd0, cost} > MaxCycles);
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
@@ -201,23 +219,31 @@ module atmd_coefficient_engine (
       acc_q <= '0;
       fe_q <= '0;
       bad_q <= 1'b0;
+      rec_wait_q <= 1'b0;
     end else if (start_i) begin
+      rec_wait_q <= 1'b0;
       running_q <= 1'b1;
       pc_q <= '0;
       cycle_q <= '0;
       acc_q <= '0;
       fe_q <= fe_i;
       bad_q <= 1'b0;
+    end else if (running_q && cut) begin
+      running_q <= 1'b0;
+      cycles_q <= cycle_q;
+      bad_q <= 1'b1;  // out of clocks before the program's end: the set is flagged
+    end else if (running_q && stall) begin
+      rec_wait_q <= 1'b1;
+      cycle_q <= cycle_q + 16'd1;
     end else if (running_q) begin
+      rec_wait_q <= 1'b0;
       acc_q <= acc_d;
       pc_q <= take ? target : pc_q + 9'd1;
       cycle_q <= cycle_q + 16'd1;
-      if ((op == OpRecip || op == OpRecipSigned) && recip_bad) bad_q <= 1'b1;
-      if (last) begin
+      if (is_recip && recip_bad) bad_q <= 1'b1;
+      if (op == OpHalt) begin
         running_q <= 1'b0;
         cycles_q <= cycle_q + 16'd1;
-        // Out of clocks before the program's end: the set is flagged.
-        if (op != OpHalt) bad_q <= 1'b1;
       end
     end
   end
@@ -225,7 +251,8 @@ module atmd_coefficient_engine (
   // Scratch registers, not reset: the program writes each before reading it
   // (tests/hls_coefficient_engine_test.cpp checks this on every run).
   always_ff @(posedge clk_i) begin
-    if (running_q && !start_i && write && op != OpHalt) regs_q[dst - 7'd48] <= wdata;
+    if (running_q && !start_i && !cut && !stall && write && op != OpHalt)
+      regs_q[dst - 7'd48] <= wdata;
   end
 
   // Results: scratch 0..15 hold them (hls: engine::kOut*).

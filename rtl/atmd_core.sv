@@ -2,8 +2,10 @@
 // per control period the ADC codes in, the DAC code, status and every trace
 // signal out; configuration and status over AXI4-Lite.
 //
-//   strobe_i -> in_q (ADC codes held) -- Latency clocks --> update:
-//     atmd_period_meter (fe) ---------------------------------+
+//   strobe_i -> in_q (ADC codes held) -- one clock --> update:
+//     atmd_sensor_monitor, atmd_reference_prefilter, atmd_period_meter's
+//       sample step; the meter's estimate as of the last period (its
+//       arithmetic runs over the clocks after a crossing) ------+
 //     atmd_fast_path (low-pass, integrators, feedback law,     |
 //       window, output stage; started at the strobe, the window |
 //       decision at the update), outputs registered at its done |
@@ -14,20 +16,18 @@
 //     atmd_config_check: a COMMIT applies the shadow only if it is valid.
 //
 // Timing: at the strobe the ADC codes are taken, the coefficient set is
-// swapped and atmd_fast_path starts (its program runs on one multiplier,
-// every path one clock). The period meter, sensor monitor and the window
-// decision update Latency clocks later; they are still combinational from
-// in_q and their state (a Latency-cycle path: constrain it as multicycle
-// until they move onto the shared multiplier too). valid_o rises 171
-// clocks after the clock edge that samples strobe_i (the fast path's 170
-// and the output register). Strobes must be at least 750 clocks apart (the
-// engine's 3000-clock budget over four periods); 800 at 40 MHz and 50 kHz.
+// swapped and atmd_fast_path starts (its program runs on one multiplier).
+// The sensor monitor, the meter's sample step and the window decision
+// follow a clock later (the update); a crossing's divisions then run on the
+// meter's own sequential multiplier (about 125 clocks). Every register-to-
+// register path is one clock: no multicycle path. valid_o rises 171 clocks
+// after the clock edge that samples strobe_i (the fast path's 170 and the
+// output register). Strobes must be at least 750 clocks apart (the engine's
+// 3000-clock budget over four periods); 800 at 40 MHz and 50 kHz.
 `default_nettype none
 `include "atmd_regmap_defines.svh"
 
-module atmd_core #(
-  parameter int Latency = 40  // clocks from strobe to the meter's update, 2..127
-) (
+module atmd_core (
   input  logic               clk_i,
   input  logic               rst_ni,
   input  logic               strobe_i,
@@ -119,19 +119,11 @@ module atmd_core #(
   // Sample timing
   // ---------------------------------------------------------------------------
   logic               busy_q;
-  logic [6:0]         lat_q;
   logic signed [23:0] acc_tab_q, acc_abs_q, ref_q;
-  logic               update;
+  logic               update, update_q, meter_busy;
 
-  localparam int LastLatI = Latency - 1;
-  localparam logic [6:0] LastLat = LastLatI[6:0];
-  logic               meter_pending_q;  // this sample's update still to come
-  assign update = meter_pending_q && (lat_q == LastLat) && !restart;
-
-  // The datapath's blocks restart through their reset, held low for one
-  // clock from a register (glitch-free) after a RESTART.
-  logic dp_rst_nq, dp_rst_n;
-  assign dp_rst_n = rst_ni & dp_rst_nq;
+  // The update: the clock after the sample (the ADC codes registered).
+  assign update = update_q && !restart;
 
   // ---------------------------------------------------------------------------
   // Sensor monitor
@@ -139,7 +131,7 @@ module atmd_core #(
   logic adc_clip, sensor_stuck, sensor_fault;
 
   atmd_sensor_monitor u_sensor_monitor (
-    .clk_i, .rst_ni(dp_rst_n), .strobe_i(update), .table_i(acc_tab_q), .absorber_i(acc_abs_q),
+    .clk_i, .rst_ni, .clear_i(restart), .strobe_i(update), .table_i(acc_tab_q), .absorber_i(acc_abs_q),
     .stuck_periods_i(cfg_q[CfgSensorStuckPeriodsLsb +: 16]),
     .hold_periods_i(cfg_q[CfgSensorHoldPeriodsLsb +: 16]),
     .clip_o(adc_clip), .stuck_o(sensor_stuck), .fault_o(sensor_fault)
@@ -154,17 +146,17 @@ module atmd_core #(
   logic               meter_valid, meter_lost, meter_updated, meter_math;
 
   atmd_reference_prefilter u_reference_prefilter (
-    .clk_i, .rst_ni(dp_rst_n), .strobe_i(update), .ref_i(ref_q),
+    .clk_i, .rst_ni, .clear_i(restart), .strobe_i(update), .ref_i(ref_q),
     .shift_i(cfg_q[CfgRefPrefilterShiftLsb +: 4]), .ref_o(ref_filtered)
   );
 
   atmd_period_meter u_period_meter (
-    .clk_i, .rst_ni(dp_rst_n), .strobe_i(update), .ref_i(ref_filtered),
+    .clk_i, .rst_ni, .clear_i(restart), .strobe_i(update), .ref_i(ref_filtered),
     .hysteresis_i(cfg_q[CfgRefHysteresisLsb +: 24]),
     .average_i(cfg_q[CfgPeriodAverageLsb +: 4]),
     .timeout_i(cfg_q[CfgTimeoutSamplesLsb +: 32]),
     .period_min_i(cfg_q[CfgPeriodMinLsb +: 48]), .period_max_i(cfg_q[CfgPeriodMaxLsb +: 48]),
-    .fs_i(cfg_q[CfgFsHzLsb +: 64]),
+    .fs_i(cfg_q[CfgFsHzLsb +: 64]), .busy_o(meter_busy),
     .fe_o(meter_fe), .period_o(meter_period), .valid_o(meter_valid), .ref_lost_o(meter_lost),
     .updated_o(meter_updated), .math_error_o(meter_math)
   );
@@ -207,7 +199,7 @@ module atmd_core #(
   // dropped (the window's admit_o; hls: window_admits).
   logic late, late_q, admit, fp_admit, ramp_nz_q, sample;
   // A sample starts: the strobe taken (the fast path starts in this clock).
-  assign sample = strobe_i && !busy_q && !restart;
+  assign sample = strobe_i && !busy_q && !meter_busy && !restart;
   assign admit = !ramp_nz_q || fp_admit;
   assign swap = sample && countdown_q == 3'd1 && !eng_busy && admit;
   assign late = sample && countdown_q == 3'd1 && eng_busy;  // flagged, admitted or not
@@ -300,11 +292,10 @@ module atmd_core #(
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       busy_q <= 1'b0;
-      lat_q <= '0;
+      update_q <= 1'b0;
       acc_tab_q <= '0;
       acc_abs_q <= '0;
       ref_q <= '0;
-      dp_rst_nq <= 1'b1;
       cfg_q <= CfgReset;
       boot_q <= 1'b1;
       commit_pending_q <= 1'b0;
@@ -312,15 +303,13 @@ module atmd_core #(
       countdown_q <= CoefficientLatency;
       periods_q <= '0;
       ramp_nz_q <= 1'b0;
-      meter_pending_q <= 1'b0;
       late_q <= 1'b0;
     end else begin
-      dp_rst_nq <= !restart;
       boot_q <= 1'b0;
+      update_q <= sample;
       if (commit) commit_pending_q <= 1'b1;
       if (restart) begin
         busy_q <= 1'b0;  // a sample in flight is dropped
-        meter_pending_q <= 1'b0;
         commit_pending_q <= 1'b0;
         countdown_q <= CoefficientLatency;
         rejected_q <= load && !shadow_valid;
@@ -329,21 +318,16 @@ module atmd_core #(
       end else begin
         if (sample) begin
           busy_q <= 1'b1;
-          meter_pending_q <= 1'b1;
           late_q <= late;
-          lat_q <= '0;
           acc_tab_q <= accel_table_i;
           acc_abs_q <= accel_absorber_i;
           ref_q <= reference_i;
-        end else if (meter_pending_q) begin
-          lat_q <= lat_q + 7'd1;
         end
         if (fp_done) begin
           busy_q <= 1'b0;
           ramp_nz_q <= fp_ramp != 32'd0;
         end
         if (update) begin
-          meter_pending_q <= 1'b0;
           periods_q <= periods_q + 32'd1;
           commit_pending_q <= commit;  // a COMMIT in this very clock waits for the next
           rejected_q <= rejected_d;
@@ -454,7 +438,7 @@ module atmd_core #(
   end
 
   // Idle (busy_o low, AXI quiet): clocks change no state; benches skip them.
-  assign busy_o = busy_q || eng_busy || boot_q || !dp_rst_nq || fp_busy;
+  assign busy_o = busy_q || update_q || eng_busy || boot_q || fp_busy || meter_busy;
 
   assign status_word = {sensor_fault_o, sensor_stuck_o, act_clamped_q, countdown_q != 3'd0, commit_pending_q, eng_busy, window_on_o,
                         math_error_o, config_rejected_o, fe_valid_o, ref_lost_o, adc_clip_o,

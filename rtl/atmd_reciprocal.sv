@@ -1,27 +1,34 @@
-// Fixed-point reciprocal, bit-exact to hls/reciprocal.hpp (combinational;
-// the period meter and the coefficient engine use it a few times per new
-// estimate, so a later version may iterate it over cycles).
+// Fixed-point reciprocal over clocks, bit-exact to hls/reciprocal.hpp: the
+// Newton steps' six products on one atmd_wide_mul (64 x 16 per clock), so
+// the reciprocal costs a few DSP slices instead of six full-width arrays.
 //
-//   x (W bits, F fraction bits) > 0 = m 2^e, m in [1, 2) rounded to Q1.39
-//   y0 = seed[m[38:33]]                       Q1.15 table (64 entries)
-//   3 x { e = round_half_up(2 - m y, Q3.60); y = round_half_up(y e, Q2.60) }
-//   r = round_half_up(y, Q1.40)
-//   1/x = r 2^(2F - k - 40), rounded half up; saturated to max, bad_o set
+//   start_i: x_i (64 b, f_i fraction bits) taken
+//   x > 0 = m 2^e, m in [1, 2) rounded to Q1.39      LZC, NORM (2 clocks)
+//   y0 = seed[m[38:33]]                              Q1.15 table (64 entries)
+//   3 x { e = round_half_up(2 - m y, Q3.60)           product 1 (6 clocks)
+//         y = round_half_up(y e, Q2.60) }             product 2 (6 clocks)
+//   r = round_half_up(y, Q1.40); sh = 2 f - k - 40   FIN1
+//   1/x = r 2^sh, rounded half up; saturated to max  FIN2, bad_o set
+//   done_o 47 clocks after start_i, for every x (a fixed latency: the
+//   engine's clock count is modelled in HLS), y_o, bad_o held
 // x <= 0 gives the largest value and bad_o.
 `default_nettype none
 
-module atmd_reciprocal #(
-  parameter int W = 64,
-  parameter int F = 44
-) (
-  input  logic signed [W-1:0] x_i,
-  output logic signed [W-1:0] y_o,
-  output logic                bad_o
+module atmd_reciprocal (
+  input  logic               clk_i,
+  input  logic               rst_ni,
+  input  logic               clear_i,   // synchronous: abandon a reciprocal
+  input  logic               start_i,
+  input  logic signed [63:0] x_i,
+  input  logic        [5:0]  f_i,       // fraction bits of x_i and y_o, 1..63
+  output logic               busy_o,
+  output logic               done_o,    // one clock; y_o, bad_o valid from here
+  output logic signed [63:0] y_o,
+  output logic               bad_o
 );
 
-  localparam logic [W-1:0] Max = {1'b0, {(W - 1){1'b1}}};
-
-  localparam int WideW = 128;
+  localparam logic [63:0] Max = {1'b0, {63{1'b1}}};
+  localparam logic [127:0] One = 128'd1;
 
   // Seeds round(2^15 * 128 / (129 + 2 i)), the HLS model's table (generated
   // from the same formula; Yosys 0.23 reads neither constant functions with
@@ -96,94 +103,154 @@ module atmd_reciprocal #(
     endcase
   endfunction
 
-  logic [6:0]   k;          // leading-one position
-  logic [40:0]  m_round;    // mantissa Q1.39 after rounding (41 b: catches a carry to 2.0)
-  logic [39:0]  m;
-  logic [6:0]   k_adj;
-  logic [61:0]  y0, y1, y2, y3;  // Q2.60
-  logic [40:0]  r;               // Q1.40
-  logic signed [9:0] sh;
-  logic [W-1:0] mag;
-  logic [WideW-1:0] shifted;
+  localparam logic [3:0] Idle = 4'd0, Lzc = 4'd1, Norm = 4'd2, IssueMy = 4'd3, WaitMy = 4'd4,
+                         IssueYe = 4'd5, WaitYe = 4'd6, Fin1 = 4'd7, Fin2 = 4'd8, Done = 4'd9;
 
-  // One Newton step y (2 - m y) with the HLS model's two roundings.
-  function automatic logic [61:0] newton(input logic [39:0] mm, input logic [61:0] y);
-    // e_r's top bits are zero by construction (e ~ 1): only [62:0] is used.
-    /* verilator lint_off UNUSEDSIGNAL */
-    logic [WideW-1:0] my, e_exact, e_r, ye, ye_r;
-    /* verilator lint_on UNUSEDSIGNAL */
-    logic [WideW-1:0] mm_w, y_w;
-    mm_w = {{(WideW - 40){1'b0}}, mm};
-    y_w = {{(WideW - 62){1'b0}}, y};
-    my = mm_w * y_w;                                        // Q3.99
-    e_exact = ({{(WideW - 1){1'b0}}, 1'b1} << 100) - my;    // 2 - m y (positive here)
-    e_r = (e_exact + ({{(WideW - 1){1'b0}}, 1'b1} << 38)) >> 39;  // Q3.60, round half up
-    ye = y_w * {{(WideW - 63){1'b0}}, e_r[62:0]};           // Q5.120 (e: Q3.60)
-    ye_r = (ye + ({{(WideW - 1){1'b0}}, 1'b1} << 59)) >> 60;  // Q2.60, round half up
-    newton = ye_r[61:0];
-  endfunction
+  logic [3:0]   state_q;
+  logic [63:0]  x_q;
+  logic [5:0]   f_q;
+  logic [6:0]   k_q;
+  logic [39:0]  m_q;       // Q1.39
+  logic [61:0]  y_q;       // Q2.60
+  logic [62:0]  e_q;       // Q3.60
+  logic [1:0]   step_q;
+  logic [40:0]  r_q;       // Q1.40
+  logic signed [9:0] sh_q;
+  logic signed [63:0] y_out_q;
+  logic         bad_q, nonpos_q;
 
-  localparam logic [WideW-1:0] One = {{(WideW - 1){1'b0}}, 1'b1};
+  // The shared product
+  logic         mul_start, mul_done;
+  logic [63:0]  mul_a, mul_b;
+  logic [127:0] mul_p;
+  /* verilator lint_off PINCONNECTEMPTY */
+  atmd_wide_mul #(.W(64)) u_mul (
+    .clk_i, .rst_ni, .clear_i, .start_i(mul_start), .a_i(mul_a), .b_i(mul_b), .busy_o(),
+    .done_o(mul_done), .p_o(mul_p)
+  );
+  /* verilator lint_on PINCONNECTEMPTY */
+  assign mul_start = state_q == IssueMy || state_q == IssueYe;
+  assign mul_a = (state_q == IssueMy) ? {24'd0, m_q} : {2'd0, y_q};
+  assign mul_b = (state_q == IssueMy) ? {2'd0, y_q} : {1'd0, e_q};
 
-  localparam logic signed [9:0] TwoF = 10'(2 * F);
+  // Leading one (x_q > 0 here: bit 63 clear)
+  logic [6:0] k;
+  integer b;
+  always_comb begin
+    k = '0;
+    for (b = 0; b < 63; b = b + 1) begin
+      if (x_q[b]) k = b[6:0];
+    end
+  end
 
-  logic [WideW-1:0] mag_w, y3_w, r_w, max_w;
+  // Mantissa to Q1.39, rounded half up when bits are dropped; a carry to
+  // 2.0 renormalizes.
   // Exact wide intermediates of which the rounded results keep the low bits
   // (the top bits are zero by construction).
   /* verilator lint_off UNUSEDSIGNAL */
-  logic [WideW-1:0] m_w, r_round;
+  logic [127:0] m_w, e_exact, e_r, ye_r, r_round;
   /* verilator lint_on UNUSEDSIGNAL */
-  integer b;
-
+  logic [127:0] x_w, shifted;
+  logic [6:0]   k_adj;
+  logic [39:0]  m;
   always_comb begin
-    mag = x_i;
-    mag_w = {{(WideW - W){1'b0}}, mag};
-    max_w = {{(WideW - W){1'b0}}, Max};
-    k = '0;
-    for (b = 0; b < W - 1; b = b + 1) begin
-      if (mag[b]) k = b[6:0];
-    end
-    // Mantissa to Q1.39, rounded half up when bits are dropped.
-    if (k > 7'd39) begin
-      m_w = (mag_w + (One << (k - 7'd40))) >> (k - 7'd39);
-    end else begin
-      m_w = mag_w << (7'd39 - k);
-    end
-    m_round = m_w[40:0];
-    k_adj = k;
-    m = m_round[39:0];
-    if (m_round[40]) begin  // rounded up to 2.0
-      m = m_round[40:1];
-      k_adj = k + 7'd1;
-    end
-    y0 = {1'b0, seed(m[38:33]), 45'd0};
-    y1 = newton(m, y0);
-    y2 = newton(m, y1);
-    y3 = newton(m, y2);
-    y3_w = {{(WideW - 62){1'b0}}, y3};
-    r_round = (y3_w + (One << 19)) >> 20;
-    r = r_round[40:0];
-    r_w = {{(WideW - 41){1'b0}}, r};
-    sh = TwoF - $signed({3'b000, k_adj}) - 10'sd40;
-    bad_o = 1'b0;
-    shifted = '0;
-    if (x_i <= 0) begin
-      y_o = Max;
-      bad_o = 1'b1;
-    end else begin
-      if (sh >= 0) begin
-        shifted = (sh >= 23) ? {WideW{1'b1}} : (r_w << sh);
-      end else begin
-        shifted = (-sh >= 60) ? '0 : ((r_w + (One << (-sh - 1))) >> (-sh));
-      end
-      if (shifted > max_w) begin
-        y_o = Max;
-        bad_o = 1'b1;
-      end else begin
-        y_o = shifted[W-1:0];
-      end
+    x_w = {64'd0, x_q};
+    if (k_q > 7'd39) m_w = (x_w + (One << (k_q - 7'd40))) >> (k_q - 7'd39);
+    else m_w = x_w << (7'd39 - k_q);
+    k_adj = k_q;
+    m = m_w[39:0];
+    if (m_w[40]) begin
+      m = m_w[40:1];
+      k_adj = k_q + 7'd1;
     end
   end
+
+  // Newton step halves: 2 - m y rounded to Q3.60 (m y is Q3.99), y e to Q2.60
+  always_comb begin
+    e_exact = (One << 100) - mul_p;
+    e_r = (e_exact + (One << 38)) >> 39;
+    ye_r = (mul_p + (One << 59)) >> 60;
+    r_round = ({66'd0, y_q} + (One << 19)) >> 20;
+  end
+
+  // Denormalization: r 2^sh, rounded half up, saturated
+  logic [9:0] rsh;  // -sh_q, the right shift when sh_q < 0
+  assign rsh = -sh_q;
+  always_comb begin
+    if (!sh_q[9]) begin
+      shifted = (sh_q >= 10'sd23) ? {128{1'b1}} : ({87'd0, r_q} << sh_q[4:0]);
+    end else begin
+      shifted = (rsh >= 10'd60) ? '0 : (({87'd0, r_q} + (One << (rsh[5:0] - 6'd1))) >> rsh[5:0]);
+    end
+  end
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      state_q <= Idle;
+      y_out_q <= '0;
+      bad_q <= 1'b0;
+      step_q <= '0;
+    end else if (clear_i) begin
+      state_q <= Idle;
+    end else if (start_i) begin
+      state_q <= Lzc;
+    end else begin
+      case (state_q)
+        Lzc: state_q <= Norm;
+        Norm: begin
+          step_q <= '0;
+          state_q <= IssueMy;
+        end
+        IssueMy: state_q <= WaitMy;
+        WaitMy: if (mul_done) state_q <= IssueYe;
+        IssueYe: state_q <= WaitYe;
+        WaitYe: begin
+          if (mul_done) begin
+            step_q <= step_q + 2'd1;
+            state_q <= (step_q == 2'd2) ? Fin1 : IssueMy;
+          end
+        end
+        Fin1: state_q <= Fin2;
+        Fin2: begin
+          if (nonpos_q || shifted > {64'd0, Max}) begin
+            y_out_q <= Max;
+            bad_q <= 1'b1;
+          end else begin
+            y_out_q <= shifted[63:0];
+            bad_q <= 1'b0;
+          end
+          state_q <= Done;
+        end
+        default: state_q <= Idle;  // Done, Idle
+      endcase
+    end
+  end
+
+  // Datapath registers: no reset (the state says when they hold a value).
+  always_ff @(posedge clk_i) begin
+    if (start_i) begin
+      x_q <= x_i;
+      f_q <= f_i;
+      nonpos_q <= x_i <= 0;  // the steps run on regardless (fixed latency)
+    end
+    if (state_q == Lzc) k_q <= k;
+    if (state_q == Norm) begin
+      m_q <= m;
+      k_q <= k_adj;
+      y_q <= {1'b0, seed(m[38:33]), 45'd0};
+    end
+    if (state_q == WaitMy && mul_done) e_q <= e_r[62:0];
+    if (state_q == WaitYe && mul_done) y_q <= ye_r[61:0];
+    if (state_q == Fin1) begin
+      r_q <= r_round[40:0];
+      sh_q <= $signed({3'b000, f_q, 1'b0}) - $signed({3'b000, k_q}) - 10'sd40;
+    end
+  end
+
+  assign busy_o = state_q != Idle && state_q != Done;
+  assign done_o = state_q == Done;
+  assign y_o = y_out_q;
+  assign bad_o = bad_q;
 
 endmodule
 

@@ -14,6 +14,7 @@
 module atmd_reference_prefilter (
   input  logic               clk_i,
   input  logic               rst_ni,
+  input  logic               clear_i,  // synchronous: as after reset
   input  logic               strobe_i,
   input  logic signed [23:0] ref_i,    // Q1.23
   input  logic        [3:0]  shift_i,  // 0..12 (larger counts as 12)
@@ -48,6 +49,9 @@ module atmd_reference_prefilter (
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
+      y1_q <= '0;
+      y2_q <= '0;
+    end else if (clear_i) begin
       y1_q <= '0;
       y2_q <= '0;
     end else if (strobe_i) begin

@@ -10,6 +10,7 @@
 module atmd_sensor_monitor (
   input  logic               clk_i,
   input  logic               rst_ni,
+  input  logic               clear_i,  // synchronous: as after reset
   input  logic               strobe_i,
   input  logic signed [23:0] table_i,
   input  logic signed [23:0] absorber_i,
@@ -52,6 +53,12 @@ module atmd_sensor_monitor (
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
+      last_tab_q <= '0;
+      last_abs_q <= '0;
+      same_tab_q <= '0;
+      same_abs_q <= '0;
+      hold_q <= '0;
+    end else if (clear_i) begin
       last_tab_q <= '0;
       last_abs_q <= '0;
       same_tab_q <= '0;

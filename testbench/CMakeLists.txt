@@ -5,12 +5,9 @@ add_executable(rtl_blocks_test rtl_blocks_test.cpp)
 target_link_libraries(rtl_blocks_test PRIVATE atmd_hls_host GTest::gtest_main)
 target_include_directories(rtl_blocks_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 set(ATMD_VERILATOR_ARGS -Wall -Wno-fatal --x-assign unique --x-initial unique)
-verilate(rtl_blocks_test SOURCES ${CMAKE_SOURCE_DIR}/rtl/atmd_reciprocal.sv
-         TOP_MODULE atmd_reciprocal PREFIX Vatmd_reciprocal_slow
-         VERILATOR_ARGS ${ATMD_VERILATOR_ARGS} -GW=64 -GF=44)
-verilate(rtl_blocks_test SOURCES ${CMAKE_SOURCE_DIR}/rtl/atmd_reciprocal.sv
-         TOP_MODULE atmd_reciprocal PREFIX Vatmd_reciprocal_div
-         VERILATOR_ARGS ${ATMD_VERILATOR_ARGS} -GW=64 -GF=38)
+set(ATMD_RECIPROCAL_RTL ${CMAKE_SOURCE_DIR}/rtl/atmd_wide_mul.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_reciprocal.sv)
+verilate(rtl_blocks_test SOURCES ${ATMD_RECIPROCAL_RTL}
+         TOP_MODULE atmd_reciprocal PREFIX Vatmd_reciprocal VERILATOR_ARGS ${ATMD_VERILATOR_ARGS})
 verilate(rtl_blocks_test SOURCES ${CMAKE_SOURCE_DIR}/rtl/atmd_strobe.sv
          TOP_MODULE atmd_strobe PREFIX Vatmd_strobe VERILATOR_ARGS ${ATMD_VERILATOR_ARGS})
 verilate(rtl_blocks_test SOURCES ${CMAKE_SOURCE_DIR}/rtl/atmd_reference_prefilter.sv
@@ -35,14 +32,14 @@ gtest_discover_tests(rtl_fast_path_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS r
 add_executable(rtl_period_meter_test rtl_period_meter_test.cpp)
 target_link_libraries(rtl_period_meter_test PRIVATE atmd_hls_host GTest::gtest_main)
 verilate(rtl_period_meter_test
-         SOURCES ${CMAKE_SOURCE_DIR}/rtl/atmd_reciprocal.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_period_meter.sv
+         SOURCES ${ATMD_RECIPROCAL_RTL} ${CMAKE_SOURCE_DIR}/rtl/atmd_period_meter.sv
          TOP_MODULE atmd_period_meter PREFIX Vatmd_period_meter VERILATOR_ARGS ${ATMD_VERILATOR_ARGS})
 gtest_discover_tests(rtl_period_meter_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl TIMEOUT 900)
 
 add_executable(rtl_coefficient_engine_test rtl_coefficient_engine_test.cpp)
 target_link_libraries(rtl_coefficient_engine_test PRIVATE atmd_hls_host GTest::gtest_main)
 verilate(rtl_coefficient_engine_test
-         SOURCES ${CMAKE_SOURCE_DIR}/rtl/atmd_reciprocal.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_coefficient_engine.sv
+         SOURCES ${ATMD_RECIPROCAL_RTL} ${CMAKE_SOURCE_DIR}/rtl/atmd_coefficient_engine.sv
          TOP_MODULE atmd_coefficient_engine PREFIX Vatmd_coefficient_engine
          VERILATOR_ARGS ${ATMD_VERILATOR_ARGS} ${ATMD_RTL_INCLUDE})
 gtest_discover_tests(rtl_coefficient_engine_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl TIMEOUT 900)
@@ -50,7 +47,7 @@ gtest_discover_tests(rtl_coefficient_engine_test DISCOVERY_TIMEOUT 60 PROPERTIES
 # The whole core, Verilated once into a library shared by the regression
 # test, the atmd-rtl tool (regression, RTL in the loop, benchmark).
 set(ATMD_CORE_RTL
-    ${CMAKE_SOURCE_DIR}/rtl/atmd_reciprocal.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_period_meter.sv
+    ${ATMD_RECIPROCAL_RTL} ${CMAKE_SOURCE_DIR}/rtl/atmd_period_meter.sv
     ${ATMD_FAST_PATH_RTL}
     ${CMAKE_SOURCE_DIR}/rtl/atmd_coefficient_engine.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_config_check.sv
     ${CMAKE_SOURCE_DIR}/rtl/atmd_axil_regs.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_reference_prefilter.sv
@@ -114,9 +111,9 @@ if(YOSYS)
   set_tests_properties(RtlYosys.ElaboratesTheCore PROPERTIES LABELS rtl TIMEOUT 600)
 endif()
 
-# The soak (scripts/soak.sh), not in CI: its own model with Latency = 2.
+# The soak (scripts/soak.sh), not in CI: its own model, traced and -O3.
 add_executable(atmd-soak EXCLUDE_FROM_ALL soak_main.cpp rtl_core.cpp)
 target_link_libraries(atmd-soak PRIVATE atmd_hls_host atmd_golden Threads::Threads)
 target_include_directories(atmd-soak PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 verilate(atmd-soak SOURCES ${ATMD_CORE_RTL} TOP_MODULE atmd_core PREFIX Vatmd_core TRACE_FST
-         VERILATOR_ARGS ${ATMD_VERILATOR_ARGS} ${ATMD_RTL_INCLUDE} -O3 -GLatency=2)
+         VERILATOR_ARGS ${ATMD_VERILATOR_ARGS} ${ATMD_RTL_INCLUDE} -O3)

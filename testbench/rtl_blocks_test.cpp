@@ -2,14 +2,14 @@
 // the formats' full ranges (saturation included) and on realistic signals.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <random>
 
-#include "Vatmd_reciprocal_div.h"
-#include "Vatmd_reciprocal_slow.h"
+#include "Vatmd_reciprocal.h"
 #include "Vatmd_reference_prefilter.h"
 #include "Vatmd_sensor_monitor.h"
 #include "Vatmd_strobe.h"
@@ -35,8 +35,11 @@ namespace {
 // The reciprocal for the two formats the core uses it in, against the HLS
 // routine: random magnitudes over the whole range, powers of two, all-ones
 // mantissas (rounding carries), the smallest values (saturation) and x <= 0.
-template <class M, class T>
-long reciprocal_mismatches(M& rtl, std::mt19937_64& rng, long n) {
+// Each from its start_i to done_o; clocks counted (the meter's and the
+// engine's budgets assume them).
+template <class T>
+long reciprocal_mismatches(Vatmd_reciprocal& rtl, int frac, std::mt19937_64& rng, long n,
+                           long* max_clocks) {
   long bad_count = 0, mismatches = 0;
   for (long k = 0; k < n; ++k) {
     std::int64_t raw;
@@ -64,8 +67,19 @@ long reciprocal_mismatches(M& rtl, std::mt19937_64& rng, long n) {
     bool bad = false;
     const T y = atmd_hls::reciprocal(x, &bad);
     rtl.x_i = static_cast<std::uint64_t>(raw);
-    rtl.eval();
-    if (static_cast<std::int64_t>(rtl.y_o) != atmd_raw(y) || static_cast<bool>(rtl.bad_o) != bad)
+    rtl.f_i = static_cast<std::uint8_t>(frac);
+    rtl.start_i = 1;
+    clock(rtl);
+    rtl.start_i = 0;
+    rtl.x_i = 0x5555555555555555ull;  // the input is taken at the start only
+    long clocks = 1;
+    while (!rtl.done_o && clocks < 200) {
+      clock(rtl);
+      ++clocks;
+    }
+    *max_clocks = std::max(*max_clocks, clocks);
+    if (!rtl.done_o || static_cast<std::int64_t>(rtl.y_o) != atmd_raw(y) ||
+        static_cast<bool>(rtl.bad_o) != bad)
       ++mismatches;
     bad_count += bad;
   }
@@ -76,11 +90,22 @@ long reciprocal_mismatches(M& rtl, std::mt19937_64& rng, long n) {
 TEST(RtlBlocks, ReciprocalMatchesHlsInBothFormats) {
   auto ctx = std::make_unique<VerilatedContext>();
   std::mt19937_64 rng(3);
-  Vatmd_reciprocal_slow slow(ctx.get());
-  EXPECT_EQ((reciprocal_mismatches<Vatmd_reciprocal_slow, F::slow_t>(slow, rng, 300000)), 0);
-  Vatmd_reciprocal_div div(ctx.get());
+  Vatmd_reciprocal rtl(ctx.get());
+  rtl.clear_i = 0;
+  rtl.start_i = 0;
+  rtl.clk_i = 0;
+  rtl.rst_ni = 1;
+  rtl.eval();
+  rtl.rst_ni = 0;
+  rtl.eval();
+  rtl.rst_ni = 1;
+  rtl.eval();
+  long clocks = 0;
+  EXPECT_EQ((reciprocal_mismatches<F::slow_t>(rtl, 44, rng, 300000, &clocks)), 0);
   typedef ap_fixed<64, 26, AP_RND, AP_SAT> div_t;  // the period meter's
-  EXPECT_EQ((reciprocal_mismatches<Vatmd_reciprocal_div, div_t>(div, rng, 300000)), 0);
+  EXPECT_EQ((reciprocal_mismatches<div_t>(rtl, 38, rng, 300000, &clocks)), 0);
+  std::printf("reciprocal: %ld clocks from start to done\n", clocks);
+  EXPECT_LE(clocks, 50);  // atmd_reciprocal.sv's count (the meter's bound uses it)
 }
 
 }  // namespace
@@ -94,6 +119,7 @@ namespace {
 TEST(RtlBlocks, ReferencePrefilterMatchesHlsAtEveryShift) {
   auto ctx = std::make_unique<VerilatedContext>();
   Vatmd_reference_prefilter rtl(ctx.get());
+  rtl.clear_i = 0;
   std::mt19937_64 rng(7);
   long mismatches = 0, periods = 0, passthrough_errors = 0;
   for (int shift = 0; shift < 16; ++shift) {
@@ -126,6 +152,7 @@ TEST(RtlBlocks, ReferencePrefilterMatchesHlsAtEveryShift) {
 TEST(RtlBlocks, SensorMonitorMatchesHls) {
   auto ctx = std::make_unique<VerilatedContext>();
   Vatmd_sensor_monitor rtl(ctx.get());
+  rtl.clear_i = 0;
   reset(rtl);
   atmd_hls::SensorMonitorState st;
   atmd_hls::sensor_monitor_reset(st);

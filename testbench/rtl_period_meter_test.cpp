@@ -3,6 +3,7 @@
 // crossing division at its limits), random codes, several averaging lengths.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -26,7 +27,13 @@ struct Result {
   long period = -1;
   std::string signal;
   long crossings = 0, invalid = 0, lost = 0;
+  long max_clocks = 0;  // of a crossing's arithmetic, strobe to !busy_o
 };
+
+// The core's fast path delivers 171 clocks after its strobe; the meter's
+// arithmetic (started the clock after) must be done before the next strobe
+// could be taken, and well inside the fast path's time.
+const long kMeterClockBound = 160;
 
 // ref(k) gives the reference code of sample k.
 Result run(int average, const std::function<std::int32_t(long)>& ref, long n) {
@@ -37,6 +44,7 @@ Result run(int average, const std::function<std::int32_t(long)>& ref, long n) {
   atmd_hls::period_meter_reset(st);
   auto ctx = std::make_unique<VerilatedContext>();
   Vatmd_period_meter rtl(ctx.get());
+  rtl.clear_i = 0;
   reset(rtl);
   rtl.hysteresis_i = static_cast<std::uint32_t>(atmd_raw(cfg.ref_hysteresis)) & 0xFFFFFF;
   rtl.average_i = cfg.period_average;
@@ -50,7 +58,14 @@ Result run(int average, const std::function<std::int32_t(long)>& ref, long n) {
     atmd_hls::period_meter(atmd_from_raw<F::adc_t>(code), cfg, st);
     rtl.ref_i = static_cast<std::uint32_t>(code) & 0xFFFFFF;
     rtl.strobe_i = 1;
-    rtl.eval();
+    clock(rtl);
+    rtl.strobe_i = 0;
+    long clocks = 1;
+    while (rtl.busy_o && clocks <= 2 * kMeterClockBound) {
+      clock(rtl);
+      ++clocks;
+    }
+    res.max_clocks = std::max(res.max_clocks, clocks);
     const struct {
       const char* name;
       std::int64_t e, a;
@@ -73,7 +88,6 @@ Result run(int average, const std::function<std::int32_t(long)>& ref, long n) {
     res.crossings += st.updated;
     res.invalid += !st.valid;
     res.lost += st.ref_lost;
-    clock(rtl);
   }
   return res;
 }
@@ -98,6 +112,8 @@ TEST(RtlPeriodMeter, SweepStepsAndAveragingLengths) {
     EXPECT_EQ(r.period, -1) << "average " << avg << ": first mismatch at " << r.period << " on "
                             << r.signal;
     EXPECT_GT(r.crossings, 300);
+    EXPECT_LE(r.max_clocks, kMeterClockBound);
+    EXPECT_GT(r.max_clocks, 100);  // the averaged branch (two reciprocals) was timed
   }
 }
 

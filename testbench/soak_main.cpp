@@ -3,9 +3,8 @@
 // Random stimulus (testbench/random_stimulus.hpp) in seeds of 1.5 million
 // periods (30 s of operation), the mode changing every 150 000 periods
 // (3 s), config writes and restarts at random; every output and trace signal
-// compared every period. Built with Latency = 2 (the datapath's strobe-to-
-// update timing parameter; the bits do not depend on it, and the regression
-// runs the default 40): 20 times fewer clocks per period.
+// compared every period. The bench skips the clocks in which the core is
+// idle (busy_o low), as the regression does.
 #include <atomic>
 #include <chrono>
 #include <cstdio>

@@ -23,6 +23,7 @@ Controller::Controller(const ControllerConfig& cfg)
 void Controller::reset() {
   prefilter_.reset();
   meter_.reset();
+  estimate_ = meter_.estimate();
   sensors_.reset();
   for (int k = 0; k < 2; ++k) {
     lpf_[k].reset();
@@ -61,7 +62,7 @@ void Controller::reconfigure(const ControllerConfig& cfg) {
     pos_[k].retune(integrator_pole(cfg_), cfg_.Ts);
   }
   output_.retune(cfg_);
-  const double fe = meter_.estimate().valid ? meter_.estimate().fe_hz : active_.fe_hz;
+  const double fe = estimate_.valid ? estimate_.fe_hz : active_.fe_hz;
   pending_ = compute_coefficients(cfg_, fe);
   pending_countdown_ = kCoefficientLatency;
 }
@@ -89,7 +90,10 @@ ControllerOutputs Controller::step(const ControllerInputs& in) {
   t.absorber = filter(1, in.accel_absorber * accel_scale_);
 
   t.ref_filtered = prefilter_.step(in.reference * ref_scale_);
-  const PeriodEstimate& est = meter_.step(t.ref_filtered);
+  // The estimate as of the last period, as the fixed-point core acts on it
+  // (hls/period_meter.hpp: the RTL takes a period for a crossing's divisions).
+  const PeriodEstimate est = estimate_;
+  estimate_ = meter_.step(t.ref_filtered);
   if (est.updated) {
     pending_ = compute_coefficients(cfg_, est.fe_hz);
     pending_countdown_ = kCoefficientLatency;

@@ -68,6 +68,7 @@ class Controller {
   double accel_scale_, ref_scale_;  // code -> m/s^2, code -> V
   ReferencePrefilter prefilter_;
   PeriodMeter meter_;
+  PeriodEstimate estimate_;  // the meter's after the last step, used a period late
   SensorMonitor sensors_;
   Lowpass lpf_[2];
   Integrator vel_[2], pos_[2];
