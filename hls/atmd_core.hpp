@@ -187,9 +187,8 @@ CHANNELS:
   tr.g_p = c.gains.g_p;
   tr.g_v = c.gains.g_v;
 
-  const bool on =
-      control_window(est.fe, est.valid, c.gains.feasible && cfg.enable && !sensor.fault,
-                     cfg, st.window_on);
+  const bool on = control_window(est.fe, est.valid, c.gains.feasible && cfg.enable && !sensor.fault,
+                                 cfg, st.window_on);
   tr.window_on = on;
   tr.force_cmd = feedback_law<F>(cfg.relative, cfg.position_feedback, c.gains.g_p, c.gains.g_v,
                                  tr.table, tr.absorber);
