@@ -2,18 +2,34 @@
 // generated from hls/host/register_map.cpp): the shadow configuration, the
 // CTRL command bits and the read-only status and trace registers.
 //
-// One write and one read in flight: AW and W are taken together, the
-// response follows a clock later (OKAY, or SLVERR on an unmapped address);
-// reads answer a clock after AR. Byte strobes apply to the configuration
-// words; bits beyond a field's width are not stored and read as 0. Writes
-// only reach the shadow: the core checks and applies it on COMMIT or LOAD.
+// Each channel (AW, W, AR) enters through a skid buffer (atmd_axil_skid):
+// READY is registered, low in reset, and AW and W are taken independently,
+// in either order. A write is done when both are present and the B channel
+// is free; BVALID comes the clock after, held with BRESP until BREADY. A
+// read likewise: RDATA and RRESP registered, held until RREADY. With
+// BREADY/RREADY high, writes and reads each run at one per clock.
+//
+// Addresses: the word is addr[11:2]; addr[1:0] are ignored, and WSTRB
+// selects the byte lanes written (a byte or halfword store writes its lanes
+// of the word, at any address). SLVERR on an unmapped word. Bits beyond a
+// field's width are not stored and read as 0. Writes only reach the
+// shadow: the core checks and applies it on COMMIT or LOAD. While a COMMIT
+// is pending (from the CTRL write until the core applies or rejects it at
+// its next update; STATUS.commit_pending), shadow writes are refused with
+// SLVERR and change nothing: the set applied is the one written before the
+// COMMIT, whole.
+//
+// 64-bit values (FE, PERIOD, GP, GV, BETA): reading the low word latches the
+// high word; reading that register's high word next returns the latched
+// half, so an update between the two reads cannot tear the value. A high
+// word read without its low word first returns the live half.
 `default_nettype none
 `include "atmd_regmap_defines.svh"
 
 module atmd_axil_regs (
   input  logic                      clk_i,
   input  logic                      rst_ni,
-  // AXI4-Lite slave
+  // AXI4-Lite slave (READY registered, low in reset)
   input  logic [11:0]               awaddr_i,
   input  logic                      awvalid_i,
   output logic                      awready_o,
@@ -37,6 +53,7 @@ module atmd_axil_regs (
   output logic                      restart_o,
   output logic                      load_o,
   // From the core
+  input  logic                      shadow_lock_i,  // a COMMIT pending: shadow writes refused
   input  logic [14:0]               status_i,
   input  logic [39:0]               fe_i,
   input  logic [47:0]               period_i,
@@ -57,24 +74,44 @@ module atmd_axil_regs (
   logic [31:0]        rdata_q;
   logic               commit_q, restart_q, load_q;
 
-  // Configuration word index of an address, and whether it is one.
+  // Configuration word index of a word address, and whether it is one.
   function automatic logic [9:0] cfg_word(input logic [11:2] word_addr);
     cfg_word = word_addr - RegConfigBase[11:2];
   endfunction
-  function automatic logic is_cfg(input logic [11:0] addr);
-    is_cfg = addr >= RegConfigBase && cfg_word(addr[11:2]) < CfgWords[9:0] && addr[1:0] == 2'b00;
+  function automatic logic is_cfg(input logic [11:2] word_addr);
+    is_cfg = word_addr >= RegConfigBase[11:2] && cfg_word(word_addr) < CfgWords[9:0];
   endfunction
 
-  logic do_write, do_read;
-  assign do_write = awvalid_i && wvalid_i && !bvalid_q;
-  assign do_read  = arvalid_i && !rvalid_q;
-  assign awready_o = do_write;
-  assign wready_o  = do_write;
-  assign arready_o = do_read;
+  // ---------------------------------------------------------------------------
+  // Channel input stages
+  // ---------------------------------------------------------------------------
+  logic        aw_valid, w_valid, ar_valid, do_write, do_read;
+  logic [11:2] aw_word, ar_word;
+  logic [31:0] w_data;
+  logic [3:0]  w_strb;
+  /* verilator lint_off UNUSEDSIGNAL */
+  logic [1:0]  aw_low, ar_low;  // ignored: WSTRB selects the lanes
+  /* verilator lint_on UNUSEDSIGNAL */
+
+  atmd_axil_skid #(.W(12)) u_aw (
+    .clk_i, .rst_ni, .valid_i(awvalid_i), .ready_o(awready_o), .data_i(awaddr_i),
+    .out_valid_o(aw_valid), .out_data_o({aw_word, aw_low}), .pop_i(do_write)
+  );
+  atmd_axil_skid #(.W(36)) u_w (
+    .clk_i, .rst_ni, .valid_i(wvalid_i), .ready_o(wready_o), .data_i({wstrb_i, wdata_i}),
+    .out_valid_o(w_valid), .out_data_o({w_strb, w_data}), .pop_i(do_write)
+  );
+  atmd_axil_skid #(.W(12)) u_ar (
+    .clk_i, .rst_ni, .valid_i(arvalid_i), .ready_o(arready_o), .data_i(araddr_i),
+    .out_valid_o(ar_valid), .out_data_o({ar_word, ar_low}), .pop_i(do_read)
+  );
+
+  assign do_write = aw_valid && w_valid && (!bvalid_q || bready_i);
+  assign do_read  = ar_valid && (!rvalid_q || rready_i);
 
   logic [31:0] wmask;
   always_comb begin
-    for (int k = 0; k < 4; k++) wmask[8*k +: 8] = {8{wstrb_i[k]}};
+    for (int k = 0; k < 4; k++) wmask[8*k +: 8] = {8{w_strb[k]}};
   end
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
@@ -93,14 +130,16 @@ module atmd_axil_regs (
       if (do_write) begin
         bvalid_q <= 1'b1;
         bresp_q <= RespOkay;
-        if (is_cfg(awaddr_i)) begin
-          shadow_q[32*cfg_word(awaddr_i[11:2]) +: 32] <=
-              (shadow_q[32*cfg_word(awaddr_i[11:2]) +: 32] & ~wmask) |
-              (wdata_i & wmask & CfgMask[32*cfg_word(awaddr_i[11:2]) +: 32]);
-        end else if (awaddr_i == RegCtrlAddr) begin
-          commit_q <= wdata_i[0] && wstrb_i[0];
-          restart_q <= wdata_i[1] && wstrb_i[0];
-          load_q <= wdata_i[2] && wstrb_i[0];
+        if (is_cfg(aw_word) && shadow_lock_i) begin
+          bresp_q <= RespSlvErr;
+        end else if (is_cfg(aw_word)) begin
+          shadow_q[32*cfg_word(aw_word) +: 32] <=
+              (shadow_q[32*cfg_word(aw_word) +: 32] & ~wmask) |
+              (w_data & wmask & CfgMask[32*cfg_word(aw_word) +: 32]);
+        end else if (aw_word == RegCtrlAddr[11:2]) begin
+          commit_q <= w_data[0] && w_strb[0];
+          restart_q <= w_data[1] && w_strb[0];
+          load_q <= w_data[2] && w_strb[0];
         end else begin
           bresp_q <= RespSlvErr;
         end
@@ -108,32 +147,68 @@ module atmd_axil_regs (
     end
   end
 
+  // ---------------------------------------------------------------------------
+  // Reads, with the high-word snapshot of the 64-bit values
+  // ---------------------------------------------------------------------------
+  logic [31:0] snap_q;       // the high word latched by a low-word read
+  logic [11:2] snap_word_q;  // the high word's address it belongs to
+  logic        snap_valid_q;
+  logic        snap_take;     // this read is a 64-bit low word
+  logic [31:0] snap_d;        // its high word
+  logic        snap_hit;
+
   logic [31:0] rd;
   logic        rd_ok;
+  logic [11:0] ar_addr;
+  assign ar_addr = {ar_word, 2'b00};
+  assign snap_hit = snap_valid_q && snap_word_q == ar_word;
   always_comb begin
     rd = 32'd0;
     rd_ok = 1'b1;
-    if (is_cfg(araddr_i)) begin
-      rd = shadow_q[32*cfg_word(araddr_i[11:2]) +: 32];
+    snap_take = 1'b1;
+    snap_d = 32'd0;
+    if (is_cfg(ar_word)) begin
+      rd = shadow_q[32*cfg_word(ar_word) +: 32];
+      snap_take = 1'b0;
     end else begin
-      case (araddr_i)
-        RegIdAddr: rd = RegIdValue;
-        RegVersionAddr: rd = RegmapVersion[31:0];
-        RegCtrlAddr: rd = 32'd0;
-        RegStatusAddr: rd = {17'd0, status_i};
-        RegFeAddr: rd = fe_i[31:0];
-        RegFeAddr + 12'h4: rd = {{24{fe_i[39]}}, fe_i[39:32]};
-        RegPeriodAddr: rd = period_i[31:0];
-        RegPeriodAddr + 12'h4: rd = {{16{period_i[47]}}, period_i[47:32]};
-        RegGPAddr: rd = gp_i[31:0];
-        RegGPAddr + 12'h4: rd = {{16{gp_i[47]}}, gp_i[47:32]};
-        RegGVAddr: rd = gv_i[31:0];
-        RegGVAddr + 12'h4: rd = {{16{gv_i[47]}}, gv_i[47:32]};
-        RegBetaAddr: rd = beta_i[31:0];
-        RegBetaAddr + 12'h4: rd = beta_i[63:32];
-        RegEngineCyclesAddr: rd = {16'd0, cycles_i};
-        RegPeriodsAddr: rd = periods_i;
-        default: rd_ok = 1'b0;
+      case (ar_addr)
+        RegFeAddr: begin
+          rd = fe_i[31:0];
+          snap_d = {{24{fe_i[39]}}, fe_i[39:32]};
+        end
+        RegPeriodAddr: begin
+          rd = period_i[31:0];
+          snap_d = {{16{period_i[47]}}, period_i[47:32]};
+        end
+        RegGPAddr: begin
+          rd = gp_i[31:0];
+          snap_d = {{16{gp_i[47]}}, gp_i[47:32]};
+        end
+        RegGVAddr: begin
+          rd = gv_i[31:0];
+          snap_d = {{16{gv_i[47]}}, gv_i[47:32]};
+        end
+        RegBetaAddr: begin
+          rd = beta_i[31:0];
+          snap_d = beta_i[63:32];
+        end
+        default: begin
+          snap_take = 1'b0;
+          case (ar_addr)
+            RegIdAddr: rd = RegIdValue;
+            RegVersionAddr: rd = RegmapVersion[31:0];
+            RegCtrlAddr: rd = 32'd0;
+            RegStatusAddr: rd = {17'd0, status_i};
+            RegFeAddr + 12'h4: rd = snap_hit ? snap_q : {{24{fe_i[39]}}, fe_i[39:32]};
+            RegPeriodAddr + 12'h4: rd = snap_hit ? snap_q : {{16{period_i[47]}}, period_i[47:32]};
+            RegGPAddr + 12'h4: rd = snap_hit ? snap_q : {{16{gp_i[47]}}, gp_i[47:32]};
+            RegGVAddr + 12'h4: rd = snap_hit ? snap_q : {{16{gv_i[47]}}, gv_i[47:32]};
+            RegBetaAddr + 12'h4: rd = snap_hit ? snap_q : beta_i[63:32];
+            RegEngineCyclesAddr: rd = {16'd0, cycles_i};
+            RegPeriodsAddr: rd = periods_i;
+            default: rd_ok = 1'b0;
+          endcase
+        end
       endcase
     end
   end
@@ -143,12 +218,21 @@ module atmd_axil_regs (
       rvalid_q <= 1'b0;
       rdata_q <= 32'd0;
       rresp_q <= RespOkay;
+      snap_valid_q <= 1'b0;
+      snap_q <= 32'd0;
+      snap_word_q <= '0;
     end else begin
       if (rvalid_q && rready_i) rvalid_q <= 1'b0;
       if (do_read) begin
         rvalid_q <= 1'b1;
         rdata_q <= rd;
         rresp_q <= rd_ok ? RespOkay : RespSlvErr;
+        // Any other read ends a snapshot: it belongs to the next read only.
+        snap_valid_q <= snap_take;
+        if (snap_take) begin
+          snap_q <= snap_d;
+          snap_word_q <= ar_word + 10'd1;
+        end
       end
     end
   end

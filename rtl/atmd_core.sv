@@ -96,6 +96,7 @@ module atmd_core (
   // ---------------------------------------------------------------------------
   logic [CfgBits-1:0] shadow, cfg_q;
   logic               commit, restart, load, shadow_valid;
+  logic               commit_pending_q;  // COMMIT taken, not yet applied: the shadow locked
   logic [14:0]        status_word;
   logic [15:0]        engine_cycles;
   logic [31:0]        periods_q;
@@ -109,7 +110,7 @@ module atmd_core (
     .arready_o(s_axil_arready_o), .rdata_o(s_axil_rdata_o), .rresp_o(s_axil_rresp_o),
     .rvalid_o(s_axil_rvalid_o), .rready_i(s_axil_rready_i),
     .shadow_o(shadow), .commit_o(commit), .restart_o(restart), .load_o(load),
-    .status_i(status_word), .fe_i(fe_o), .period_i(period_o), .gp_i(gp_o), .gv_i(gv_o),
+    .shadow_lock_i(commit || commit_pending_q), .status_i(status_word), .fe_i(fe_o), .period_i(period_o), .gp_i(gp_o), .gv_i(gv_o),
     .beta_i(beta_o), .cycles_i(engine_cycles), .periods_i(periods_q)
   );
 
@@ -184,7 +185,7 @@ module atmd_core (
   logic signed [63:0] act_gamma_q, act_alpha_q, act_beta_q;
   logic               act_feasible_q, act_math_q, act_clamped_q;
   logic [2:0]         countdown_q;
-  logic               boot_q, commit_pending_q, rejected_q;
+  logic               boot_q, rejected_q;
 
   logic               swap;
   logic signed [39:0] set_fe, set_b0, set_a1, set_a2;

@@ -50,7 +50,8 @@ set(ATMD_CORE_RTL
     ${ATMD_RECIPROCAL_RTL} ${CMAKE_SOURCE_DIR}/rtl/atmd_period_meter.sv
     ${ATMD_FAST_PATH_RTL}
     ${CMAKE_SOURCE_DIR}/rtl/atmd_coefficient_engine.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_config_check.sv
-    ${CMAKE_SOURCE_DIR}/rtl/atmd_axil_regs.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_reference_prefilter.sv
+    ${CMAKE_SOURCE_DIR}/rtl/atmd_axil_skid.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_axil_regs.sv
+    ${CMAKE_SOURCE_DIR}/rtl/atmd_reference_prefilter.sv
     ${CMAKE_SOURCE_DIR}/rtl/atmd_sensor_monitor.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_core.sv)
 option(ATMD_RTL_COVERAGE "Verilate the core with line and toggle coverage (scripts/rtl_coverage.sh)" OFF)
 set(ATMD_CORE_COVERAGE)
@@ -82,6 +83,10 @@ target_compile_options(atmd_rtl_commands PRIVATE -Wno-unused-parameter)
 target_link_libraries(atmd PRIVATE atmd_rtl_commands)
 target_compile_definitions(atmd PRIVATE ATMD_WITH_RTL)
 target_compile_definitions(atmd_rtl_commands PRIVATE ATMD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+add_executable(rtl_axil_test rtl_axil_test.cpp)
+target_link_libraries(rtl_axil_test PRIVATE atmd_rtl_core atmd_golden GTest::gtest_main)
+gtest_discover_tests(rtl_axil_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl TIMEOUT 900)
 
 add_executable(rtl_differential_test rtl_differential_test.cpp)
 target_link_libraries(rtl_differential_test PRIVATE atmd_rtl_core atmd_golden GTest::gtest_main)

@@ -70,9 +70,12 @@ struct SeedStats {
 
 // Returns the first mismatch, described (empty: none). The stimulus mode
 // changes every mode_periods periods.
+// With an agent, random AXI4-Lite traffic (shadow writes, reads) runs on
+// every clock beside the stimulus; it must change nothing the HLS core sees.
 inline std::string run_seed(std::uint64_t seed, long periods, SeedStats& s,
                             long mode_periods = 2000,
-                            RtlCore::Pacing pacing = RtlCore::Pacing::Fast) {
+                            RtlCore::Pacing pacing = RtlCore::Pacing::Fast,
+                            AxilAgent<Vatmd_core>* agent = nullptr) {
   std::mt19937_64 rng(seed);
   atmd::LoopSetup rig;
   rig.controller.beta_poly = {-7.0, -0.3};
@@ -80,6 +83,7 @@ inline std::string run_seed(std::uint64_t seed, long periods, SeedStats& s,
   auto st = std::make_unique<atmd_hls::CoreState>();
   atmd_hls::core_reset(base, *st);
   RtlCore rtl(pacing);
+  rtl.attach_agent(agent);
   rtl.power_on(base);
   std::normal_distribution<double> noise(0.0, 1.0);
   double f = 45.0 + 10.0 * std::uniform_real_distribution<double>(0, 1)(rng), phase = 0;

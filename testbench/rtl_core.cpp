@@ -56,12 +56,18 @@ RtlCore::~RtlCore() {
 }
 
 void RtlCore::tick() {
+  const bool agent = agent_ != nullptr;
   m_->clk_i = 0;
   m_->eval();
   if (fst_) fst_->dump(ctx_->time());
   ctx_->timeInc(12);  // 12.5 ns half period at 40 MHz, in ns
+  if (agent) agent_->before_edge(*m_);
   m_->clk_i = 1;
   m_->eval();
+  if (agent) {
+    agent_->after_edge(*m_);
+    m_->eval();
+  }
   if (fst_) fst_->dump(ctx_->time());
   ctx_->timeInc(13);
   ++clocks_;
@@ -81,7 +87,26 @@ void RtlCore::stop_trace() {
   fst_.reset();
 }
 
+void RtlCore::drain_agent() {
+  if (!agent_ || agent_paused_) return;
+  agent_->set_active(false);
+  for (int guard = 0; !agent_->idle(); ++guard) {
+    tick();
+    if (guard > 100000) throw std::runtime_error("AXI agent: outstanding transfers never finish");
+  }
+  agent_paused_ = true;
+  agent_->yield(true);
+  Vatmd_core& m = *m_;
+  m.s_axil_awvalid_i = 0;
+  m.s_axil_wvalid_i = 0;
+  m.s_axil_arvalid_i = 0;
+  m.s_axil_bready_i = 1;
+  m.s_axil_rready_i = 1;
+  m.eval();
+}
+
 int RtlCore::axi_write(std::uint32_t addr, std::uint32_t data, std::uint32_t strb) {
+  drain_agent();
   Vatmd_core& m = *m_;
   m.s_axil_awaddr_i = addr;
   m.s_axil_wdata_i = data;
@@ -90,25 +115,29 @@ int RtlCore::axi_write(std::uint32_t addr, std::uint32_t data, std::uint32_t str
   m.s_axil_wvalid_i = 1;
   m.s_axil_bready_i = 1;
   m.eval();
+  // AW and W each until its own handshake (the slave may take them apart).
   int guard = 0;
-  while (!(m.s_axil_awready_o && m.s_axil_wready_o)) {
+  while (m.s_axil_awvalid_i || m.s_axil_wvalid_i) {
+    const bool aw = m.s_axil_awvalid_i && m.s_axil_awready_o;
+    const bool w = m.s_axil_wvalid_i && m.s_axil_wready_o;
     tick();
+    if (aw) m.s_axil_awvalid_i = 0;
+    if (w) m.s_axil_wvalid_i = 0;
+    m.eval();
     if (++guard > 100) throw std::runtime_error("AXI write: no AWREADY/WREADY");
   }
-  tick();  // the handshake edge
-  m.s_axil_awvalid_i = 0;
-  m.s_axil_wvalid_i = 0;
-  m.eval();
   while (!m.s_axil_bvalid_o) {
     tick();
     if (++guard > 100) throw std::runtime_error("AXI write: no BVALID");
   }
   const int resp = m.s_axil_bresp_o;
   tick();  // BREADY was high: the response is taken
+  if (agent_ && addr >= atmd_hls::kRegConfigBase) agent_->forget_shadow();
   return resp;
 }
 
 std::uint32_t RtlCore::axi_read(std::uint32_t addr, int* resp) {
+  drain_agent();
   Vatmd_core& m = *m_;
   m.s_axil_araddr_i = addr;
   m.s_axil_arvalid_i = 1;
@@ -162,6 +191,11 @@ void RtlCore::commit(const atmd_hls::CoreConfig& cfg) {
 void RtlCore::step(std::int32_t accel_table, std::int32_t accel_absorber, std::int32_t reference,
                    VectorRow& row) {
   Vatmd_core& m = *m_;
+  if (agent_ && agent_paused_) {  // the harness's transfers are done
+    agent_paused_ = false;
+    agent_->yield(false);
+    agent_->set_active(true);
+  }
   // The rest of the previous period (the AXI writes above count in it).
   if (pacing_ == Pacing::Real) {
     while (period_clocks_ < kClocksPerPeriod) tick();

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "Vatmd_core.h"
+#include "axil_agent.hpp"
 #include "core_config.hpp"
 #include "host/vector_format.hpp"
 
@@ -49,13 +50,23 @@ class RtlCore {
   [[nodiscard]] int latency_clocks() const { return latency_; }
   [[nodiscard]] std::uint64_t clocks() const { return clocks_; }
   Vatmd_core& model() { return *m_; }
+  // Background bus traffic (testbench/axil_agent.hpp) on every clock, set
+  // aside (drained, then paused) while the harness makes its own transfers;
+  // nullptr detaches. The harness's shadow writes make the agent forget the
+  // shadow.
+  void attach_agent(AxilAgent<Vatmd_core>* agent) {
+    agent_ = agent;
+    agent_paused_ = false;
+  }
+  // One clock (the agent, if attached and not paused, drives the bus).
+  void tick();
 
   // FST waveform of the clocks from now until stop_trace() (or destruction).
   void start_trace(const std::string& path);
   void stop_trace();
 
  private:
-  void tick();
+  void drain_agent();
   void write_config(const atmd_hls::CoreConfig& cfg);
 
   std::unique_ptr<VerilatedContext> ctx_;
@@ -65,6 +76,8 @@ class RtlCore {
   std::uint64_t clocks_ = 0;
   int period_clocks_ = 0;  // clocks spent in the current period so far
   int latency_ = 0;
+  AxilAgent<Vatmd_core>* agent_ = nullptr;
+  bool agent_paused_ = false;
 };
 
 // The RTL core behind the closed loop's ControllerPort (RTL in the loop):

@@ -18,17 +18,44 @@ namespace {
 TEST(RtlDifferential, RandomInputsConfigWritesAndRestartsManySeeds) {
   const long seeds = std::getenv("ATMD_LONG_RTL") ? 200 : 12;
   SeedStats s;
-  for (std::uint64_t seed = 1; seed <= static_cast<std::uint64_t>(seeds); ++seed)
-    if (const std::string m = run_seed(seed, 20000, s); !m.empty()) {
+  AxilStats bus;
+  for (std::uint64_t seed = 1; seed <= static_cast<std::uint64_t>(seeds); ++seed) {
+    // Random bus traffic on every clock beside the stimulus (axil_agent.hpp):
+    // shadow writes at any byte offset, reads, stalls; never a command.
+    AxilAgent<Vatmd_core> agent(seed * 7919);
+    agent.set_long_stalls(false);  // the harness drains the bus before its own transfers
+    agent.set_commits_may_lock(true);
+    const std::string m = run_seed(seed, 20000, s, 2000, RtlCore::Pacing::Fast, &agent);
+    bus.writes += agent.stats.writes;
+    bus.reads += agent.stats.reads;
+    bus.data_checked += agent.stats.data_checked;
+    bus.aw_first += agent.stats.aw_first;
+    bus.w_first += agent.stats.w_first;
+    bus.violations += agent.stats.violations;
+    bus.locked += agent.stats.locked;
+    if (agent.stats.violations > 0)
+      ADD_FAILURE() << "seed " << seed << ": " << agent.stats.violations
+                    << " AXI protocol violations, the first: " << agent.stats.first_violation;
+    if (!m.empty()) {
       ADD_FAILURE() << m;
       break;
     }
+  }
+  EXPECT_EQ(bus.violations, 0);
+  EXPECT_GE(bus.writes + bus.reads, 1000000);
+  EXPECT_GT(bus.aw_first, 1000);
+  EXPECT_GT(bus.w_first, 1000);
+  EXPECT_GT(bus.data_checked, 100000);
+  EXPECT_GT(bus.locked, 0);  // shadow writes met pending COMMITs, and were refused
   EXPECT_GT(s.rejected, 0);
   EXPECT_GT(s.writes, s.rejected);
   std::printf(
       "differential: %ld seeds, %ld periods, %ld config writes (%ld invalid, rejected), "
-      "%ld restarts, 0 mismatches\n",
-      seeds, s.periods, s.writes, s.rejected, s.restarts);
+      "%ld restarts, 0 mismatches; beside them %ld AXI writes and %ld reads (%ld read values "
+      "checked, %ld AW before W, %ld W before AW, %ld refused in a pending COMMIT), %ld protocol "
+      "violations\n",
+      seeds, s.periods, s.writes, s.rejected, s.restarts, bus.writes, bus.reads, bus.data_checked,
+      bus.aw_first, bus.w_first, bus.locked, bus.violations);
 }
 
 }  // namespace

@@ -20,11 +20,15 @@ inline constexpr std::uint32_t kRegCtrl = 0x008;     // WO, self-clearing bits
 inline constexpr std::uint32_t kRegStatus = 0x00C;   // RO flags
 inline constexpr std::uint32_t kRegConfigBase = 0x100;
 inline constexpr std::uint32_t kIdValue = 0x41544D44;  // "ATMD"
-inline constexpr std::uint32_t kRegmapVersion = 2;     // 2: reference prefilter, sensor monitor
+// 2: reference prefilter, sensor monitor; 3: shadow locked while a COMMIT
+// is pending, sub-word stores at any offset, 64-bit high-word snapshot
+inline constexpr std::uint32_t kRegmapVersion = 3;
 
 // CTRL bits. COMMIT: the shadow configuration is checked and, if valid,
 // applied after the next period's outputs (as the HLS core's config_write);
-// if invalid it is rejected whole (STATUS.config_rejected). RESTART: the
+// if invalid it is rejected whole (STATUS.config_rejected). Until then
+// (STATUS.commit_pending) shadow writes are refused with SLVERR, so the set
+// applied is the one written before the COMMIT. RESTART: the
 // datapath restarts (filters, integrators, meter, window, ramp cleared, the
 // safe coefficient set in force) with the configuration in force, or with
 // LOAD set, with the shadow configuration if it is valid.

@@ -11,12 +11,6 @@ create_clock -name atmd_clk -period 25.000 [get_ports clk_i]
 set_input_delay -clock atmd_clk 12.500 [get_ports -filter {DIRECTION == IN && NAME != clk_i}]
 set_output_delay -clock atmd_clk 12.500 [get_ports -filter {DIRECTION == OUT}]
 
-# Still open (issue "The core on real FPGA fabric"): the period meter and
-# the sensor monitor update Latency (40) clocks after the strobe from a
-# combinational datapath, a 40-cycle multicycle path; the coefficient engine's
-# reciprocal is combinational within one clock. The fast path (atmd_fast_path,
-# atmd_mac) is registered at every stage and needs no exception.
-set_multicycle_path -setup 40 -from [get_cells -hier -filter {NAME =~ *ref_q_reg*}] \
-  -to [get_cells -hier -filter {NAME =~ *u_period_meter/*_reg*}]
-set_multicycle_path -hold 39 -from [get_cells -hier -filter {NAME =~ *ref_q_reg*}] \
-  -to [get_cells -hier -filter {NAME =~ *u_period_meter/*_reg*}]
+# No timing exceptions: every register-to-register path of the core is one
+# clock (the period meter's and the coefficient engine's divisions run over
+# clocks on sequential multipliers, the fast path on atmd_mac).

@@ -5,7 +5,7 @@
 
 // A module uses only some of the map's names.
 /* verilator lint_off UNUSEDPARAM */
-localparam int RegmapVersion = 2;
+localparam int RegmapVersion = 3;
 localparam logic [31:0] RegIdValue = 32'h41544d44;
 localparam logic [11:0] RegIdAddr = 12'h000;
 localparam logic [11:0] RegVersionAddr = 12'h004;

@@ -3,7 +3,7 @@
 #ifndef ATMD_REGS_H
 #define ATMD_REGS_H
 
-#define ATMD_REGMAP_VERSION 2u
+#define ATMD_REGMAP_VERSION 3u
 #define ATMD_ID_VALUE 0x41544d44u
 
 #define ATMD_REG_ID 0x000u /* 0x41544D44 ('ATMD') */
@@ -32,7 +32,7 @@
 #define ATMD_STATUS_MATH_ERROR (1u << 7) /* the slow path saturated or divided by a non-positive value */
 #define ATMD_STATUS_WINDOW_ON (1u << 8) /* the control window is on */
 #define ATMD_STATUS_ENGINE_BUSY (1u << 9) /* the coefficient engine is running */
-#define ATMD_STATUS_COMMIT_PENDING (1u << 10) /* a COMMIT waits for the next period */
+#define ATMD_STATUS_COMMIT_PENDING (1u << 10) /* a COMMIT waits for the next period; shadow writes are refused (SLVERR) meanwhile */
 #define ATMD_STATUS_SWAP_PENDING (1u << 11) /* a computed set waits for its period boundary */
 #define ATMD_STATUS_BETA_CLAMPED (1u << 12) /* the stability guard clamped beta in the set in force */
 #define ATMD_STATUS_SENSOR_STUCK (1u << 13) /* an accelerometer code unchanged for sensor_stuck_periods */

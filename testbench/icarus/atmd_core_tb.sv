@@ -16,6 +16,7 @@ module atmd_core_tb;
   logic [23:0] a_tab, a_abs, ref_code;
   logic [11:0] awaddr, araddr;
   logic        awvalid, wvalid, arvalid;
+  logic        awvalid_next, wvalid_next;
   logic [31:0] wdata;
   wire         awready, wready, bvalid, arready, rvalid;
   wire  [1:0]  bresp, rresp;
@@ -53,11 +54,17 @@ module atmd_core_tb;
     wdata = data;
     awvalid = 1'b1;
     wvalid = 1'b1;
-    @(posedge clk);
-    while (!(awready && wready)) @(posedge clk);
-    @(negedge clk);
-    awvalid = 1'b0;
-    wvalid = 1'b0;
+    // AW and W each until its own handshake (the slave may take them apart).
+    while (awvalid || wvalid) begin
+      @(posedge clk);
+      if (awready) awvalid_next = 1'b0;
+      else awvalid_next = awvalid;
+      if (wready) wvalid_next = 1'b0;
+      else wvalid_next = wvalid;
+      @(negedge clk);
+      awvalid = awvalid_next;
+      wvalid = wvalid_next;
+    end
     while (!bvalid) @(negedge clk);
     @(negedge clk);
   endtask
