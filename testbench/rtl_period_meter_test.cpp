@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <memory>
 #include <random>
 
@@ -112,6 +113,7 @@ TEST(RtlPeriodMeter, SweepStepsAndAveragingLengths) {
     EXPECT_EQ(r.period, -1) << "average " << avg << ": first mismatch at " << r.period << " on "
                             << r.signal;
     EXPECT_GT(r.crossings, 300);
+    std::printf("average %d: a crossing's arithmetic took at most %ld clocks\n", avg, r.max_clocks);
     EXPECT_LE(r.max_clocks, kMeterClockBound);
     EXPECT_GT(r.max_clocks, 100);  // the averaged branch (two reciprocals) was timed
   }
