@@ -54,14 +54,15 @@ module atmd_axil_regs (
   output logic                      load_o,
   // From the core
   input  logic                      shadow_lock_i,  // a COMMIT pending: shadow writes refused
-  input  logic [14:0]               status_i,
+  input  logic [16:0]               status_i,
   input  logic [39:0]               fe_i,
   input  logic [47:0]               period_i,
   input  logic [47:0]               gp_i,
   input  logic [47:0]               gv_i,
   input  logic [63:0]               beta_i,
   input  logic [15:0]               cycles_i,
-  input  logic [31:0]               periods_i
+  input  logic [31:0]               periods_i,
+  input  logic [15:0]               overruns_i
 );
 
   `include "atmd_regmap.svh"
@@ -137,9 +138,18 @@ module atmd_axil_regs (
               (shadow_q[32*cfg_word(aw_word) +: 32] & ~wmask) |
               (w_data & wmask & CfgMask[32*cfg_word(aw_word) +: 32]);
         end else if (aw_word == RegCtrlAddr[11:2]) begin
-          commit_q <= w_data[0] && w_strb[0];
-          restart_q <= w_data[1] && w_strb[0];
-          load_q <= w_data[2] && w_strb[0];
+          // Commands: COMMIT (1), RESTART (2), RESTART | LOAD (6), none (0);
+          // any other combination (LOAD alone, COMMIT with RESTART) is
+          // refused with SLVERR and does nothing.
+          if (!w_strb[0] || w_data[2:0] == 3'd0) begin
+            // no command
+          end else if (w_data[2:0] == 3'd1 || w_data[2:0] == 3'd2 || w_data[2:0] == 3'd6) begin
+            commit_q <= w_data[0];
+            restart_q <= w_data[1];
+            load_q <= w_data[2];
+          end else begin
+            bresp_q <= RespSlvErr;
+          end
         end else begin
           bresp_q <= RespSlvErr;
         end
@@ -198,7 +208,7 @@ module atmd_axil_regs (
             RegIdAddr: rd = RegIdValue;
             RegVersionAddr: rd = RegmapVersion[31:0];
             RegCtrlAddr: rd = 32'd0;
-            RegStatusAddr: rd = {17'd0, status_i};
+            RegStatusAddr: rd = {15'd0, status_i};
             RegFeAddr + 12'h4: rd = snap_hit ? snap_q : {{24{fe_i[39]}}, fe_i[39:32]};
             RegPeriodAddr + 12'h4: rd = snap_hit ? snap_q : {{16{period_i[47]}}, period_i[47:32]};
             RegGPAddr + 12'h4: rd = snap_hit ? snap_q : {{16{gp_i[47]}}, gp_i[47:32]};
@@ -206,6 +216,7 @@ module atmd_axil_regs (
             RegBetaAddr + 12'h4: rd = snap_hit ? snap_q : beta_i[63:32];
             RegEngineCyclesAddr: rd = {16'd0, cycles_i};
             RegPeriodsAddr: rd = periods_i;
+            RegStrobeOverrunsAddr: rd = {16'd0, overruns_i};
             default: rd_ok = 1'b0;
           endcase
         end

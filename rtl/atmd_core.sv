@@ -27,10 +27,16 @@
 `default_nettype none
 `include "atmd_regmap_defines.svh"
 
-module atmd_core (
+module atmd_core #(
+  // 1: strobe_i comes from another clock domain (an ADC's data-ready): two
+  // synchronizing flops before its edge detector; the ADC codes are then
+  // taken two clocks later than with 0 and must be stable until then.
+  parameter bit StrobeSync = 1'b0
+) (
   input  logic               clk_i,
-  input  logic               rst_ni,
-  input  logic               strobe_i,
+  input  logic               rst_ni,            // asynchronous assert; released
+                                                // in the core (atmd_reset_sync)
+  input  logic               strobe_i,          // a sample at each rising edge
   input  logic signed [23:0] accel_table_i,     // Q1.23 ADC codes, held
   input  logic signed [23:0] accel_absorber_i,  // until the strobe
   input  logic signed [23:0] reference_i,
@@ -89,6 +95,11 @@ module atmd_core (
 
   `include "atmd_regmap.svh"
 
+  // Every flop below resets from rst_n: rst_ni asserted asynchronously,
+  // released synchronously.
+  logic rst_n;
+  atmd_reset_sync u_reset_sync (.clk_i, .rst_ni, .rst_no(rst_n));
+
   localparam logic [2:0] CoefficientLatency = 3'd4;  // hls: kCoefficientLatency
 
   // ---------------------------------------------------------------------------
@@ -97,12 +108,12 @@ module atmd_core (
   logic [CfgBits-1:0] shadow, cfg_q;
   logic               commit, restart, load, shadow_valid;
   logic               commit_pending_q;  // COMMIT taken, not yet applied: the shadow locked
-  logic [14:0]        status_word;
+  logic [16:0]        status_word;
   logic [15:0]        engine_cycles;
   logic [31:0]        periods_q;
 
   atmd_axil_regs u_regs (
-    .clk_i, .rst_ni,
+    .clk_i, .rst_ni(rst_n),
     .awaddr_i(s_axil_awaddr_i), .awvalid_i(s_axil_awvalid_i), .awready_o(s_axil_awready_o),
     .wdata_i(s_axil_wdata_i), .wstrb_i(s_axil_wstrb_i), .wvalid_i(s_axil_wvalid_i),
     .wready_o(s_axil_wready_o), .bresp_o(s_axil_bresp_o), .bvalid_o(s_axil_bvalid_o),
@@ -111,7 +122,7 @@ module atmd_core (
     .rvalid_o(s_axil_rvalid_o), .rready_i(s_axil_rready_i),
     .shadow_o(shadow), .commit_o(commit), .restart_o(restart), .load_o(load),
     .shadow_lock_i(commit || commit_pending_q), .status_i(status_word), .fe_i(fe_o), .period_i(period_o), .gp_i(gp_o), .gv_i(gv_o),
-    .beta_i(beta_o), .cycles_i(engine_cycles), .periods_i(periods_q)
+    .beta_i(beta_o), .cycles_i(engine_cycles), .periods_i(periods_q), .overruns_i(overruns_q)
   );
 
   atmd_config_check u_config_check (.cfg_i(shadow), .valid_o(shadow_valid));
@@ -119,6 +130,23 @@ module atmd_core (
   // ---------------------------------------------------------------------------
   // Sample timing
   // ---------------------------------------------------------------------------
+  // The strobe: optionally synchronized, then its rising edge (a level
+  // strobe held high starts one sample). An edge while a sample is in flight
+  // is an overrun: counted (saturating) and flagged, the sample not taken.
+  logic strobe_s, strobe_q, strobe_edge, overrun, overrun_q;
+  logic [15:0] overruns_q;
+  if (StrobeSync) begin : g_strobe_sync
+    logic [1:0] sync_q;
+    always_ff @(posedge clk_i or negedge rst_n) begin
+      if (!rst_n) sync_q <= 2'b00;
+      else sync_q <= {sync_q[0], strobe_i};
+    end
+    assign strobe_s = sync_q[1];
+  end else begin : g_strobe_direct
+    assign strobe_s = strobe_i;
+  end
+  assign strobe_edge = strobe_s && !strobe_q;
+
   logic               busy_q;
   logic signed [23:0] acc_tab_q, acc_abs_q, ref_q;
   logic               update, update_q, meter_busy;
@@ -132,7 +160,7 @@ module atmd_core (
   logic adc_clip, sensor_stuck, sensor_fault;
 
   atmd_sensor_monitor u_sensor_monitor (
-    .clk_i, .rst_ni, .clear_i(restart), .strobe_i(update), .table_i(acc_tab_q), .absorber_i(acc_abs_q),
+    .clk_i, .rst_ni(rst_n), .clear_i(restart), .strobe_i(update), .table_i(acc_tab_q), .absorber_i(acc_abs_q),
     .stuck_periods_i(cfg_q[CfgSensorStuckPeriodsLsb +: 16]),
     .hold_periods_i(cfg_q[CfgSensorHoldPeriodsLsb +: 16]),
     .clip_o(adc_clip), .stuck_o(sensor_stuck), .fault_o(sensor_fault)
@@ -147,12 +175,12 @@ module atmd_core (
   logic               meter_valid, meter_lost, meter_updated, meter_math;
 
   atmd_reference_prefilter u_reference_prefilter (
-    .clk_i, .rst_ni, .clear_i(restart), .strobe_i(update), .ref_i(ref_q),
+    .clk_i, .rst_ni(rst_n), .clear_i(restart), .strobe_i(update), .ref_i(ref_q),
     .shift_i(cfg_q[CfgRefPrefilterShiftLsb +: 4]), .ref_o(ref_filtered)
   );
 
   atmd_period_meter u_period_meter (
-    .clk_i, .rst_ni, .clear_i(restart), .strobe_i(update), .ref_i(ref_filtered),
+    .clk_i, .rst_ni(rst_n), .clear_i(restart), .strobe_i(update), .ref_i(ref_filtered),
     .hysteresis_i(cfg_q[CfgRefHysteresisLsb +: 24]),
     .average_i(cfg_q[CfgPeriodAverageLsb +: 4]),
     .timeout_i(cfg_q[CfgTimeoutSamplesLsb +: 32]),
@@ -171,7 +199,7 @@ module atmd_core (
   logic signed [63:0] eng_gamma, eng_alpha, eng_beta;
 
   atmd_coefficient_engine u_engine (
-    .clk_i, .rst_ni, .start_i(eng_start), .fe_i(eng_fe_in), .cfg_i(cfg_q),
+    .clk_i, .rst_ni(rst_n), .start_i(eng_start), .fe_i(eng_fe_in), .cfg_i(cfg_q),
     .busy_o(eng_busy), .cycles_o(engine_cycles),
     .fe_o(eng_fe), .b0_o(eng_b0), .a1_o(eng_a1), .a2_o(eng_a2), .pole_o(eng_pole),
     .gain_o(eng_gain), .gp_o(eng_gp), .gv_o(eng_gv), .gamma_o(eng_gamma), .alpha_o(eng_alpha),
@@ -185,7 +213,7 @@ module atmd_core (
   logic signed [63:0] act_gamma_q, act_alpha_q, act_beta_q;
   logic               act_feasible_q, act_math_q, act_clamped_q;
   logic [2:0]         countdown_q;
-  logic               boot_q, rejected_q;
+  logic               boot_q, rejected_q, cancelled_q;
 
   logic               swap;
   logic signed [39:0] set_fe, set_b0, set_a1, set_a2;
@@ -200,10 +228,11 @@ module atmd_core (
   // dropped (the window's admit_o; hls: window_admits).
   logic late, late_q, admit, fp_admit, ramp_nz_q, sample;
   // A sample starts: the strobe taken (the fast path starts in this clock).
-  assign sample = strobe_i && !busy_q && !meter_busy && !restart;
+  assign sample = strobe_edge && !busy_q && !meter_busy && !restart;
   assign admit = !ramp_nz_q || fp_admit;
   assign swap = sample && countdown_q == 3'd1 && !eng_busy && admit;
   assign late = sample && countdown_q == 3'd1 && eng_busy;  // flagged, admitted or not
+  assign overrun = strobe_edge && !sample && !restart;
 
   always_comb begin
     if (swap) begin
@@ -266,7 +295,7 @@ module atmd_core (
   logic fp_busy, fp_done;
 
   atmd_fast_path u_fast_path (
-    .clk_i, .rst_ni, .start_i(sample), .clear_i(restart || boot_q), .go_i(update),
+    .clk_i, .rst_ni(rst_n), .start_i(sample), .clear_i(restart || boot_q), .go_i(update),
     .a1_i(accel_table_i), .a2_i(accel_absorber_i),
     .b0_i(set_b0), .a1c_i(set_a1), .a2c_i(set_a2), .pole_i(set_pole), .gain_i(set_gain),
     .gp_i(set_gp), .gv_i(set_gv), .fe_meas_i(meter_fe),
@@ -290,10 +319,14 @@ module atmd_core (
   // ---------------------------------------------------------------------------
   // State
   // ---------------------------------------------------------------------------
-  always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) begin
+  always_ff @(posedge clk_i or negedge rst_n) begin
+    if (!rst_n) begin
       busy_q <= 1'b0;
       update_q <= 1'b0;
+      strobe_q <= 1'b1;  // a strobe high at reset release is no edge
+      overrun_q <= 1'b0;
+      overruns_q <= '0;
+      cancelled_q <= 1'b0;
       acc_tab_q <= '0;
       acc_abs_q <= '0;
       ref_q <= '0;
@@ -308,9 +341,19 @@ module atmd_core (
     end else begin
       boot_q <= 1'b0;
       update_q <= sample;
+      strobe_q <= strobe_s;
+      if (overrun) begin
+        overrun_q <= 1'b1;
+        if (overruns_q != 16'hffff) overruns_q <= overruns_q + 16'd1;
+      end
+      if (commit) cancelled_q <= 1'b0;
       if (commit) commit_pending_q <= 1'b1;
       if (restart) begin
         busy_q <= 1'b0;  // a sample in flight is dropped
+        overrun_q <= 1'b0;
+        // A pending COMMIT dropped by a plain RESTART is reported; with
+        // LOAD its shadow is the one the restart loads.
+        if (commit_pending_q && !load) cancelled_q <= 1'b1;
         commit_pending_q <= 1'b0;
         countdown_q <= CoefficientLatency;
         rejected_q <= load && !shadow_valid;
@@ -342,8 +385,8 @@ module atmd_core (
 
   // The set in force: the safe set (window off) after reset and RESTART,
   // until the first computed set lands.
-  always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) begin
+  always_ff @(posedge clk_i or negedge rst_n) begin
+    if (!rst_n) begin
       act_fe_q <= CfgReset[CfgFaHzLsb +: 40];
       {act_b0_q, act_a1_q, act_a2_q} <= '0;
       {act_pole_q, act_gain_q, act_gp_q, act_gv_q} <= '0;
@@ -378,8 +421,8 @@ module atmd_core (
   end
 
   // Outputs, registered at the update.
-  always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) begin
+  always_ff @(posedge clk_i or negedge rst_n) begin
+    if (!rst_n) begin
       valid_o <= 1'b0;
       dac_o <= '0;
       active_o <= 1'b0;
@@ -400,6 +443,11 @@ module atmd_core (
       {gp_o, gv_o, force_o, command_o} <= '0;
       ramp_o <= '0;
       window_on_o <= 1'b0;
+    end else if (restart) begin
+      // RESTART: the DAC to 0 at once (not at the next sample).
+      valid_o <= 1'b0;
+      dac_o <= '0;
+      active_o <= 1'b0;
     end else begin
       valid_o <= fp_done;
       // The fast path's outputs at its done, the rest at the update.
@@ -441,7 +489,7 @@ module atmd_core (
   // Idle (busy_o low, AXI quiet): clocks change no state; benches skip them.
   assign busy_o = busy_q || update_q || eng_busy || boot_q || fp_busy || meter_busy;
 
-  assign status_word = {sensor_fault_o, sensor_stuck_o, act_clamped_q, countdown_q != 3'd0, commit_pending_q, eng_busy, window_on_o,
+  assign status_word = {cancelled_q, overrun_q, sensor_fault_o, sensor_stuck_o, act_clamped_q, countdown_q != 3'd0, commit_pending_q, eng_busy, window_on_o,
                         math_error_o, config_rejected_o, fe_valid_o, ref_lost_o, adc_clip_o,
                         dac_saturated_o, limited_o, active_o};
 

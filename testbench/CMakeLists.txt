@@ -52,7 +52,8 @@ set(ATMD_CORE_RTL
     ${CMAKE_SOURCE_DIR}/rtl/atmd_coefficient_engine.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_config_check.sv
     ${CMAKE_SOURCE_DIR}/rtl/atmd_axil_skid.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_axil_regs.sv
     ${CMAKE_SOURCE_DIR}/rtl/atmd_reference_prefilter.sv
-    ${CMAKE_SOURCE_DIR}/rtl/atmd_sensor_monitor.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_core.sv)
+    ${CMAKE_SOURCE_DIR}/rtl/atmd_sensor_monitor.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_reset_sync.sv
+    ${CMAKE_SOURCE_DIR}/rtl/atmd_core.sv)
 option(ATMD_RTL_COVERAGE "Verilate the core with line and toggle coverage (scripts/rtl_coverage.sh)" OFF)
 set(ATMD_CORE_COVERAGE)
 if(ATMD_RTL_COVERAGE)
@@ -87,6 +88,12 @@ target_compile_definitions(atmd_rtl_commands PRIVATE ATMD_SOURCE_DIR="${CMAKE_SO
 add_executable(rtl_axil_test rtl_axil_test.cpp)
 target_link_libraries(rtl_axil_test PRIVATE atmd_rtl_core atmd_golden GTest::gtest_main)
 gtest_discover_tests(rtl_axil_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl TIMEOUT 900)
+
+add_executable(rtl_pins_test rtl_pins_test.cpp)
+target_link_libraries(rtl_pins_test PRIVATE atmd_rtl_core atmd_golden GTest::gtest_main)
+verilate(rtl_pins_test SOURCES ${ATMD_CORE_RTL} TOP_MODULE atmd_core PREFIX Vatmd_core_sync
+         VERILATOR_ARGS ${ATMD_VERILATOR_ARGS} ${ATMD_RTL_INCLUDE} -GStrobeSync=1)
+gtest_discover_tests(rtl_pins_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl TIMEOUT 900)
 
 add_executable(rtl_differential_test rtl_differential_test.cpp)
 target_link_libraries(rtl_differential_test PRIVATE atmd_rtl_core atmd_golden GTest::gtest_main)

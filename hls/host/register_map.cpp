@@ -166,7 +166,11 @@ std::vector<std::uint32_t> config_words(const CoreConfig& c) {
 }
 
 const CoreConfig& reset_config() {
-  static const CoreConfig c = pack_config<DefaultFormats>(atmd::rig_controller_defaults());
+  static const CoreConfig c = [] {
+    CoreConfig r = pack_config<DefaultFormats>(atmd::rig_controller_defaults());
+    r.enable = false;  // the safe state: no output until software enables it
+    return r;
+  }();
   return c;
 }
 
@@ -175,8 +179,8 @@ const std::vector<StatusRegister>& status_registers() {
       {"id", kRegId, 32, "uint", "0x41544D44 ('ATMD')"},
       {"version", kRegVersion, 32, "uint", "register map version"},
       {"ctrl", kRegCtrl, 3, "bits",
-       "write 1: bit 0 COMMIT, bit 1 RESTART, bit 2 LOAD (with RESTART); reads 0"},
-      {"status", kRegStatus, 13, "bits", "flags, see below"},
+       "write 1 COMMIT, 2 RESTART, 6 RESTART|LOAD (0: nothing; others SLVERR); reads 0"},
+      {"status", kRegStatus, 17, "bits", "flags, see below"},
       {"fe", 0x010, 40, "Q8.32", "measured frequency [Hz] (low word, then high word at +4)"},
       {"period", 0x018, 48, "Q16.32", "averaged period [samples]"},
       {"g_p", 0x020, 48, "Q8.40", "realized primary gain in force"},
@@ -184,6 +188,8 @@ const std::vector<StatusRegister>& status_registers() {
       {"beta", 0x030, 64, "Q20.44", "beta after the guard, in force"},
       {"engine_cycles", 0x038, 16, "uint", "clocks the coefficient engine took last"},
       {"periods", 0x03C, 32, "uint", "control periods since reset (wraps)"},
+      {"strobe_overruns", 0x040, 16, "uint",
+       "strobe edges while a sample was in flight (not taken; saturating)"},
   };
   return r;
 }
@@ -206,6 +212,8 @@ const std::vector<std::pair<const char*, const char*> >& status_bits() {
       {"beta_clamped", "the stability guard clamped beta in the set in force"},
       {"sensor_stuck", "an accelerometer code unchanged for sensor_stuck_periods"},
       {"sensor_fault", "clip or stuck, or held after one: the window is closed"},
+      {"strobe_overrun", "a strobe came while a sample was in flight (until RESTART)"},
+      {"commit_cancelled", "a RESTART dropped a pending COMMIT (until the next COMMIT)"},
   };
   return b;
 }

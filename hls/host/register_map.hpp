@@ -21,7 +21,8 @@ inline constexpr std::uint32_t kRegStatus = 0x00C;   // RO flags
 inline constexpr std::uint32_t kRegConfigBase = 0x100;
 inline constexpr std::uint32_t kIdValue = 0x41544D44;  // "ATMD"
 // 2: reference prefilter, sensor monitor; 3: shadow locked while a COMMIT
-// is pending, sub-word stores at any offset, 64-bit high-word snapshot
+// is pending, sub-word stores at any offset, 64-bit high-word snapshot,
+// CTRL combinations, strobe overruns, commit_cancelled, ENABLE reset to 0
 inline constexpr std::uint32_t kRegmapVersion = 3;
 
 // CTRL bits. COMMIT: the shadow configuration is checked and, if valid,
@@ -66,7 +67,8 @@ int config_word_count();
 // The register words of a configuration (word k at kRegConfigBase + 4 k).
 std::vector<std::uint32_t> config_words(const CoreConfig& c);
 
-// The packed default rig configuration: the RTL's reset values.
+// The packed default rig configuration with the output off (ENABLE = 0):
+// the RTL's reset values. Software enables the output.
 const CoreConfig& reset_config();
 
 // Generated sources (see rtl/generated/).

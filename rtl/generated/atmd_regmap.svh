@@ -18,6 +18,7 @@ localparam logic [11:0] RegGVAddr = 12'h028;
 localparam logic [11:0] RegBetaAddr = 12'h030;
 localparam logic [11:0] RegEngineCyclesAddr = 12'h038;
 localparam logic [11:0] RegPeriodsAddr = 12'h03c;
+localparam logic [11:0] RegStrobeOverrunsAddr = 12'h040;
 localparam logic [11:0] RegConfigBase = 12'h100;
 localparam int CfgWords = 78;
 localparam int CfgBits = 32 * CfgWords;
@@ -229,6 +230,6 @@ localparam logic [CfgBits-1:0] CfgReset = {
     32'h00000001,  // word 3
     32'h00000001,  // word 2
     32'h00000001,  // word 1
-    32'h00000001  // word 0
+    32'h00000000  // word 0
   };
 /* verilator lint_on UNUSEDPARAM */

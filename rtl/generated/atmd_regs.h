@@ -8,7 +8,7 @@
 
 #define ATMD_REG_ID 0x000u /* 0x41544D44 ('ATMD') */
 #define ATMD_REG_VERSION 0x004u /* register map version */
-#define ATMD_REG_CTRL 0x008u /* write 1: bit 0 COMMIT, bit 1 RESTART, bit 2 LOAD (with RESTART); reads 0 */
+#define ATMD_REG_CTRL 0x008u /* write 1 COMMIT, 2 RESTART, 6 RESTART|LOAD (0: nothing; others SLVERR); reads 0 */
 #define ATMD_REG_STATUS 0x00cu /* flags, see below */
 #define ATMD_REG_FE 0x010u /* measured frequency [Hz] (low word, then high word at +4) */
 #define ATMD_REG_PERIOD 0x018u /* averaged period [samples] */
@@ -17,6 +17,7 @@
 #define ATMD_REG_BETA 0x030u /* beta after the guard, in force */
 #define ATMD_REG_ENGINE_CYCLES 0x038u /* clocks the coefficient engine took last */
 #define ATMD_REG_PERIODS 0x03cu /* control periods since reset (wraps) */
+#define ATMD_REG_STROBE_OVERRUNS 0x040u /* strobe edges while a sample was in flight (not taken; saturating) */
 
 #define ATMD_CTRL_COMMIT 0x1u
 #define ATMD_CTRL_RESTART 0x2u
@@ -37,6 +38,8 @@
 #define ATMD_STATUS_BETA_CLAMPED (1u << 12) /* the stability guard clamped beta in the set in force */
 #define ATMD_STATUS_SENSOR_STUCK (1u << 13) /* an accelerometer code unchanged for sensor_stuck_periods */
 #define ATMD_STATUS_SENSOR_FAULT (1u << 14) /* clip or stuck, or held after one: the window is closed */
+#define ATMD_STATUS_STROBE_OVERRUN (1u << 15) /* a strobe came while a sample was in flight (until RESTART) */
+#define ATMD_STATUS_COMMIT_CANCELLED (1u << 16) /* a RESTART dropped a pending COMMIT (until the next COMMIT) */
 
 #define ATMD_CONFIG_BASE 0x100u
 #define ATMD_CONFIG_WORDS 78u

@@ -1,0 +1,257 @@
+// The core's pins as a board meets them: the state after reset, the reset
+// synchronizer, a level strobe, a strobe while busy, RESTART's effect on the
+// DAC, every CTRL combination, a COMMIT cancelled by RESTART, and the
+// synchronized-strobe build.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <memory>
+
+#include "Vatmd_core_sync.h"
+#include "host/pack_config.hpp"
+#include "host/register_map.hpp"
+#include "rtl_core.hpp"
+#include "sim/loop_setup.hpp"
+#include "verilated.h"
+
+namespace atmd_tb {
+namespace {
+
+using atmd_hls::kRegCtrl;
+using atmd_hls::kRegStatus;
+
+std::uint32_t status_bit(const char* name) {
+  const auto& bits = atmd_hls::status_bits();
+  for (size_t k = 0; k < bits.size(); ++k)
+    if (std::string(bits[k].first) == name) return 1u << k;
+  ADD_FAILURE() << "no status bit " << name;
+  return 0;
+}
+
+std::uint32_t reg(const char* name) {
+  for (const auto& r : atmd_hls::status_registers())
+    if (std::string(r.name) == name) return r.address;
+  for (const auto& f : atmd_hls::config_fields())
+    if (std::string(f.name) == name) return f.address;
+  ADD_FAILURE() << "no register " << name;
+  return 0;
+}
+
+const atmd_hls::CoreConfig& rig_config() {
+  static const atmd_hls::CoreConfig c = [] {
+    atmd::LoopSetup rig;
+    return atmd_hls::pack_config<atmd_hls::DefaultFormats>(rig.controller);
+  }();
+  return c;
+}
+
+// rst_ni pulsed, nothing loaded: the reset configuration in force.
+void reset_only(RtlCore& core) {
+  Vatmd_core& m = core.model();
+  m.rst_ni = 0;
+  m.eval();
+  core.tick();
+  m.rst_ni = 1;
+  m.eval();
+}
+
+// A 50 Hz reference and table/absorber signals that open the window.
+struct Drive {
+  double phase = 0;
+  void step(RtlCore& core, atmd_hls::VectorRow& row) {
+    phase += 2 * M_PI * 50.0 * 20e-6;
+    const auto a = static_cast<std::int32_t>(std::lround(2e5 * std::sin(phase)));
+    core.step(a, -a, static_cast<std::int32_t>(std::lround(3e6 * std::sin(phase))), row);
+  }
+};
+
+TEST(RtlPins, AfterResetTheOutputIsOffUntilSoftwareEnablesIt) {
+  RtlCore core(RtlCore::Pacing::Fast);
+  reset_only(core);
+  EXPECT_EQ(core.axi_read(reg("enable")), 0u) << "ENABLE resets to 0";
+  atmd_hls::VectorRow row{};
+  Drive d;
+  long nonzero = 0;
+  for (int n = 0; n < 25000; ++n) {  // 0.5 s: a valid estimate, gains, the window's frequency
+    d.step(core, row);
+    nonzero += row.v[atmd_hls::kDac] != 0 || row.v[atmd_hls::kActive] != 0;
+  }
+  EXPECT_EQ(nonzero, 0);
+  EXPECT_NE(row.v[atmd_hls::kFeValid], 0) << "the core runs, only the output is off";
+  // Enabled by software: the output comes on.
+  EXPECT_EQ(core.axi_write(reg("enable"), 1u), 0);
+  EXPECT_EQ(core.axi_write(kRegCtrl, atmd_hls::kCtrlCommit), 0);
+  for (int n = 0; n < 10000; ++n) {
+    d.step(core, row);
+    nonzero += row.v[atmd_hls::kActive] != 0;
+  }
+  EXPECT_GT(nonzero, 0);
+}
+
+TEST(RtlPins, ResetIsReleasedSynchronouslyTwoClocksLater) {
+  RtlCore core(RtlCore::Pacing::Fast);
+  Vatmd_core& m = core.model();
+  m.s_axil_arvalid_i = 1;
+  m.s_axil_araddr_i = atmd_hls::kRegId;
+  m.rst_ni = 0;
+  m.eval();
+  core.tick();
+  m.rst_ni = 1;
+  m.eval();
+  int low = 0;
+  while (!m.s_axil_arready_o && low < 10) {
+    core.tick();
+    ++low;
+  }
+  EXPECT_EQ(low, 3) << "two synchronizer clocks, then READY's register";
+  m.s_axil_arvalid_i = 0;
+  m.eval();
+}
+
+// Strobe held high for `high` clocks; returns the valid_o pulses seen over
+// `clocks` clocks from its rise.
+int samples_for_strobe(Vatmd_core& m, RtlCore& core, int high, int clocks) {
+  int valid = 0;
+  for (int k = 0; k < clocks; ++k) {
+    m.strobe_i = k < high;
+    m.eval();
+    core.tick();
+    valid += m.valid_o;
+  }
+  m.strobe_i = 0;
+  m.eval();
+  return valid;
+}
+
+TEST(RtlPins, ALevelStrobeStartsOneSample) {
+  RtlCore core(RtlCore::Pacing::Fast);
+  core.power_on(rig_config());
+  Vatmd_core& m = core.model();
+  for (int k = 0; k < 4000; ++k) core.tick();  // the first set computed
+  const std::uint32_t before = core.axi_read(reg("periods"));
+  EXPECT_EQ(samples_for_strobe(m, core, 1500, 3000), 1) << "data-ready held high 1 500 clocks";
+  EXPECT_EQ(core.axi_read(reg("periods")), before + 1);
+  EXPECT_EQ(core.axi_read(reg("strobe_overruns")), 0u);
+}
+
+TEST(RtlPins, AStrobeWhileBusyIsCountedAndFlagged) {
+  RtlCore core(RtlCore::Pacing::Fast);
+  core.power_on(rig_config());
+  Vatmd_core& m = core.model();
+  for (int k = 0; k < 4000; ++k) core.tick();
+  const std::uint32_t overrun = status_bit("strobe_overrun");
+  EXPECT_EQ(core.axi_read(kRegStatus) & overrun, 0u);
+  int valid = 0;
+  for (int k = 0; k < 1000; ++k) {  // edges at 0 and 50: the second in flight
+    m.strobe_i = k == 0 || k == 50;
+    m.eval();
+    core.tick();
+    valid += m.valid_o;
+  }
+  m.strobe_i = 0;
+  EXPECT_EQ(valid, 1);
+  EXPECT_EQ(core.axi_read(reg("strobe_overruns")), 1u);
+  EXPECT_NE(core.axi_read(kRegStatus) & overrun, 0u);
+  core.restart();
+  EXPECT_EQ(core.axi_read(kRegStatus) & overrun, 0u) << "RESTART clears the flag";
+  EXPECT_EQ(core.axi_read(reg("strobe_overruns")), 1u) << "the count stays";
+}
+
+TEST(RtlPins, RestartBringsTheDacToZeroAtOnce) {
+  RtlCore core(RtlCore::Pacing::Fast);
+  core.power_on(rig_config());
+  atmd_hls::VectorRow row{};
+  Drive d;
+  for (int n = 0; n < 40000 && row.v[atmd_hls::kDac] == 0; ++n) d.step(core, row);
+  for (int n = 0; n < 5000; ++n) d.step(core, row);
+  Vatmd_core& m = core.model();
+  ASSERT_NE(m.dac_o, 0) << "the output is on before the restart";
+  core.axi_write(kRegCtrl, atmd_hls::kCtrlRestart);  // returns after its B
+  EXPECT_EQ(m.dac_o, 0);
+  EXPECT_EQ(m.active_o, 0);
+}
+
+TEST(RtlPins, EveryCtrlCombinationHasItsMeaning) {
+  RtlCore core(RtlCore::Pacing::Fast);
+  core.power_on(rig_config());
+  atmd_hls::VectorRow row{};
+  for (int n = 0; n < 10; ++n) core.step(0, 0, 0, row);  // no crossings: nothing pending
+  const std::uint32_t swap = status_bit("swap_pending"), pending = status_bit("commit_pending");
+  ASSERT_EQ(core.axi_read(kRegStatus) & (swap | pending), 0u);
+  for (std::uint32_t v : {3u, 4u, 5u, 7u}) {
+    EXPECT_EQ(core.axi_write(kRegCtrl, v), 2) << "CTRL = " << v << " refused";
+    EXPECT_EQ(core.axi_read(kRegStatus) & (swap | pending), 0u) << "CTRL = " << v << " did nothing";
+  }
+  EXPECT_EQ(core.axi_write(kRegCtrl, 0u), 0) << "0: no command";
+  EXPECT_EQ(core.axi_write(kRegCtrl, 0x7u, 0x2), 0) << "lane 0 not written: no command";
+  EXPECT_EQ(core.axi_read(kRegStatus) & (swap | pending), 0u);
+  EXPECT_EQ(core.axi_write(kRegCtrl, atmd_hls::kCtrlCommit), 0);
+  EXPECT_NE(core.axi_read(kRegStatus) & pending, 0u) << "1: COMMIT";
+  core.step(0, 0, 0, row);
+  EXPECT_NE(core.axi_read(kRegStatus) & swap, 0u) << "the committed set is being computed";
+  for (int n = 0; n < 5; ++n) core.step(0, 0, 0, row);
+  EXPECT_EQ(core.axi_write(kRegCtrl, atmd_hls::kCtrlRestart), 0);
+  EXPECT_NE(core.axi_read(kRegStatus) & swap, 0u) << "2: RESTART (the first set computed anew)";
+  for (int n = 0; n < 5; ++n) core.step(0, 0, 0, row);
+  EXPECT_EQ(core.axi_write(kRegCtrl, atmd_hls::kCtrlRestart | atmd_hls::kCtrlLoad), 0);
+  EXPECT_NE(core.axi_read(kRegStatus) & swap, 0u) << "6: RESTART | LOAD";
+}
+
+TEST(RtlPins, ARestartCancellingACommitIsReported) {
+  RtlCore core(RtlCore::Pacing::Fast);
+  core.power_on(rig_config());
+  atmd_hls::VectorRow row{};
+  for (int n = 0; n < 10; ++n) core.step(0, 0, 0, row);
+  const std::uint32_t cancelled = status_bit("commit_cancelled");
+  EXPECT_EQ(core.axi_write(kRegCtrl, atmd_hls::kCtrlCommit), 0);
+  EXPECT_EQ(core.axi_write(kRegCtrl, atmd_hls::kCtrlRestart), 0);
+  EXPECT_NE(core.axi_read(kRegStatus) & cancelled, 0u);
+  core.step(0, 0, 0, row);
+  EXPECT_NE(core.axi_read(kRegStatus) & cancelled, 0u) << "held";
+  EXPECT_EQ(core.axi_write(kRegCtrl, atmd_hls::kCtrlCommit), 0);
+  EXPECT_EQ(core.axi_read(kRegStatus) & cancelled, 0u) << "cleared by the next COMMIT";
+  // With LOAD the pending COMMIT's shadow is what the restart loads: no report.
+  core.step(0, 0, 0, row);
+  EXPECT_EQ(core.axi_write(kRegCtrl, atmd_hls::kCtrlCommit), 0);
+  EXPECT_EQ(core.axi_write(kRegCtrl, atmd_hls::kCtrlRestart | atmd_hls::kCtrlLoad), 0);
+  EXPECT_EQ(core.axi_read(kRegStatus) & cancelled, 0u);
+}
+
+// StrobeSync = 1: the strobe through two flops, the ADC codes taken two
+// clocks later; one sample per edge, valid_o two clocks later than without.
+TEST(RtlPins, SynchronizedStrobeBuild) {
+  auto ctx = std::make_unique<VerilatedContext>();
+  Vatmd_core_sync m(ctx.get());
+  auto tick = [&] {
+    m.clk_i = 0;
+    m.eval();
+    m.clk_i = 1;
+    m.eval();
+  };
+  m.s_axil_awvalid_i = m.s_axil_wvalid_i = m.s_axil_arvalid_i = 0;
+  m.s_axil_bready_i = m.s_axil_rready_i = 1;
+  m.strobe_i = 0;
+  m.clk_i = 0;
+  m.rst_ni = 1;
+  m.eval();
+  m.rst_ni = 0;
+  m.eval();
+  m.rst_ni = 1;
+  m.eval();
+  for (int k = 0; k < 4000; ++k) tick();
+  int latency = -1, valid = 0;
+  for (int k = 0; k < 1500; ++k) {
+    m.strobe_i = k < 600;  // a level strobe
+    tick();
+    if (m.valid_o) {
+      ++valid;
+      if (latency < 0) latency = k + 1;
+    }
+  }
+  EXPECT_EQ(valid, 1);
+  EXPECT_EQ(latency, 171 + 2);
+}
+
+}  // namespace
+}  // namespace atmd_tb
