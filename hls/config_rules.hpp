@@ -219,14 +219,22 @@ bool rule_holds(const Rule& r, const CoreConfigT<F>& c) {
 
 }  // namespace cfgcheck
 
+// Why a configuration is rejected: 0 if every rule holds, else 1 + the
+// index of the first rule (in kRules' order) that fails; the RTL reports the
+// same code in its CONFIG_REJECT_REASON register.
+template <class F>
+int config_first_failure(const CoreConfigT<F>& c) {
+  int first = 0;
+RULES:
+  for (int k = cfgcheck::kRuleCount - 1; k >= 0; --k)
+    if (!cfgcheck::rule_holds(cfgcheck::kRules[k], c)) first = k + 1;
+  return first;
+}
+
 // Checks a configuration write; false: rejected, the running one stays.
 template <class F>
 bool config_valid(const CoreConfigT<F>& c) {
-  bool ok = true;
-RULES:
-  for (int k = 0; k < cfgcheck::kRuleCount; ++k)
-    ok = ok && cfgcheck::rule_holds(cfgcheck::kRules[k], c);
-  return ok;
+  return config_first_failure(c) == 0;
 }
 
 }  // namespace atmd_hls

@@ -26,7 +26,9 @@
 `default_nettype none
 `include "atmd_regmap_defines.svh"
 
-module atmd_axil_regs (
+module atmd_axil_regs #(
+  parameter int CfgWordsPort = `ATMD_CFG_BITS / 32
+) (
   input  logic                      clk_i,
   input  logic                      rst_ni,
   // AXI4-Lite slave (READY registered, low in reset)
@@ -52,6 +54,8 @@ module atmd_axil_regs (
   output logic                      commit_o,   // CTRL pulses, one clock
   output logic                      restart_o,
   output logic                      load_o,
+  output logic [CfgWordsPort-1:0]   written_o,  // words written since clear_written_i
+  input  logic                      clear_written_i,
   // From the core
   input  logic                      shadow_lock_i,  // a COMMIT pending: shadow writes refused
   input  logic [16:0]               status_i,
@@ -62,7 +66,8 @@ module atmd_axil_regs (
   input  logic [63:0]               beta_i,
   input  logic [15:0]               cycles_i,
   input  logic [31:0]               periods_i,
-  input  logic [15:0]               overruns_i
+  input  logic [15:0]               overruns_i,
+  input  logic [5:0]                reason_i
 );
 
   `include "atmd_regmap.svh"
@@ -74,6 +79,7 @@ module atmd_axil_regs (
   logic [1:0]         bresp_q, rresp_q;
   logic [31:0]        rdata_q;
   logic               commit_q, restart_q, load_q;
+  logic [CfgWords-1:0] written_q;
 
   // Configuration word index of a word address, and whether it is one.
   function automatic logic [9:0] cfg_word(input logic [11:2] word_addr);
@@ -108,6 +114,14 @@ module atmd_axil_regs (
   );
 
   assign do_write = aw_valid && w_valid && (!bvalid_q || bready_i);
+  localparam int CfgIdxW = $clog2(CfgWords);
+  // Only the index of a configuration word is used (is_cfg checked).
+  /* verilator lint_off UNUSEDSIGNAL */
+  logic [9:0] aw_cfg_word;
+  /* verilator lint_on UNUSEDSIGNAL */
+  logic [CfgIdxW-1:0] aw_cfg_idx;
+  assign aw_cfg_word = cfg_word(aw_word);
+  assign aw_cfg_idx = aw_cfg_word[CfgIdxW-1:0];
   assign do_read  = ar_valid && (!rvalid_q || rready_i);
 
   logic [31:0] wmask;
@@ -123,7 +137,9 @@ module atmd_axil_regs (
       commit_q <= 1'b0;
       restart_q <= 1'b0;
       load_q <= 1'b0;
+      written_q <= '0;
     end else begin
+      if (clear_written_i) written_q <= '0;
       commit_q <= 1'b0;
       restart_q <= 1'b0;
       load_q <= 1'b0;
@@ -134,6 +150,7 @@ module atmd_axil_regs (
         if (is_cfg(aw_word) && shadow_lock_i) begin
           bresp_q <= RespSlvErr;
         end else if (is_cfg(aw_word)) begin
+          if (w_strb != 4'd0) written_q[aw_cfg_idx] <= 1'b1;
           shadow_q[32*cfg_word(aw_word) +: 32] <=
               (shadow_q[32*cfg_word(aw_word) +: 32] & ~wmask) |
               (w_data & wmask & CfgMask[32*cfg_word(aw_word) +: 32]);
@@ -217,6 +234,7 @@ module atmd_axil_regs (
             RegEngineCyclesAddr: rd = {16'd0, cycles_i};
             RegPeriodsAddr: rd = periods_i;
             RegStrobeOverrunsAddr: rd = {16'd0, overruns_i};
+            RegConfigRejectReasonAddr: rd = {26'd0, reason_i};
             default: rd_ok = 1'b0;
           endcase
         end
@@ -257,6 +275,7 @@ module atmd_axil_regs (
   assign commit_o  = commit_q;
   assign restart_o = restart_q;
   assign load_o    = load_q;
+  assign written_o = written_q;
 
 endmodule
 

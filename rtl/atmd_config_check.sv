@@ -7,12 +7,22 @@
 
 module atmd_config_check (
   input  logic [`ATMD_CFG_BITS-1:0] cfg_i,
-  output logic                      valid_o
+  output logic                      valid_o,
+  output logic [5:0]                reason_o   // 0, or 1 + the first failing rule
 );
 
   `include "atmd_config_rules.svh"
 
   assign valid_o = &rule_ok;
+
+  // The first failing rule in the table's order (hls: config_first_failure).
+  integer k;
+  always_comb begin
+    reason_o = 6'd0;
+    for (k = ConfigRuleCount - 1; k >= 0; k = k - 1) begin
+      if (!rule_ok[k]) reason_o = k[5:0] + 6'd1;
+    end
+  end
 
 endmodule
 

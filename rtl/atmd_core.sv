@@ -108,6 +108,9 @@ module atmd_core #(
   logic [CfgBits-1:0] shadow, cfg_q;
   logic               commit, restart, load, shadow_valid;
   logic               commit_pending_q;  // COMMIT taken, not yet applied: the shadow locked
+  logic [5:0]         rule_reason, reason_q, reason_now;
+  logic [CfgWords-1:0] written;       // shadow words written since the last COMMIT / LOAD
+  logic               shadow_rules_ok, incomplete, clear_written;
   logic [16:0]        status_word;
   logic [15:0]        engine_cycles;
   logic [31:0]        periods_q;
@@ -122,10 +125,18 @@ module atmd_core #(
     .rvalid_o(s_axil_rvalid_o), .rready_i(s_axil_rready_i),
     .shadow_o(shadow), .commit_o(commit), .restart_o(restart), .load_o(load),
     .shadow_lock_i(commit || commit_pending_q), .status_i(status_word), .fe_i(fe_o), .period_i(period_o), .gp_i(gp_o), .gv_i(gv_o),
-    .beta_i(beta_o), .cycles_i(engine_cycles), .periods_i(periods_q), .overruns_i(overruns_q)
+    .beta_i(beta_o), .cycles_i(engine_cycles), .periods_i(periods_q), .overruns_i(overruns_q),
+    .written_o(written), .clear_written_i(clear_written), .reason_i(reason_q)
   );
 
-  atmd_config_check u_config_check (.cfg_i(shadow), .valid_o(shadow_valid));
+  // The shadow may be applied: every range rule holds and no two-word
+  // field has only one word written since the last COMMIT or LOAD.
+  atmd_config_check u_config_check (.cfg_i(shadow), .valid_o(shadow_rules_ok), .reason_o(rule_reason));
+  assign incomplete = |((written & CfgSplitLow) ^ ((written >> 1) & CfgSplitLow));
+  assign shadow_valid = shadow_rules_ok && !incomplete;
+  assign reason_now = shadow_valid ? 6'd0 : incomplete ? 6'd63 : rule_reason;
+  // The written-word record restarts when a COMMIT is resolved or a LOAD taken.
+  assign clear_written = (update && commit_pending_q) || (restart && load);
 
   // ---------------------------------------------------------------------------
   // Sample timing
@@ -334,6 +345,7 @@ module atmd_core #(
       boot_q <= 1'b1;
       commit_pending_q <= 1'b0;
       rejected_q <= 1'b0;
+      reason_q <= '0;
       countdown_q <= CoefficientLatency;
       periods_q <= '0;
       ramp_nz_q <= 1'b0;
@@ -357,6 +369,7 @@ module atmd_core #(
         commit_pending_q <= 1'b0;
         countdown_q <= CoefficientLatency;
         rejected_q <= load && !shadow_valid;
+        reason_q <= load ? reason_now : 6'd0;
         ramp_nz_q <= 1'b0;
         if (load_valid) cfg_q <= shadow;
       end else begin
@@ -375,6 +388,7 @@ module atmd_core #(
           periods_q <= periods_q + 32'd1;
           commit_pending_q <= commit;  // a COMMIT in this very clock waits for the next
           rejected_q <= rejected_d;
+          if (commit_pending_q) reason_q <= reason_now;
           if (apply_commit) cfg_q <= shadow;
           if (request) countdown_q <= CoefficientLatency;
           else if (countdown_q != 3'd0 && !late_q) countdown_q <= countdown_q - 3'd1;

@@ -27,12 +27,20 @@ TEST(RtlConfigBounds, EveryBoundAsTheHlsCore) {
   RtlCore core;
   core.power_on(base);
   atmd_hls::VectorRow row{};
-  int n = 0;
+  int n = 0, reasons = 0;
+  std::uint32_t reason = 0;
+  for (const auto& r : atmd_hls::status_registers())
+    if (std::string(r.name) == "config_reject_reason") reason = r.address;
+  ASSERT_NE(reason, 0u);
   for (const auto& c : cases) {
     ASSERT_EQ(atmd_hls::config_valid(c.cfg), c.valid) << c.what;
     core.commit(c.cfg);
     core.step(0, 0, 0, row);
     EXPECT_EQ(row.v[atmd_hls::kConfigRejected], c.valid ? 0 : 1) << c.what;
+    // The reason: the first failing rule, as the HLS model names it.
+    EXPECT_EQ(static_cast<int>(core.axi_read(reason)), atmd_hls::config_first_failure(c.cfg))
+        << c.what;
+    reasons += !c.valid;
     if (c.valid) {  // back to the base for the next case
       core.commit(base);
       core.step(0, 0, 0, row);
@@ -40,7 +48,8 @@ TEST(RtlConfigBounds, EveryBoundAsTheHlsCore) {
     }
     ++n;
   }
-  std::printf("%d boundary cases through AXI4-Lite, as the HLS core\n", n);
+  std::printf("%d boundary cases through AXI4-Lite, as the HLS core (%d reasons)\n", n, reasons);
+  EXPECT_GT(reasons, atmd_hls::cfgcheck::kRuleCount - 5);
   EXPECT_GT(n, 3 * atmd_hls::cfgcheck::kRuleCount - 10);
 }
 

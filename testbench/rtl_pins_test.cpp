@@ -218,6 +218,34 @@ TEST(RtlPins, ARestartCancellingACommitIsReported) {
   EXPECT_EQ(core.axi_read(kRegStatus) & cancelled, 0u);
 }
 
+// A two-word field with only its low word written since the last COMMIT is
+// refused whole (reason 63); with both words it goes in.
+TEST(RtlPins, AHalfWrittenTwoWordFieldIsRejected) {
+  RtlCore core(RtlCore::Pacing::Fast);
+  core.power_on(rig_config());
+  atmd_hls::VectorRow row{};
+  core.step(0, 0, 0, row);
+  const std::uint32_t k2 = reg("k2_n"), reason = reg("config_reject_reason");
+  const std::uint32_t lo = core.axi_read(k2), hi = core.axi_read(k2 + 4);
+  EXPECT_EQ(core.axi_write(k2, lo ^ 0x100u), 0);  // a small change of the low word alone
+  EXPECT_EQ(core.axi_write(kRegCtrl, atmd_hls::kCtrlCommit), 0);
+  core.step(0, 0, 0, row);
+  EXPECT_EQ(row.v[atmd_hls::kConfigRejected], 1);
+  EXPECT_EQ(core.axi_read(reason), 63u);
+  // Both words (high first: either order) since the last COMMIT: applied.
+  EXPECT_EQ(core.axi_write(k2 + 4, hi), 0);
+  EXPECT_EQ(core.axi_write(k2, lo), 0);
+  EXPECT_EQ(core.axi_write(kRegCtrl, atmd_hls::kCtrlCommit), 0);
+  core.step(0, 0, 0, row);
+  EXPECT_EQ(row.v[atmd_hls::kConfigRejected], 0);
+  EXPECT_EQ(core.axi_read(reason), 0u);
+  // The record restarts at each COMMIT: the high word alone now is half.
+  EXPECT_EQ(core.axi_write(k2 + 4, hi), 0);
+  EXPECT_EQ(core.axi_write(kRegCtrl, atmd_hls::kCtrlCommit), 0);
+  core.step(0, 0, 0, row);
+  EXPECT_EQ(core.axi_read(reason), 63u);
+}
+
 // StrobeSync = 1: the strobe through two flops, the ADC codes taken two
 // clocks later; one sample per edge, valid_o two clocks later than without.
 TEST(RtlPins, SynchronizedStrobeBuild) {

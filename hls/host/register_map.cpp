@@ -190,6 +190,9 @@ const std::vector<StatusRegister>& status_registers() {
       {"periods", 0x03C, 32, "uint", "control periods since reset (wraps)"},
       {"strobe_overruns", 0x040, 16, "uint",
        "strobe edges while a sample was in flight (not taken; saturating)"},
+      {"config_reject_reason", 0x044, 6, "uint",
+       "why the last COMMIT or LOAD was rejected: 0 none, 1..N the first failing range rule "
+       "(table below), 63 a two-word field with only one word written since the last COMMIT"},
   };
   return r;
 }
@@ -246,6 +249,14 @@ std::string regmap_svh() {
   }
   o << "\n// Bits that exist, per word.\nlocalparam logic [CfgBits-1:0] CfgMask = "
     << words_literal(mask) << ";\n";
+  // The low words of fields wider than 32 bits (their high word follows):
+  // a COMMIT with only one of the two written since the last is refused.
+  std::string split(static_cast<size_t>(config_word_count()), '0');
+  for (const ConfigField& f : config_fields())
+    if (f.width > 32) split[static_cast<size_t>(config_word_count() - 1 - f.lsb / 32)] = '1';
+  o << "\n// Low words of the fields that span two words.\n"
+    << "localparam logic [CfgWords-1:0] CfgSplitLow = " << config_word_count() << "'b" << split
+    << ";\n";
   o << "\n// Reset: the packed default rig configuration (atmd config --default).\n"
     << "localparam logic [CfgBits-1:0] CfgReset = " << words_literal(config_words(reset_config()))
     << ";\n/* verilator lint_on UNUSEDPARAM */\n";
@@ -298,6 +309,15 @@ std::string regmap_markdown() {
   for (const ConfigField& f : config_fields())
     o << "| 0x" << hex(f.address, 3) << " | `" << f.name << "` | " << f.width << " | " << f.format
       << " | " << f.doc << " |\n";
+  o << "\nCONFIG_REJECT_REASON codes (the range rules, `hls/config_rules.hpp`): ";
+  static const char* const op_text[] = {" > ", " >= ", " < ", " <= "};
+  for (int k = 0; k < cfgcheck::kRuleCount; ++k) {
+    const cfgcheck::Rule& r = cfgcheck::kRules[k];
+    o << (k ? ", " : "") << k + 1 << " `" << cfgcheck::kFieldNames[r.field] << op_text[r.op]
+      << (r.other >= 0 ? std::string(cfgcheck::kFieldNames[r.other]) : std::to_string(r.bound))
+      << "`";
+  }
+  o << "; 63 a two-word field half written.\n";
   o << "\nSTATUS bits: ";
   int bit = 0;
   for (const auto& b : status_bits()) {

@@ -19,6 +19,7 @@ localparam logic [11:0] RegBetaAddr = 12'h030;
 localparam logic [11:0] RegEngineCyclesAddr = 12'h038;
 localparam logic [11:0] RegPeriodsAddr = 12'h03c;
 localparam logic [11:0] RegStrobeOverrunsAddr = 12'h040;
+localparam logic [11:0] RegConfigRejectReasonAddr = 12'h044;
 localparam logic [11:0] RegConfigBase = 12'h100;
 localparam int CfgWords = 78;
 localparam int CfgBits = 32 * CfgWords;
@@ -150,6 +151,9 @@ localparam logic [CfgBits-1:0] CfgMask = {
     32'h00000001,  // word 1
     32'h00000001  // word 0
   };
+
+// Low words of the fields that span two words.
+localparam logic [CfgWords-1:0] CfgSplitLow = 78'b000010101010101001010101010101010101010101010101010101010101010000101010100000;
 
 // Reset: the packed default rig configuration (atmd config --default).
 localparam logic [CfgBits-1:0] CfgReset = {

@@ -18,6 +18,7 @@
 #define ATMD_REG_ENGINE_CYCLES 0x038u /* clocks the coefficient engine took last */
 #define ATMD_REG_PERIODS 0x03cu /* control periods since reset (wraps) */
 #define ATMD_REG_STROBE_OVERRUNS 0x040u /* strobe edges while a sample was in flight (not taken; saturating) */
+#define ATMD_REG_CONFIG_REJECT_REASON 0x044u /* why the last COMMIT or LOAD was rejected: 0 none, 1..N the first failing range rule (table below), 63 a two-word field with only one word written since the last COMMIT */
 
 #define ATMD_CTRL_COMMIT 0x1u
 #define ATMD_CTRL_RESTART 0x2u
