@@ -58,7 +58,7 @@ module atmd_axil_regs #(
   input  logic                      clear_written_i,
   // From the core
   input  logic                      shadow_lock_i,  // a COMMIT pending: shadow writes refused
-  input  logic [16:0]               status_i,
+  input  logic [17:0]               status_i,
   input  logic [39:0]               fe_i,
   input  logic [47:0]               period_i,
   input  logic [47:0]               gp_i,
@@ -67,7 +67,8 @@ module atmd_axil_regs #(
   input  logic [15:0]               cycles_i,
   input  logic [31:0]               periods_i,
   input  logic [15:0]               overruns_i,
-  input  logic [5:0]                reason_i
+  input  logic [5:0]                reason_i,
+  output logic [23:0]               wd_timeout_o  // the WATCHDOG register
 );
 
   `include "atmd_regmap.svh"
@@ -80,6 +81,7 @@ module atmd_axil_regs #(
   logic [31:0]        rdata_q;
   logic               commit_q, restart_q, load_q;
   logic [CfgWords-1:0] written_q;
+  logic [23:0]         wd_timeout_q;
 
   // Configuration word index of a word address, and whether it is one.
   function automatic logic [9:0] cfg_word(input logic [11:2] word_addr);
@@ -138,6 +140,7 @@ module atmd_axil_regs #(
       restart_q <= 1'b0;
       load_q <= 1'b0;
       written_q <= '0;
+      wd_timeout_q <= 24'd4000;  // five periods at 40 MHz and 50 kHz
     end else begin
       if (clear_written_i) written_q <= '0;
       commit_q <= 1'b0;
@@ -154,6 +157,10 @@ module atmd_axil_regs #(
           shadow_q[32*cfg_word(aw_word) +: 32] <=
               (shadow_q[32*cfg_word(aw_word) +: 32] & ~wmask) |
               (w_data & wmask & CfgMask[32*cfg_word(aw_word) +: 32]);
+        end else if (aw_word == RegWatchdogAddr[11:2]) begin
+          for (int k = 0; k < 3; k++) begin
+            if (w_strb[k]) wd_timeout_q[8*k +: 8] <= w_data[8*k +: 8];
+          end
         end else if (aw_word == RegCtrlAddr[11:2]) begin
           // Commands: COMMIT (1), RESTART (2), RESTART | LOAD (6), none (0);
           // any other combination (LOAD alone, COMMIT with RESTART) is
@@ -225,7 +232,7 @@ module atmd_axil_regs #(
             RegIdAddr: rd = RegIdValue;
             RegVersionAddr: rd = RegmapVersion[31:0];
             RegCtrlAddr: rd = 32'd0;
-            RegStatusAddr: rd = {15'd0, status_i};
+            RegStatusAddr: rd = {14'd0, status_i};
             RegFeAddr + 12'h4: rd = snap_hit ? snap_q : {{24{fe_i[39]}}, fe_i[39:32]};
             RegPeriodAddr + 12'h4: rd = snap_hit ? snap_q : {{16{period_i[47]}}, period_i[47:32]};
             RegGPAddr + 12'h4: rd = snap_hit ? snap_q : {{16{gp_i[47]}}, gp_i[47:32]};
@@ -235,6 +242,7 @@ module atmd_axil_regs #(
             RegPeriodsAddr: rd = periods_i;
             RegStrobeOverrunsAddr: rd = {16'd0, overruns_i};
             RegConfigRejectReasonAddr: rd = {26'd0, reason_i};
+            RegWatchdogAddr: rd = {8'd0, wd_timeout_q};
             default: rd_ok = 1'b0;
           endcase
         end
@@ -276,6 +284,7 @@ module atmd_axil_regs #(
   assign restart_o = restart_q;
   assign load_o    = load_q;
   assign written_o = written_q;
+  assign wd_timeout_o = wd_timeout_q;
 
 endmodule
 

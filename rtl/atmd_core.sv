@@ -107,11 +107,14 @@ module atmd_core #(
   // ---------------------------------------------------------------------------
   logic [CfgBits-1:0] shadow, cfg_q;
   logic               commit, restart, load, shadow_valid;
+  logic               ctrl_restart;   // CTRL's RESTART; restart also on a watchdog recovery
+  logic               wd_recover;
+  logic        [23:0] wd_timeout;
   logic               commit_pending_q;  // COMMIT taken, not yet applied: the shadow locked
   logic [5:0]         rule_reason, reason_q, reason_now;
   logic [CfgWords-1:0] written;       // shadow words written since the last COMMIT / LOAD
   logic               shadow_rules_ok, incomplete, clear_written;
-  logic [16:0]        status_word;
+  logic [17:0]        status_word;
   logic [15:0]        engine_cycles;
   logic [31:0]        periods_q;
 
@@ -123,10 +126,11 @@ module atmd_core #(
     .bready_i(s_axil_bready_i), .araddr_i(s_axil_araddr_i), .arvalid_i(s_axil_arvalid_i),
     .arready_o(s_axil_arready_o), .rdata_o(s_axil_rdata_o), .rresp_o(s_axil_rresp_o),
     .rvalid_o(s_axil_rvalid_o), .rready_i(s_axil_rready_i),
-    .shadow_o(shadow), .commit_o(commit), .restart_o(restart), .load_o(load),
+    .shadow_o(shadow), .commit_o(commit), .restart_o(ctrl_restart), .load_o(load),
     .shadow_lock_i(commit || commit_pending_q), .status_i(status_word), .fe_i(fe_o), .period_i(period_o), .gp_i(gp_o), .gv_i(gv_o),
     .beta_i(beta_o), .cycles_i(engine_cycles), .periods_i(periods_q), .overruns_i(overruns_q),
-    .written_o(written), .clear_written_i(clear_written), .reason_i(reason_q)
+    .written_o(written), .clear_written_i(clear_written), .reason_i(reason_q),
+    .wd_timeout_o(wd_timeout)
   );
 
   // The shadow may be applied: every range rule holds and no two-word
@@ -157,6 +161,19 @@ module atmd_core #(
     assign strobe_s = strobe_i;
   end
   assign strobe_edge = strobe_s && !strobe_q;
+
+  // Strobe watchdog: armed by a sample, it trips when no sample has been
+  // taken for WATCHDOG clocks (0: off). Tripped, it steps the DAC code to 0
+  // (every 256 clocks by 1/64 of the code it held, at least 1; valid_o with
+  // each step) and sets STATUS.strobe_watchdog (until a CTRL RESTART). The
+  // first strobe edge after that restarts the datapath, as RESTART does,
+  // instead of being taken: the core resumes from the safe state.
+  logic        wd_armed_q, wd_trip_q, wd_seen_q, wd_step;
+  logic [23:0] wd_count_q;
+  logic [15:0] wd_dec_q;  // the step, |code at the trip| / 64, at least 1
+  assign wd_recover = strobe_edge && wd_trip_q;
+  assign restart = ctrl_restart || wd_recover;
+  assign wd_step = wd_trip_q && wd_count_q[7:0] == 8'd0 && dac_o != 16'sd0;
 
   logic               busy_q;
   logic signed [23:0] acc_tab_q, acc_abs_q, ref_q;
@@ -338,6 +355,10 @@ module atmd_core #(
       overrun_q <= 1'b0;
       overruns_q <= '0;
       cancelled_q <= 1'b0;
+      wd_armed_q <= 1'b0;
+      wd_trip_q <= 1'b0;
+      wd_seen_q <= 1'b0;
+      wd_count_q <= '0;
       acc_tab_q <= '0;
       acc_abs_q <= '0;
       ref_q <= '0;
@@ -360,7 +381,19 @@ module atmd_core #(
       end
       if (commit) cancelled_q <= 1'b0;
       if (commit) commit_pending_q <= 1'b1;
+      if (wd_count_q != 24'hffffff) wd_count_q <= wd_count_q + 24'd1;
+      if (sample) begin
+        wd_count_q <= '0;
+        wd_armed_q <= 1'b1;
+      end else if (wd_armed_q && !wd_trip_q && wd_timeout != '0 && wd_count_q >= wd_timeout) begin
+        wd_trip_q <= 1'b1;
+        wd_seen_q <= 1'b1;
+        wd_count_q <= '0;
+      end
+      if (ctrl_restart) wd_seen_q <= 1'b0;
       if (restart) begin
+        wd_armed_q <= 1'b0;
+        wd_trip_q <= 1'b0;
         busy_q <= 1'b0;  // a sample in flight is dropped
         overrun_q <= 1'b0;
         // A pending COMMIT dropped by a plain RESTART is reported; with
@@ -462,6 +495,15 @@ module atmd_core #(
       valid_o <= 1'b0;
       dac_o <= '0;
       active_o <= 1'b0;
+    end else if (wd_trip_q) begin
+      // Strobes stopped: the DAC stepped to 0 (a sample in flight finishes
+      // first; its outputs are not taken).
+      valid_o <= wd_step;
+      if (wd_step) begin
+        if (dac_o > 16'sd0) dac_o <= (dac_o > $signed(wd_dec_q)) ? dac_o - $signed(wd_dec_q) : '0;
+        else dac_o <= (-dac_o > $signed(wd_dec_q)) ? dac_o + $signed(wd_dec_q) : '0;
+      end
+      active_o <= 1'b0;
     end else begin
       valid_o <= fp_done;
       // The fast path's outputs at its done, the rest at the update.
@@ -501,9 +543,18 @@ module atmd_core #(
   end
 
   // Idle (busy_o low, AXI quiet): clocks change no state; benches skip them.
-  assign busy_o = busy_q || update_q || eng_busy || boot_q || fp_busy || meter_busy;
+  // Besides these, only the watchdog's clock count changes on an idle clock.
+  assign busy_o = busy_q || update_q || eng_busy || boot_q || fp_busy || meter_busy ||
+                  (wd_trip_q && dac_o != 16'sd0);
 
-  assign status_word = {cancelled_q, overrun_q, sensor_fault_o, sensor_stuck_o, act_clamped_q, countdown_q != 3'd0, commit_pending_q, eng_busy, window_on_o,
+  // The watchdog's step, from the code held when it trips.
+  logic [15:0] dac_mag;
+  assign dac_mag = dac_o[15] ? -dac_o : dac_o;
+  always_ff @(posedge clk_i) begin
+    if (!wd_trip_q) wd_dec_q <= (dac_mag >> 6) == 16'd0 ? 16'd1 : dac_mag >> 6;
+  end
+
+  assign status_word = {wd_seen_q, cancelled_q, overrun_q, sensor_fault_o, sensor_stuck_o, act_clamped_q, countdown_q != 3'd0, commit_pending_q, eng_busy, window_on_o,
                         math_error_o, config_rejected_o, fe_valid_o, ref_lost_o, adc_clip_o,
                         dac_saturated_o, limited_o, active_o};
 

@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "Vatmd_core_sync.h"
+#include "atmd_core.hpp"
 #include "host/pack_config.hpp"
 #include "host/register_map.hpp"
 #include "rtl_core.hpp"
@@ -244,6 +245,74 @@ TEST(RtlPins, AHalfWrittenTwoWordFieldIsRejected) {
   EXPECT_EQ(core.axi_write(kRegCtrl, atmd_hls::kCtrlCommit), 0);
   core.step(0, 0, 0, row);
   EXPECT_EQ(core.axi_read(reason), 63u);
+}
+
+// Strobes stop for 10 ms with the output on: after WATCHDOG (4 000) clocks
+// the DAC is stepped to 0 and STATUS.strobe_watchdog set; when strobes
+// return, the first edge restarts the datapath and the core runs on bit
+// for bit as an HLS core restarted there.
+TEST(RtlPins, StrobesStoppingTripTheWatchdogAndTheCoreResumesFromTheSafeState) {
+  RtlCore core(RtlCore::Pacing::Real);
+  const atmd_hls::CoreConfig& cfg = rig_config();
+  core.power_on(cfg);
+  atmd_hls::VectorRow row{};
+  Drive d;
+  for (int n = 0; n < 40000 && row.v[atmd_hls::kDac] == 0; ++n) d.step(core, row);
+  for (int n = 0; n < 3000; ++n) d.step(core, row);
+  Vatmd_core& m = core.model();
+  const int held = static_cast<std::int16_t>(m.dac_o);
+  ASSERT_NE(held, 0);
+  const std::uint32_t wd = status_bit("strobe_watchdog");
+  EXPECT_EQ(core.axi_read(kRegStatus) & wd, 0u);
+  long clocks = 0, zero_at = -1, steps = 0, trip_at = -1;
+  int last = held;
+  bool monotone = true;
+  for (; clocks < 400000; ++clocks) {  // 10 ms at 40 MHz
+    core.tick();
+    const int code = static_cast<std::int16_t>(m.dac_o);
+    if (m.valid_o) ++steps;
+    if (trip_at < 0 && code != held) trip_at = clocks;
+    if (std::abs(code) > std::abs(last) || (code != 0 && (code > 0) != (held > 0)))
+      monotone = false;
+    last = code;
+    if (code == 0 && zero_at < 0) zero_at = clocks;
+  }
+  EXPECT_NEAR(trip_at, 4000 - 171, 10) << "4 000 clocks after the last sample";
+  EXPECT_GE(zero_at, 0);
+  EXPECT_LE(zero_at - trip_at, 65 * 256) << "at most 64 steps of 256 clocks";
+  EXPECT_TRUE(monotone);
+  EXPECT_GE(steps, 2);
+  EXPECT_EQ(m.active_o, 0);
+  EXPECT_NE(core.axi_read(kRegStatus) & wd, 0u);
+  // Strobes return: the first edge restarts, then samples as an HLS core
+  // restarted with the configuration in force.
+  m.strobe_i = 1;
+  m.eval();
+  core.tick();
+  m.strobe_i = 0;
+  m.eval();
+  for (int k = 0; k < 800; ++k) core.tick();
+  auto st = std::make_unique<atmd_hls::CoreState>();
+  atmd_hls::core_reset(cfg, *st);
+  long mismatches = 0, on = 0;
+  for (int n = 0; n < 30000; ++n) {
+    d.phase += 2 * M_PI * 50.0 * 20e-6;
+    const auto a = static_cast<std::int32_t>(std::lround(2e5 * std::sin(d.phase)));
+    const auto r = static_cast<std::int32_t>(std::lround(3e6 * std::sin(d.phase)));
+    core.step(a, -a, r, row);
+    atmd_hls::CoreInputs in{a, -a, r, false};
+    atmd_hls::CoreOutputs out{};
+    atmd_hls::CoreStatus status{};
+    atmd_hls::CoreTrace tr{};
+    atmd_hls::core_step(in, cfg, out, status, tr, *st);
+    mismatches += row.v[atmd_hls::kDac] != out.dac;
+    on += out.dac != 0;
+  }
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_GT(on, 1000) << "the output came back on";
+  EXPECT_NE(core.axi_read(kRegStatus) & wd, 0u) << "held until a CTRL RESTART";
+  core.restart();
+  EXPECT_EQ(core.axi_read(kRegStatus) & wd, 0u);
 }
 
 // StrobeSync = 1: the strobe through two flops, the ADC codes taken two

@@ -180,7 +180,7 @@ const std::vector<StatusRegister>& status_registers() {
       {"version", kRegVersion, 32, "uint", "register map version"},
       {"ctrl", kRegCtrl, 3, "bits",
        "write 1 COMMIT, 2 RESTART, 6 RESTART|LOAD (0: nothing; others SLVERR); reads 0"},
-      {"status", kRegStatus, 17, "bits", "flags, see below"},
+      {"status", kRegStatus, 18, "bits", "flags, see below"},
       {"fe", 0x010, 40, "Q8.32", "measured frequency [Hz] (low word, then high word at +4)"},
       {"period", 0x018, 48, "Q16.32", "averaged period [samples]"},
       {"g_p", 0x020, 48, "Q8.40", "realized primary gain in force"},
@@ -193,6 +193,9 @@ const std::vector<StatusRegister>& status_registers() {
       {"config_reject_reason", 0x044, 6, "uint",
        "why the last COMMIT or LOAD was rejected: 0 none, 1..N the first failing range rule "
        "(table below), 63 a two-word field with only one word written since the last COMMIT"},
+      {"watchdog", 0x048, 24, "uint",
+       "read/write: strobe watchdog timeout [clocks], 4000 after reset, 0 off; not part of the "
+       "configuration"},
   };
   return r;
 }
@@ -217,6 +220,8 @@ const std::vector<std::pair<const char*, const char*> >& status_bits() {
       {"sensor_fault", "clip or stuck, or held after one: the window is closed"},
       {"strobe_overrun", "a strobe came while a sample was in flight (until RESTART)"},
       {"commit_cancelled", "a RESTART dropped a pending COMMIT (until the next COMMIT)"},
+      {"strobe_watchdog",
+       "no sample for WATCHDOG clocks: the DAC was stepped to 0 (until a CTRL RESTART)"},
   };
   return b;
 }

@@ -20,6 +20,7 @@ localparam logic [11:0] RegEngineCyclesAddr = 12'h038;
 localparam logic [11:0] RegPeriodsAddr = 12'h03c;
 localparam logic [11:0] RegStrobeOverrunsAddr = 12'h040;
 localparam logic [11:0] RegConfigRejectReasonAddr = 12'h044;
+localparam logic [11:0] RegWatchdogAddr = 12'h048;
 localparam logic [11:0] RegConfigBase = 12'h100;
 localparam int CfgWords = 78;
 localparam int CfgBits = 32 * CfgWords;

@@ -19,6 +19,7 @@
 #define ATMD_REG_PERIODS 0x03cu /* control periods since reset (wraps) */
 #define ATMD_REG_STROBE_OVERRUNS 0x040u /* strobe edges while a sample was in flight (not taken; saturating) */
 #define ATMD_REG_CONFIG_REJECT_REASON 0x044u /* why the last COMMIT or LOAD was rejected: 0 none, 1..N the first failing range rule (table below), 63 a two-word field with only one word written since the last COMMIT */
+#define ATMD_REG_WATCHDOG 0x048u /* read/write: strobe watchdog timeout [clocks], 4000 after reset, 0 off; not part of the configuration */
 
 #define ATMD_CTRL_COMMIT 0x1u
 #define ATMD_CTRL_RESTART 0x2u
@@ -41,6 +42,7 @@
 #define ATMD_STATUS_SENSOR_FAULT (1u << 14) /* clip or stuck, or held after one: the window is closed */
 #define ATMD_STATUS_STROBE_OVERRUN (1u << 15) /* a strobe came while a sample was in flight (until RESTART) */
 #define ATMD_STATUS_COMMIT_CANCELLED (1u << 16) /* a RESTART dropped a pending COMMIT (until the next COMMIT) */
+#define ATMD_STATUS_STROBE_WATCHDOG (1u << 17) /* no sample for WATCHDOG clocks: the DAC was stepped to 0 (until a CTRL RESTART) */
 
 #define ATMD_CONFIG_BASE 0x100u
 #define ATMD_CONFIG_WORDS 78u
