@@ -286,6 +286,39 @@ module atmd_axil_regs #(
   assign written_o = written_q;
   assign wd_timeout_o = wd_timeout_q;
 
+`ifdef FORMAL
+  // Properties, proved by induction (scripts/formal.sh), for any master:
+  // BVALID with BRESP, and RVALID with RDATA and RRESP, hold until their
+  // READY; no response and no READY in reset. (The channel stages'
+  // own properties are in atmd_axil_skid.sv.)
+  logic f_past_q, f_prev_b_q, f_prev_r_q;
+  logic [1:0] f_prev_bresp_q, f_prev_rresp_q;
+  logic [31:0] f_prev_rdata_q;
+  initial f_past_q = 1'b0;
+  always_ff @(posedge clk_i) begin
+    f_past_q <= 1'b1;
+    f_prev_b_q <= rst_ni && bvalid_q && !bready_i;
+    f_prev_r_q <= rst_ni && rvalid_q && !rready_i;
+    f_prev_bresp_q <= bresp_q;
+    f_prev_rresp_q <= rresp_q;
+    f_prev_rdata_q <= rdata_q;
+  end
+  always_comb begin
+    if (f_past_q && rst_ni && f_prev_b_q) begin
+      assert (bvalid_q);
+      assert (bresp_q == f_prev_bresp_q);
+    end
+    if (f_past_q && rst_ni && f_prev_r_q) begin
+      assert (rvalid_q);
+      assert (rdata_q == f_prev_rdata_q);
+      assert (rresp_q == f_prev_rresp_q);
+    end
+    if (!rst_ni) begin
+      assert (!bvalid_q && !rvalid_q);
+    end
+  end
+`endif
+
 endmodule
 
 `default_nettype wire

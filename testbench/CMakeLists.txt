@@ -121,6 +121,11 @@ if(YOSYS)
   add_test(NAME RtlYosys.ElaboratesTheCore
            COMMAND ${YOSYS} -q -p "read_verilog -sv -I${CMAKE_SOURCE_DIR}/rtl/generated ${ATMD_RTL_ALL_STR}; hierarchy -check -top atmd_core")
   set_tests_properties(RtlYosys.ElaboratesTheCore PROPERTIES LABELS rtl TIMEOUT 600)
+  # The AXI channel stage's properties by induction (the register block's
+  # proof takes minutes: scripts/formal.sh, outside CI).
+  add_test(NAME RtlFormal.AxilSkidProvenByInduction
+           COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/formal.sh skid)
+  set_tests_properties(RtlFormal.AxilSkidProvenByInduction PROPERTIES LABELS rtl TIMEOUT 300)
 endif()
 
 # The soak (scripts/soak.sh), not in CI: its own model, traced and -O3.

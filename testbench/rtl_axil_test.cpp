@@ -289,6 +289,65 @@ TEST(RtlAxil, BackToBackTransfersAtOnePerClock) {
   EXPECT_LE(clocks, n + 3) << "reads: one per clock";
 }
 
+// The passive checker RtlCore runs on every clock catches what it is for.
+struct FakeBus {
+  std::uint8_t rst_ni = 1;
+  std::uint8_t s_axil_awvalid_i = 0, s_axil_awready_o = 0, s_axil_wvalid_i = 0, s_axil_wready_o = 0,
+               s_axil_bvalid_o = 0, s_axil_bready_i = 1, s_axil_arvalid_i = 0, s_axil_arready_o = 0,
+               s_axil_rvalid_o = 0, s_axil_rready_i = 1, s_axil_bresp_o = 0, s_axil_rresp_o = 0,
+               s_axil_wstrb_i = 0xF;
+  std::uint16_t s_axil_awaddr_i = 0, s_axil_araddr_i = 0;
+  std::uint32_t s_axil_wdata_i = 0, s_axil_rdata_o = 0;
+};
+
+TEST(RtlAxil, ProtocolCheckerCatchesViolations) {
+  {  // a legal write: AW, then W, then B held two clocks
+    AxilChecker<FakeBus> c;
+    FakeBus b;
+    b.s_axil_awvalid_i = b.s_axil_awready_o = 1;
+    c.before_edge(b);
+    b.s_axil_awvalid_i = 0;
+    b.s_axil_wvalid_i = b.s_axil_wready_o = 1;
+    c.before_edge(b);
+    b.s_axil_wvalid_i = 0;
+    b.s_axil_bvalid_o = 1;
+    b.s_axil_bready_i = 0;
+    b.s_axil_bresp_o = 2;
+    c.before_edge(b);
+    b.s_axil_bready_i = 1;
+    EXPECT_NO_THROW(c.before_edge(b));
+  }
+  {
+    AxilChecker<FakeBus> c;
+    FakeBus b;
+    b.rst_ni = 0;
+    b.s_axil_arready_o = 1;
+    EXPECT_THROW(c.before_edge(b), std::runtime_error) << "READY in reset";
+  }
+  {
+    AxilChecker<FakeBus> c;
+    FakeBus b;
+    b.s_axil_awvalid_i = b.s_axil_awready_o = 1;
+    c.before_edge(b);
+    b.s_axil_awvalid_i = 0;
+    b.s_axil_bvalid_o = 1;
+    EXPECT_THROW(c.before_edge(b), std::runtime_error) << "B before W";
+  }
+  {
+    AxilChecker<FakeBus> c;
+    FakeBus b;
+    b.s_axil_arvalid_i = b.s_axil_arready_o = 1;
+    c.before_edge(b);
+    b.s_axil_arvalid_i = 0;
+    b.s_axil_rvalid_o = 1;
+    b.s_axil_rready_i = 0;
+    b.s_axil_rdata_o = 5;
+    c.before_edge(b);
+    b.s_axil_rdata_o = 6;
+    EXPECT_THROW(c.before_edge(b), std::runtime_error) << "RDATA changed under backpressure";
+  }
+}
+
 // The randomized master over a running core (a strobe every 800 clocks),
 // with power-on resets in mid-transaction every 400 periods.
 TEST(RtlAxil, RandomMasterMillionTransfersNoProtocolViolation) {

@@ -61,6 +61,7 @@ void RtlCore::tick() {
   m_->eval();
   if (fst_) fst_->dump(ctx_->time());
   ctx_->timeInc(12);  // 12.5 ns half period at 40 MHz, in ns
+  checker_.before_edge(*m_);
   if (agent) agent_->before_edge(*m_);
   m_->clk_i = 1;
   m_->eval();

@@ -14,6 +14,7 @@
 
 #include "Vatmd_core.h"
 #include "axil_agent.hpp"
+#include "axil_checker.hpp"
 #include "core_config.hpp"
 #include "host/vector_format.hpp"
 
@@ -49,6 +50,8 @@ class RtlCore {
   // Clocks from the strobe's sampling edge to valid_o, last period.
   [[nodiscard]] int latency_clocks() const { return latency_; }
   [[nodiscard]] std::uint64_t clocks() const { return clocks_; }
+  // Bus responses the protocol checker has seen (it runs on every clock).
+  [[nodiscard]] long axi_transfers() const { return checker_.transfers(); }
   Vatmd_core& model() { return *m_; }
   // Background bus traffic (testbench/axil_agent.hpp) on every clock, set
   // aside (drained, then paused) while the harness makes its own transfers;
@@ -77,6 +80,7 @@ class RtlCore {
   int period_clocks_ = 0;  // clocks spent in the current period so far
   int latency_ = 0;
   AxilAgent<Vatmd_core>* agent_ = nullptr;
+  AxilChecker<Vatmd_core> checker_;  // every clock; throws on a violation
   bool agent_paused_ = false;
 };
 

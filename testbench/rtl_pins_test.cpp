@@ -106,8 +106,10 @@ TEST(RtlPins, ResetIsReleasedSynchronouslyTwoClocksLater) {
     ++low;
   }
   EXPECT_EQ(low, 3) << "two synchronizer clocks, then READY's register";
+  core.tick();  // the handshake
   m.s_axil_arvalid_i = 0;
   m.eval();
+  for (int k = 0; k < 3; ++k) core.tick();
 }
 
 // Strobe held high for `high` clocks; returns the valid_o pulses seen over
