@@ -1,9 +1,12 @@
 // The fixed-point core in the closed loop, through the exact DAC/ADC boundary
 // (issue: HLS core): >= 60 dB at fe at every 0.5 Hz from 45 to 55 Hz for
-// relative and absolute measurement, and within 2 dB of the float controller.
+// relative and absolute measurement, and within 0.3 dB of the float
+// controller (measured: 0.25 dB relative, 0.08 dB absolute, at worst).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "analysis/steady_state.hpp"
 #include "host/hls_controller_port.hpp"
@@ -23,7 +26,7 @@ const std::vector<double>& characterized_beta() {
 
 class HlsAttenuation : public ::testing::TestWithParam<Measurement> {};
 
-TEST_P(HlsAttenuation, AtLeast60dBAndWithin2dBOfTheFloatController) {
+TEST_P(HlsAttenuation, AtLeast60dBAndWithinAThirdOfADecibelOfTheFloatController) {
   LoopSetup s;
   s.controller.measurement = GetParam();
   s.controller.beta_poly = characterized_beta();
@@ -32,12 +35,16 @@ TEST_P(HlsAttenuation, AtLeast60dBAndWithin2dBOfTheFloatController) {
     return std::make_unique<atmd_hls::HlsControllerPort>(c);
   });
   const auto flt = attenuation_table(s, freqs, {});
+  double worst = 0;
   for (size_t i = 0; i < freqs.size(); ++i) {
+    worst = std::max(worst, std::abs(hls[i].att_db - flt[i].att_db));
+    std::printf("%5.1f Hz: HLS %6.1f dB, float %6.1f dB\n", freqs[i], hls[i].att_db, flt[i].att_db);
     EXPECT_GE(hls[i].att_db, 60.0) << freqs[i];
-    EXPECT_NEAR(hls[i].att_db, flt[i].att_db, 2.0) << freqs[i];
+    EXPECT_NEAR(hls[i].att_db, flt[i].att_db, 0.3) << freqs[i];
     EXPECT_LE(hls[i].active.i_peak, 1.0) << freqs[i];
     EXPECT_EQ(hls[i].active.limited_periods, 0) << freqs[i];
   }
+  std::printf("largest HLS-float difference %.2f dB\n", worst);
 }
 
 INSTANTIATE_TEST_SUITE_P(Measurements, HlsAttenuation,
