@@ -15,6 +15,7 @@
 #include "rtl_core.hpp"
 #include "sim/loop_setup.hpp"
 #include "verilated.h"
+#include "verilator_harness.hpp"
 
 namespace atmd_tb {
 namespace {
@@ -322,22 +323,10 @@ TEST(RtlPins, StrobesStoppingTripTheWatchdogAndTheCoreResumesFromTheSafeState) {
 TEST(RtlPins, SynchronizedStrobeBuild) {
   auto ctx = std::make_unique<VerilatedContext>();
   Vatmd_core_sync m(ctx.get());
-  auto tick = [&] {
-    m.clk_i = 0;
-    m.eval();
-    m.clk_i = 1;
-    m.eval();
-  };
+  auto tick = [&] { atmd_tb::clock(m); };
   m.s_axil_awvalid_i = m.s_axil_wvalid_i = m.s_axil_arvalid_i = 0;
   m.s_axil_bready_i = m.s_axil_rready_i = 1;
-  m.strobe_i = 0;
-  m.clk_i = 0;
-  m.rst_ni = 1;
-  m.eval();
-  m.rst_ni = 0;
-  m.eval();
-  m.rst_ni = 1;
-  m.eval();
+  atmd_tb::reset(m);
   for (int k = 0; k < 4000; ++k) tick();
   int latency = -1, valid = 0;
   for (int k = 0; k < 1500; ++k) {
