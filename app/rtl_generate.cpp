@@ -41,7 +41,7 @@ int run_rtl_generate(const std::string& root) {
   const struct {
     const char* name;
     std::string text;
-  } files[] = {{"atmd_regmap.svh", atmd_hls::regmap_svh()},
+  } files[] = {{"atmd_pkg.sv", atmd_hls::rtl_package_sv()},
                {"atmd_regmap_defines.svh", atmd_hls::regmap_defines_svh()},
                {"atmd_regs.h", atmd_hls::regmap_c_header()},
                {"atmd_coefficient_program.svh", atmd_hls::coefficient_rom_sv()},

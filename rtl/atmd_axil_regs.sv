@@ -1,4 +1,4 @@
-// AXI4-Lite slave with the core's register map (rtl/generated/atmd_regmap.svh,
+// AXI4-Lite slave with the core's register map (rtl/generated/atmd_pkg.sv,
 // generated from hls/host/register_map.cpp): the shadow configuration, the
 // CTRL command bits and the read-only status and trace registers.
 //
@@ -71,24 +71,23 @@ module atmd_axil_regs #(
   output logic [23:0]               wd_timeout_o  // the WATCHDOG register
 );
 
-  `include "atmd_regmap.svh"
 
   localparam logic [1:0] RespOkay = 2'b00, RespSlvErr = 2'b10;
 
-  logic [CfgBits-1:0] shadow_q;
+  logic [atmd_pkg::CfgBits-1:0] shadow_q;  // word k at bit 32 k
   logic               bvalid_q, rvalid_q;
   logic [1:0]         bresp_q, rresp_q;
   logic [31:0]        rdata_q;
   logic               commit_q, restart_q, load_q;
-  logic [CfgWords-1:0] written_q;
+  logic [atmd_pkg::CfgWords-1:0] written_q;
   logic [23:0]         wd_timeout_q;
 
   // Configuration word index of a word address, and whether it is one.
   function automatic logic [9:0] cfg_word(input logic [11:2] word_addr);
-    cfg_word = word_addr - RegConfigBase[11:2];
+    cfg_word = word_addr - atmd_pkg::RegConfigBase[11:2];
   endfunction
   function automatic logic is_cfg(input logic [11:2] word_addr);
-    is_cfg = word_addr >= RegConfigBase[11:2] && cfg_word(word_addr) < CfgWords[9:0];
+    is_cfg = word_addr >= atmd_pkg::RegConfigBase[11:2] && cfg_word(word_addr) < atmd_pkg::CfgWords[9:0];
   endfunction
 
   // ---------------------------------------------------------------------------
@@ -116,7 +115,7 @@ module atmd_axil_regs #(
   );
 
   assign do_write = aw_valid && w_valid && (!bvalid_q || bready_i);
-  localparam int CfgIdxW = $clog2(CfgWords);
+  localparam int CfgIdxW = $clog2(atmd_pkg::CfgWords);
   // Only the index of a configuration word is used (is_cfg checked).
   /* verilator lint_off UNUSEDSIGNAL */
   logic [9:0] aw_cfg_word;
@@ -126,21 +125,45 @@ module atmd_axil_regs #(
   assign aw_cfg_idx = aw_cfg_word[CfgIdxW-1:0];
   assign do_read  = ar_valid && (!rvalid_q || rready_i);
 
-  logic [31:0] wmask;
-  always_comb begin
-    for (int k = 0; k < 4; k++) wmask[8*k +: 8] = {8{w_strb[k]}};
+  // The shadow's write: per word and byte lane a decoded enable, so each bit
+  // is a flop with a clock enable fed from WDATA (a part-select at a
+  // variable offset of the 2 496-bit vector would synthesize as a shifter
+  // over all of it). The loop is inside the write's branch: a simulator
+  // runs it on a write only, not every clock.
+  logic shadow_we;
+  assign shadow_we = do_write && is_cfg(aw_word) && !shadow_lock_i;
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      shadow_q <= atmd_pkg::CfgReset;
+    end else if (shadow_we) begin
+      for (int j = 0; j < 4 * atmd_pkg::CfgWords; j++) begin
+        if (aw_cfg_idx == CfgIdxW'(j / 4) && w_strb[j%4]) begin
+          shadow_q[8*j +: 8] <= w_data[8*(j%4) +: 8] & atmd_pkg::CfgMask[8*j +: 8];
+        end
+      end
+    end
   end
+
+  // A shadow word: a one-hot select (index k in range: is_cfg checked).
+  // Static and reading shadow_q in place: Icarus 11 corrupts unrelated
+  // state when this loop runs in an automatic function (seen as X in the
+  // engine's results), and a copy of the 2 496-bit vector per call is waste.
+  function logic [31:0] shadow_word(input logic [CfgIdxW-1:0] k);
+    shadow_word = 32'd0;
+    for (int w = 0; w < atmd_pkg::CfgWords; w++) begin
+      shadow_word |= shadow_q[32*w +: 32] & {32{k == CfgIdxW'(w)}};
+    end
+  endfunction
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      shadow_q <= CfgReset;
       bvalid_q <= 1'b0;
       bresp_q <= RespOkay;
       commit_q <= 1'b0;
       restart_q <= 1'b0;
       load_q <= 1'b0;
       written_q <= '0;
-      wd_timeout_q <= 24'd4000;  // five periods at 40 MHz and 50 kHz
+      wd_timeout_q <= atmd_pkg::WatchdogDefault;
     end else begin
       if (clear_written_i) written_q <= '0;
       commit_q <= 1'b0;
@@ -154,14 +177,11 @@ module atmd_axil_regs #(
           bresp_q <= RespSlvErr;
         end else if (is_cfg(aw_word)) begin
           if (w_strb != 4'd0) written_q[aw_cfg_idx] <= 1'b1;
-          shadow_q[32*cfg_word(aw_word) +: 32] <=
-              (shadow_q[32*cfg_word(aw_word) +: 32] & ~wmask) |
-              (w_data & wmask & CfgMask[32*cfg_word(aw_word) +: 32]);
-        end else if (aw_word == RegWatchdogAddr[11:2]) begin
+        end else if (aw_word == atmd_pkg::RegWatchdogAddr[11:2]) begin
           for (int k = 0; k < 3; k++) begin
             if (w_strb[k]) wd_timeout_q[8*k +: 8] <= w_data[8*k +: 8];
           end
-        end else if (aw_word == RegCtrlAddr[11:2]) begin
+        end else if (aw_word == atmd_pkg::RegCtrlAddr[11:2]) begin
           // Commands: COMMIT (1), RESTART (2), RESTART | LOAD (6), none (0);
           // any other combination (LOAD alone, COMMIT with RESTART) is
           // refused with SLVERR and does nothing.
@@ -191,6 +211,14 @@ module atmd_axil_regs #(
   logic [31:0] snap_d;        // its high word
   logic        snap_hit;
 
+  // The shadow word read (is_cfg checked: the index is in range).
+  logic [CfgIdxW-1:0] ar_cfg_idx;
+  /* verilator lint_off UNUSEDSIGNAL */
+  logic [9:0]         ar_cfg_word;  // only its index bits
+  /* verilator lint_on UNUSEDSIGNAL */
+  assign ar_cfg_word = cfg_word(ar_word);
+  assign ar_cfg_idx = ar_cfg_word[CfgIdxW-1:0];
+
   logic [31:0] rd;
   logic        rd_ok;
   logic [11:0] ar_addr;
@@ -202,47 +230,47 @@ module atmd_axil_regs #(
     snap_take = 1'b1;
     snap_d = 32'd0;
     if (is_cfg(ar_word)) begin
-      rd = shadow_q[32*cfg_word(ar_word) +: 32];
+      rd = 32'd0;  // taken from shadow_word at the transfer
       snap_take = 1'b0;
     end else begin
       case (ar_addr)
-        RegFeAddr: begin
+        atmd_pkg::RegFeAddr: begin
           rd = fe_i[31:0];
           snap_d = {{24{fe_i[39]}}, fe_i[39:32]};
         end
-        RegPeriodAddr: begin
+        atmd_pkg::RegPeriodAddr: begin
           rd = period_i[31:0];
           snap_d = {{16{period_i[47]}}, period_i[47:32]};
         end
-        RegGPAddr: begin
+        atmd_pkg::RegGPAddr: begin
           rd = gp_i[31:0];
           snap_d = {{16{gp_i[47]}}, gp_i[47:32]};
         end
-        RegGVAddr: begin
+        atmd_pkg::RegGVAddr: begin
           rd = gv_i[31:0];
           snap_d = {{16{gv_i[47]}}, gv_i[47:32]};
         end
-        RegBetaAddr: begin
+        atmd_pkg::RegBetaAddr: begin
           rd = beta_i[31:0];
           snap_d = beta_i[63:32];
         end
         default: begin
           snap_take = 1'b0;
           case (ar_addr)
-            RegIdAddr: rd = RegIdValue;
-            RegVersionAddr: rd = RegmapVersion[31:0];
-            RegCtrlAddr: rd = 32'd0;
-            RegStatusAddr: rd = {14'd0, status_i};
-            RegFeAddr + 12'h4: rd = snap_hit ? snap_q : {{24{fe_i[39]}}, fe_i[39:32]};
-            RegPeriodAddr + 12'h4: rd = snap_hit ? snap_q : {{16{period_i[47]}}, period_i[47:32]};
-            RegGPAddr + 12'h4: rd = snap_hit ? snap_q : {{16{gp_i[47]}}, gp_i[47:32]};
-            RegGVAddr + 12'h4: rd = snap_hit ? snap_q : {{16{gv_i[47]}}, gv_i[47:32]};
-            RegBetaAddr + 12'h4: rd = snap_hit ? snap_q : beta_i[63:32];
-            RegEngineCyclesAddr: rd = {16'd0, cycles_i};
-            RegPeriodsAddr: rd = periods_i;
-            RegStrobeOverrunsAddr: rd = {16'd0, overruns_i};
-            RegConfigRejectReasonAddr: rd = {26'd0, reason_i};
-            RegWatchdogAddr: rd = {8'd0, wd_timeout_q};
+            atmd_pkg::RegIdAddr: rd = atmd_pkg::RegIdValue;
+            atmd_pkg::RegVersionAddr: rd = atmd_pkg::RegmapVersion[31:0];
+            atmd_pkg::RegCtrlAddr: rd = 32'd0;
+            atmd_pkg::RegStatusAddr: rd = {14'd0, status_i};
+            atmd_pkg::RegFeAddr + 12'h4: rd = snap_hit ? snap_q : {{24{fe_i[39]}}, fe_i[39:32]};
+            atmd_pkg::RegPeriodAddr + 12'h4: rd = snap_hit ? snap_q : {{16{period_i[47]}}, period_i[47:32]};
+            atmd_pkg::RegGPAddr + 12'h4: rd = snap_hit ? snap_q : {{16{gp_i[47]}}, gp_i[47:32]};
+            atmd_pkg::RegGVAddr + 12'h4: rd = snap_hit ? snap_q : {{16{gv_i[47]}}, gv_i[47:32]};
+            atmd_pkg::RegBetaAddr + 12'h4: rd = snap_hit ? snap_q : beta_i[63:32];
+            atmd_pkg::RegEngineCyclesAddr: rd = {16'd0, cycles_i};
+            atmd_pkg::RegPeriodsAddr: rd = periods_i;
+            atmd_pkg::RegStrobeOverrunsAddr: rd = {16'd0, overruns_i};
+            atmd_pkg::RegConfigRejectReasonAddr: rd = {26'd0, reason_i};
+            atmd_pkg::RegWatchdogAddr: rd = {8'd0, wd_timeout_q};
             default: rd_ok = 1'b0;
           endcase
         end
@@ -262,7 +290,9 @@ module atmd_axil_regs #(
       if (rvalid_q && rready_i) rvalid_q <= 1'b0;
       if (do_read) begin
         rvalid_q <= 1'b1;
-        rdata_q <= rd;
+        // The word select here, in the transfer's branch: a simulator runs
+        // its loop on a read only.
+        rdata_q <= is_cfg(ar_word) ? shadow_word(ar_cfg_idx) : rd;
         rresp_q <= rd_ok ? RespOkay : RespSlvErr;
         // Any other read ends a snapshot: it belongs to the next read only.
         snap_valid_q <= snap_take;
@@ -276,10 +306,10 @@ module atmd_axil_regs #(
 
   assign bvalid_o  = bvalid_q;
   assign bresp_o   = bresp_q;
+  assign shadow_o  = shadow_q;
   assign rvalid_o  = rvalid_q;
   assign rdata_o   = rdata_q;
   assign rresp_o   = rresp_q;
-  assign shadow_o  = shadow_q;
   assign commit_o  = commit_q;
   assign restart_o = restart_q;
   assign load_o    = load_q;

@@ -41,41 +41,25 @@ module atmd_coefficient_engine (
   output logic                      math_error_o
 );
 
-  `include "atmd_regmap.svh"
   `include "atmd_coefficient_program.svh"
 
-  localparam int MaxCycles = 3000;  // hls: kEngineMaxCycles
-  localparam int RecipClocks = 48;  // hls: kEngineRecipClocks (atmd_reciprocal, start to done)
-  localparam int Scratch = 80;
+  localparam int MaxCycles = atmd_pkg::EngineMaxCycles;
+  localparam int RecipClocks = atmd_pkg::EngineRecipClocks;  // atmd_reciprocal, start to done
+  localparam int Scratch = atmd_pkg::EngineScratch;
+  localparam logic [6:0] FirstInput = 7'(atmd_pkg::EngineFirstInput);
+  localparam logic [6:0] FirstScratch = 7'(atmd_pkg::EngineFirstScratch);
 
-  localparam logic [3:0] OpMul = 4'd0, OpRecip = 4'd1, OpRecipSigned = 4'd2, OpQuant = 4'd3,
-                         OpBranchGt = 4'd4, OpBranchLe = 4'd5, OpBranchCfg = 4'd6, OpJump = 4'd7,
-                         OpHalt = 4'd8;
-  localparam logic [2:0] ModeWrite = 3'd0, ModeLoad = 3'd1, ModeLoadNeg = 3'd2, ModeAdd = 3'd3,
-                         ModeSub = 3'd4, ModeStoreAdd = 3'd5;  // 6: store-sub
+  localparam logic signed [63:0] Max64 = {1'b0, {63{1'b1}}};
+  localparam logic signed [63:0] Min64 = {1'b1, 63'd0};
 
-  localparam logic signed [127:0] Max64 = (128'sd1 <<< 63) - 128'sd1;
-  localparam logic signed [127:0] Min64 = -(128'sd1 <<< 63);
-
-  // Saturate a wide signed value to 64 bits.
-  function automatic logic signed [63:0] sat64(input logic signed [127:0] x);
-    if (x > Max64) sat64 = Max64[63:0];
-    else if (x < Min64) sat64 = Min64[63:0];
-    else sat64 = x[63:0];
-  endfunction
-
-  // Round half up to w fraction bits fewer and saturate to n bits, result
-  // sign-extended to 128 bits (the AP_RND, AP_SAT assignment).
-  function automatic logic signed [127:0] round_sat(input logic signed [127:0] x,
-                                                    input int drop,
-                                                    input int n);
-    logic signed [127:0] r, hi, lo;
-    r = (x + (128'sd1 <<< (drop - 1))) >>> drop;
-    hi = (128'sd1 <<< (n - 1)) - 128'sd1;
-    lo = -(128'sd1 <<< (n - 1));
-    if (r > hi) round_sat = hi;
-    else if (r < lo) round_sat = lo;
-    else round_sat = r;
+  // Roundings and saturations at the widths they need. Round half up at bit
+  // d of x is ((x >>> (d - 1)) + 1) >>> 1 (adding 2^(d-1) carries only into
+  // the bits at and above d - 1), so each adder spans the bits it keeps;
+  // saturating an m-bit value to n bits is a check that bits m-1 .. n-1
+  // agree. The same results as the HLS AP_RND, AP_SAT assignments, without
+  // the 128-bit adders and comparators the plain expressions would build.
+  function automatic logic signed [63:0] neg_sat64(input logic signed [63:0] x);
+    neg_sat64 = (x == Min64) ? Max64 : -x;
   endfunction
 
   logic                 running_q;
@@ -106,23 +90,26 @@ module atmd_coefficient_engine (
                                                  input logic [`ATMD_CFG_BITS-1:0] cfg,
                                                  input logic [39:0] fe);
     logic [6:0] ki;
-    ki = k - 7'd16;
-    if (k < 7'd16) operand = engine_constant(k[3:0]);
-    else if (k < 7'd48) operand = engine_input(ki[4:0], cfg, fe);
+    ki = k - FirstInput;
+    if (k < FirstInput) operand = engine_constant(k[3:0]);
+    else if (k < FirstScratch) operand = engine_input(ki[4:0], cfg, fe);
     else operand = scratch;
   endfunction
 
   logic signed [63:0] a, b;
   logic [6:0] ra, rb;
   always_comb begin
-    ra = ia - 7'd48;
-    rb = ib - 7'd48;
+    ra = ia - FirstScratch;
+    rb = ib - FirstScratch;
   end
   assign a = operand(ia, regs_q[ra], cfg_i, fe_q);
   assign b = operand(ib, regs_q[rb], cfg_i, fe_q);
 
   // Datapath
-  logic signed [127:0] prod, p1w, pw, qcoef, qpole;
+  /* verilator lint_off UNUSEDSIGNAL */
+  logic signed [127:0] prod;  // the roundings take bits 40 and up
+  /* verilator lint_on UNUSEDSIGNAL */
+  logic signed [63:0]  qcoef, qpole;
   logic signed [63:0]  p;
   logic signed [71:0]  p72, acc_d, sum;
   logic signed [63:0]  store, wdata;
@@ -132,15 +119,15 @@ module atmd_coefficient_engine (
 
   // The reciprocal's input apart from the block that uses its output.
   always_comb begin
-    recip_neg = (op == OpRecipSigned) && a[63];
-    recip_x = recip_neg ? sat64(-{{64{a[63]}}, a}) : a;
+    recip_neg = (op == atmd_pkg::EngineOpRecipSigned) && a[63];
+    recip_x = recip_neg ? neg_sat64(a) : a;
   end
 
   // The reciprocal instruction: started at its first clock, the engine
   // stalled until its done (rec_wait_q: started, not yet done).
   logic is_recip, rec_start, rec_done, rec_wait_q, stall, cut;
   logic [15:0] cost;
-  assign is_recip = op == OpRecip || op == OpRecipSigned;
+  assign is_recip = op == atmd_pkg::EngineOpRecip || op == atmd_pkg::EngineOpRecipSigned;
   assign rec_start = running_q && is_recip && !rec_wait_q && !start_i && !cut;
   assign stall = is_recip && !rec_done;
   /* verilator lint_off PINCONNECTEMPTY */
@@ -150,31 +137,56 @@ module atmd_coefficient_engine (
   );
   /* verilator lint_on PINCONNECTEMPTY */
 
+  // Product roundings (|prod| <= 2^126): to Q20.44 (drop 44, 64 b), to
+  // Q2.38 (drop 50, 40 b) and to Q1.47 by way of Q8.40 as the HLS model
+  // (drop 41, 48 b; then drop 3).
+  /* verilator lint_off UNUSEDSIGNAL */
+  // Bit 0 of each sum is the rounding bit, dropped; q48's two low bits are
+  // below the second rounding's half.
+  logic signed [84:0] t44;
+  logic signed [78:0] t50;
+  logic signed [87:0] t41;
+  logic signed [46:0] t3;
+  logic signed [83:0] r44;
+  logic signed [77:0] r50;
+  logic signed [86:0] r41;
+  logic signed [63:0] p1;
+  logic signed [39:0] q40;
+  logic signed [47:0] q48;
+  /* verilator lint_on UNUSEDSIGNAL */
   always_comb begin
     prod = a * b;  // exact: 64 x 64 signed, widened by the context (one DSP array, not 128 x 128)
-    p1w = round_sat(prod, 44, 64);
-    pw = neg ? -p1w : p1w;
-    p = sat64(pw);
+    t44 = prod[127:43] + 85'sd1;
+    r44 = t44[84:1];
+    p1 = (&r44[83:63] || !(|r44[83:63])) ? r44[63:0] : (r44[83] ? Min64 : Max64);
+    p = neg ? neg_sat64(p1) : p1;
     p72 = {{8{p[63]}}, p};
     // Quantize the exact product: Q2.38 (88 -> 38 fraction bits), back into
     // Q20.44 exactly; Q1.47 (88 -> 47), back into Q20.44 rounded half up.
-    qcoef = round_sat(prod, 50, 40) <<< 6;
-    qpole = round_sat(round_sat(prod, 41, 48), 3, 64);
+    t50 = prod[127:49] + 79'sd1;
+    r50 = t50[78:1];
+    q40 = (&r50[77:39] || !(|r50[77:39])) ? r50[39:0] : {r50[77], {39{!r50[77]}}};
+    qcoef = {{18{q40[39]}}, q40, 6'd0};
+    t41 = prod[127:40] + 88'sd1;
+    r41 = t41[87:1];
+    q48 = (&r41[86:47] || !(|r41[86:47])) ? r41[47:0] : {r41[86], {47{!r41[86]}}};
+    t3 = {q48[47], q48[47:2]} + 47'sd1;
+    qpole = {{18{t3[46]}}, t3[46:1]};
     recip_w = recip_neg ? -recip_y : recip_y;
 
     acc_d = acc_q;
-    sum = (mode == ModeStoreAdd) ? acc_q + p72 : acc_q - p72;
-    store = sat64({{56{sum[71]}}, sum});
+    sum = (mode == atmd_pkg::EngineModeStoreAdd) ? acc_q + p72 : acc_q - p72;
+    store = (&sum[71:63] || !(|sum[71:63])) ? sum[63:0] : (sum[71] ? Min64 : Max64);
     wdata = p;
     write = 1'b0;
     case (op)
-      OpMul: begin
+      atmd_pkg::EngineOpMul: begin
         case (mode)
-          ModeWrite: write = 1'b1;
-          ModeLoad: acc_d = p72;
-          ModeLoadNeg: acc_d = -p72;
-          ModeAdd: acc_d = acc_q + p72;
-          ModeSub: acc_d = acc_q - p72;
+          atmd_pkg::EngineModeWrite: write = 1'b1;
+          atmd_pkg::EngineModeLoad: acc_d = p72;
+          atmd_pkg::EngineModeLoadNeg: acc_d = -p72;
+          atmd_pkg::EngineModeAdd: acc_d = acc_q + p72;
+          atmd_pkg::EngineModeSub: acc_d = acc_q - p72;
           default: begin  // store-add, store-sub
             wdata = store;
             acc_d = {{8{store[63]}}, store};
@@ -182,12 +194,12 @@ module atmd_coefficient_engine (
           end
         endcase
       end
-      OpRecip, OpRecipSigned: begin
+      atmd_pkg::EngineOpRecip, atmd_pkg::EngineOpRecipSigned: begin
         wdata = recip_w;
         write = 1'b1;
       end
-      OpQuant: begin
-        wdata = (mode == 3'd0) ? qcoef[63:0] : qpole[63:0];
+      atmd_pkg::EngineOpQuant: begin
+        wdata = (mode == 3'd0) ? qcoef : qpole;
         write = 1'b1;
       end
       default: ;
@@ -197,10 +209,10 @@ module atmd_coefficient_engine (
   logic take;
   always_comb begin
     case (op)
-      OpBranchGt: take = a > b;
-      OpBranchLe: take = a <= b;
-      OpBranchCfg: take = engine_cfg_bit(ia[1:0], cfg_i) != neg;
-      OpJump: take = 1'b1;
+      atmd_pkg::EngineOpBranchGt: take = a > b;
+      atmd_pkg::EngineOpBranchLe: take = a <= b;
+      atmd_pkg::EngineOpBranchCfg: take = engine_cfg_bit(ia[1:0], cfg_i) != neg;
+      atmd_pkg::EngineOpJump: take = 1'b1;
       default: take = 1'b0;
     endcase
   end
@@ -241,7 +253,7 @@ module atmd_coefficient_engine (
       pc_q <= take ? target : pc_q + 9'd1;
       cycle_q <= cycle_q + 16'd1;
       if (is_recip && recip_bad) bad_q <= 1'b1;
-      if (op == OpHalt) begin
+      if (op == atmd_pkg::EngineOpHalt) begin
         running_q <= 1'b0;
         cycles_q <= cycle_q + 16'd1;
       end
@@ -251,47 +263,44 @@ module atmd_coefficient_engine (
   // Scratch registers, not reset: the program writes each before reading it
   // (tests/hls_coefficient_engine_test.cpp checks this on every run).
   always_ff @(posedge clk_i) begin
-    if (running_q && !start_i && !cut && !stall && write && op != OpHalt)
-      regs_q[dst - 7'd48] <= wdata;
+    if (running_q && !start_i && !cut && !stall && write && op != atmd_pkg::EngineOpHalt)
+      regs_q[dst - FirstScratch] <= wdata;
   end
 
   // Results: scratch 0..15 hold them (hls: engine::kOut*).
+  // The bits below each rounding's half are not needed (lint waived).
+  /* verilator lint_off UNUSEDSIGNAL */
   function automatic logic signed [39:0] to_q2_38(input logic [63:0] x);
-    logic signed [127:0] r;
-    r = round_sat({{64{x[63]}}, x}, 6, 40);
-    to_q2_38 = r[39:0];
+    logic signed [59:0] t;
+    t = $signed({x[63], x[63:5]}) + 60'sd1;
+    to_q2_38 = (&t[59:40] || !(|t[59:40])) ? t[40:1] : {t[59], {39{!t[59]}}};
   endfunction
   function automatic logic signed [47:0] to_q8_40(input logic [63:0] x);
-    logic signed [127:0] r;
-    r = round_sat({{64{x[63]}}, x}, 4, 48);
-    to_q8_40 = r[47:0];
+    logic signed [61:0] t;
+    t = $signed({x[63], x[63:3]}) + 62'sd1;
+    to_q8_40 = (&t[61:48] || !(|t[61:48])) ? t[48:1] : {t[61], {47{!t[61]}}};
   endfunction
+  /* verilator lint_on UNUSEDSIGNAL */
   // Q20.44 -> Q1.47: three more fraction bits, exact; saturated.
   function automatic logic signed [47:0] to_q1_47(input logic [63:0] x);
-    logic signed [127:0] r, hi, lo;
-    r = {{64{x[63]}}, x} <<< 3;
-    hi = (128'sd1 <<< 47) - 128'sd1;
-    lo = -(128'sd1 <<< 47);
-    if (r > hi) r = hi;
-    else if (r < lo) r = lo;
-    to_q1_47 = r[47:0];
+    to_q1_47 = (&x[63:44] || !(|x[63:44])) ? {x[44:0], 3'd0} : {x[63], {47{!x[63]}}};
   endfunction
 
   assign busy_o       = running_q;
   assign cycles_o     = cycles_q;
   assign fe_o         = fe_q;
-  assign b0_o         = to_q2_38(regs_q[1]);
-  assign a1_o         = to_q2_38(regs_q[4]);
-  assign a2_o         = to_q2_38(regs_q[5]);
-  assign pole_o       = to_q1_47(regs_q[6]);
-  assign gain_o       = to_q1_47(cfg_i[CfgTheta0Lsb +: 64]);
-  assign gamma_o      = regs_q[7];
-  assign alpha_o      = regs_q[8];
-  assign beta_o       = regs_q[10];
-  assign clamped_o    = $signed(regs_q[12]) > 64'sd0;
-  assign feasible_o   = $signed(regs_q[13]) > 64'sd0;
-  assign gp_o         = to_q8_40(regs_q[14]);
-  assign gv_o         = to_q8_40(regs_q[15]);
+  assign b0_o         = to_q2_38(regs_q[atmd_pkg::EngineOutB0]);
+  assign a1_o         = to_q2_38(regs_q[atmd_pkg::EngineOutA1]);
+  assign a2_o         = to_q2_38(regs_q[atmd_pkg::EngineOutA2]);
+  assign pole_o       = to_q1_47(regs_q[atmd_pkg::EngineOutPole]);
+  assign gain_o       = to_q1_47(cfg_i[atmd_pkg::CfgTheta0Lsb +: 64]);
+  assign gamma_o      = regs_q[atmd_pkg::EngineOutGamma];
+  assign alpha_o      = regs_q[atmd_pkg::EngineOutAlpha];
+  assign beta_o       = regs_q[atmd_pkg::EngineOutBeta];
+  assign clamped_o    = $signed(regs_q[atmd_pkg::EngineOutClamped]) > 64'sd0;
+  assign feasible_o   = $signed(regs_q[atmd_pkg::EngineOutFeasible]) > 64'sd0;
+  assign gp_o         = to_q8_40(regs_q[atmd_pkg::EngineOutGp]);
+  assign gv_o         = to_q8_40(regs_q[atmd_pkg::EngineOutGv]);
   assign math_error_o = bad_q;
 
 endmodule

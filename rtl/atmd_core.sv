@@ -93,28 +93,27 @@ module atmd_core #(
   output logic               window_on_o
 );
 
-  `include "atmd_regmap.svh"
 
   // Every flop below resets from rst_n: rst_ni asserted asynchronously,
   // released synchronously.
   logic rst_n;
   atmd_reset_sync u_reset_sync (.clk_i, .rst_ni, .rst_no(rst_n));
 
-  localparam logic [2:0] CoefficientLatency = 3'd4;  // hls: kCoefficientLatency
+  localparam logic [2:0] CoefficientLatency = atmd_pkg::CoefficientLatency;
 
   // ---------------------------------------------------------------------------
   // Registers and commands
   // ---------------------------------------------------------------------------
-  logic [CfgBits-1:0] shadow, cfg_q;
+  logic [atmd_pkg::CfgBits-1:0] shadow, cfg_q;
   logic               commit, restart, load, shadow_valid;
   logic               ctrl_restart;   // CTRL's RESTART; restart also on a watchdog recovery
   logic               wd_recover;
   logic        [23:0] wd_timeout;
   logic               commit_pending_q;  // COMMIT taken, not yet applied: the shadow locked
   logic [5:0]         rule_reason, reason_q, reason_now;
-  logic [CfgWords-1:0] written;       // shadow words written since the last COMMIT / LOAD
+  logic [atmd_pkg::CfgWords-1:0] written;       // shadow words written since the last COMMIT / LOAD
   logic               shadow_rules_ok, incomplete, clear_written;
-  logic [17:0]        status_word;
+  logic [atmd_pkg::StatusBits-1:0] status_word;
   logic [15:0]        engine_cycles;
   logic [31:0]        periods_q;
 
@@ -136,7 +135,7 @@ module atmd_core #(
   // The shadow may be applied: every range rule holds and no two-word
   // field has only one word written since the last COMMIT or LOAD.
   atmd_config_check u_config_check (.cfg_i(shadow), .valid_o(shadow_rules_ok), .reason_o(rule_reason));
-  assign incomplete = |((written & CfgSplitLow) ^ ((written >> 1) & CfgSplitLow));
+  assign incomplete = |((written & atmd_pkg::CfgSplitLow) ^ ((written >> 1) & atmd_pkg::CfgSplitLow));
   assign shadow_valid = shadow_rules_ok && !incomplete;
   assign reason_now = shadow_valid ? 6'd0 : incomplete ? 6'd63 : rule_reason;
   // The written-word record restarts when a COMMIT is resolved or a LOAD taken.
@@ -189,8 +188,8 @@ module atmd_core #(
 
   atmd_sensor_monitor u_sensor_monitor (
     .clk_i, .rst_ni(rst_n), .clear_i(restart), .strobe_i(update), .table_i(acc_tab_q), .absorber_i(acc_abs_q),
-    .stuck_periods_i(cfg_q[CfgSensorStuckPeriodsLsb +: 16]),
-    .hold_periods_i(cfg_q[CfgSensorHoldPeriodsLsb +: 16]),
+    .stuck_periods_i(cfg_q[atmd_pkg::CfgSensorStuckPeriodsLsb +: 16]),
+    .hold_periods_i(cfg_q[atmd_pkg::CfgSensorHoldPeriodsLsb +: 16]),
     .clip_o(adc_clip), .stuck_o(sensor_stuck), .fault_o(sensor_fault)
   );
 
@@ -204,16 +203,16 @@ module atmd_core #(
 
   atmd_reference_prefilter u_reference_prefilter (
     .clk_i, .rst_ni(rst_n), .clear_i(restart), .strobe_i(update), .ref_i(ref_q),
-    .shift_i(cfg_q[CfgRefPrefilterShiftLsb +: 4]), .ref_o(ref_filtered)
+    .shift_i(cfg_q[atmd_pkg::CfgRefPrefilterShiftLsb +: 4]), .ref_o(ref_filtered)
   );
 
   atmd_period_meter u_period_meter (
     .clk_i, .rst_ni(rst_n), .clear_i(restart), .strobe_i(update), .ref_i(ref_filtered),
-    .hysteresis_i(cfg_q[CfgRefHysteresisLsb +: 24]),
-    .average_i(cfg_q[CfgPeriodAverageLsb +: 4]),
-    .timeout_i(cfg_q[CfgTimeoutSamplesLsb +: 32]),
-    .period_min_i(cfg_q[CfgPeriodMinLsb +: 48]), .period_max_i(cfg_q[CfgPeriodMaxLsb +: 48]),
-    .fs_i(cfg_q[CfgFsHzLsb +: 64]), .busy_o(meter_busy),
+    .hysteresis_i(cfg_q[atmd_pkg::CfgRefHysteresisLsb +: 24]),
+    .average_i(cfg_q[atmd_pkg::CfgPeriodAverageLsb +: 4]),
+    .timeout_i(cfg_q[atmd_pkg::CfgTimeoutSamplesLsb +: 32]),
+    .period_min_i(cfg_q[atmd_pkg::CfgPeriodMinLsb +: 48]), .period_max_i(cfg_q[atmd_pkg::CfgPeriodMaxLsb +: 48]),
+    .fs_i(cfg_q[atmd_pkg::CfgFsHzLsb +: 64]), .busy_o(meter_busy),
     .fe_o(meter_fe), .period_o(meter_period), .valid_o(meter_valid), .ref_lost_o(meter_lost),
     .updated_o(meter_updated), .math_error_o(meter_math)
   );
@@ -235,7 +234,7 @@ module atmd_core #(
     .math_error_o(eng_math)
   );
 
-  // The set in force (act_*) and this period's (set_*: the engine's at a swap).
+  // The set in force: loaded from the engine at a swap (a sample).
   logic signed [39:0] act_fe_q, act_b0_q, act_a1_q, act_a2_q;
   logic signed [47:0] act_pole_q, act_gain_q, act_gp_q, act_gv_q;
   logic signed [63:0] act_gamma_q, act_alpha_q, act_beta_q;
@@ -244,10 +243,6 @@ module atmd_core #(
   logic               boot_q, rejected_q, cancelled_q;
 
   logic               swap;
-  logic signed [39:0] set_fe, set_b0, set_a1, set_a2;
-  logic signed [47:0] set_pole, set_gain, set_gp, set_gv;
-  logic signed [63:0] set_gamma, set_alpha, set_beta;
-  logic               set_feasible, set_math, set_clamped;
 
   // A set still being computed at its swap (strobes closer than the engine's
   // budget allows) is not taken; the old set stays, flagged.
@@ -262,40 +257,6 @@ module atmd_core #(
   assign late = sample && countdown_q == 3'd1 && eng_busy;  // flagged, admitted or not
   assign overrun = strobe_edge && !sample && !restart;
 
-  always_comb begin
-    if (swap) begin
-      set_fe = eng_fe;
-      set_b0 = eng_b0;
-      set_a1 = eng_a1;
-      set_a2 = eng_a2;
-      set_pole = eng_pole;
-      set_gain = eng_gain;
-      set_gp = eng_gp;
-      set_gv = eng_gv;
-      set_gamma = eng_gamma;
-      set_alpha = eng_alpha;
-      set_beta = eng_beta;
-      set_feasible = eng_feasible;
-      set_clamped = eng_clamped;
-      set_math = eng_math;
-    end else begin
-      set_fe = act_fe_q;
-      set_b0 = act_b0_q;
-      set_a1 = act_a1_q;
-      set_a2 = act_a2_q;
-      set_pole = act_pole_q;
-      set_gain = act_gain_q;
-      set_gp = act_gp_q;
-      set_gv = act_gv_q;
-      set_gamma = act_gamma_q;
-      set_alpha = act_alpha_q;
-      set_beta = act_beta_q;
-      set_feasible = act_feasible_q;
-      set_clamped = act_clamped_q;
-      set_math = act_math_q | late;
-    end
-  end
-
   // Requests: a new estimate, a valid COMMIT (latched after this period's
   // outputs, as the HLS core's config_write), a RESTART, and the boot.
   logic apply_commit, request, load_valid;
@@ -305,9 +266,9 @@ module atmd_core #(
   assign eng_start = boot_q || restart || request;
 
   always_comb begin
-    if (boot_q) eng_fe_in = cfg_q[CfgFaHzLsb +: 40];
-    else if (restart) eng_fe_in = load_valid ? shadow[CfgFaHzLsb +: 40] : cfg_q[CfgFaHzLsb +: 40];
-    else if (apply_commit) eng_fe_in = meter_valid ? meter_fe : set_fe;
+    if (boot_q) eng_fe_in = cfg_q[atmd_pkg::CfgFaHzLsb +: 40];
+    else if (restart) eng_fe_in = load_valid ? shadow[atmd_pkg::CfgFaHzLsb +: 40] : cfg_q[atmd_pkg::CfgFaHzLsb +: 40];
+    else if (apply_commit) eng_fe_in = meter_valid ? meter_fe : act_fe_q;
     else eng_fe_in = meter_fe;
   end
 
@@ -325,15 +286,15 @@ module atmd_core #(
   atmd_fast_path u_fast_path (
     .clk_i, .rst_ni(rst_n), .start_i(sample), .clear_i(restart || boot_q), .go_i(update),
     .a1_i(accel_table_i), .a2_i(accel_absorber_i),
-    .b0_i(set_b0), .a1c_i(set_a1), .a2c_i(set_a2), .pole_i(set_pole), .gain_i(set_gain),
-    .gp_i(set_gp), .gv_i(set_gv), .fe_meas_i(meter_fe),
-    .feasible_i(act_feasible_q && cfg_q[CfgEnableLsb] && !sensor_fault),
-    .fe_valid_i(meter_valid), .relative_i(cfg_q[CfgRelativeLsb]),
-    .position_i(cfg_q[CfgPositionFeedbackLsb]),
-    .window_lo_i(cfg_q[CfgWindowLoLsb +: 40]), .window_hi_i(cfg_q[CfgWindowHiLsb +: 40]),
-    .window_edge_tol_i(cfg_q[CfgWindowEdgeTolLsb +: 40]),
-    .window_hysteresis_i(cfg_q[CfgWindowHysteresisLsb +: 40]),
-    .limit_i(cfg_q[CfgLimitLsb +: 48]), .ramp_step_i(cfg_q[CfgRampStepLsb +: 32]),
+    .b0_i(act_b0_q), .a1c_i(act_a1_q), .a2c_i(act_a2_q), .pole_i(act_pole_q), .gain_i(act_gain_q),
+    .gp_i(act_gp_q), .gv_i(act_gv_q), .fe_meas_i(meter_fe),
+    .feasible_i(act_feasible_q && cfg_q[atmd_pkg::CfgEnableLsb] && !sensor_fault),
+    .fe_valid_i(meter_valid), .relative_i(cfg_q[atmd_pkg::CfgRelativeLsb]),
+    .position_i(cfg_q[atmd_pkg::CfgPositionFeedbackLsb]),
+    .window_lo_i(cfg_q[atmd_pkg::CfgWindowLoLsb +: 40]), .window_hi_i(cfg_q[atmd_pkg::CfgWindowHiLsb +: 40]),
+    .window_edge_tol_i(cfg_q[atmd_pkg::CfgWindowEdgeTolLsb +: 40]),
+    .window_hysteresis_i(cfg_q[atmd_pkg::CfgWindowHysteresisLsb +: 40]),
+    .limit_i(cfg_q[atmd_pkg::CfgLimitLsb +: 48]), .ramp_step_i(cfg_q[atmd_pkg::CfgRampStepLsb +: 32]),
     .admit_fe_i(eng_fe), .admit_o(fp_admit), .busy_o(fp_busy), .done_o(fp_done),
     .dac_o(fp_dac), .limited_o(fp_limited), .dac_saturated_o(fp_dac_sat), .window_on_o(fp_on),
     .ramp_o(fp_ramp), .force_o(fp_force), .command_o(fp_command),
@@ -362,7 +323,7 @@ module atmd_core #(
       acc_tab_q <= '0;
       acc_abs_q <= '0;
       ref_q <= '0;
-      cfg_q <= CfgReset;
+      cfg_q <= atmd_pkg::CfgReset;
       boot_q <= 1'b1;
       commit_pending_q <= 1'b0;
       rejected_q <= 1'b0;
@@ -434,7 +395,7 @@ module atmd_core #(
   // until the first computed set lands.
   always_ff @(posedge clk_i or negedge rst_n) begin
     if (!rst_n) begin
-      act_fe_q <= CfgReset[CfgFaHzLsb +: 40];
+      act_fe_q <= atmd_pkg::CfgReset[atmd_pkg::CfgFaHzLsb +: 40];
       {act_b0_q, act_a1_q, act_a2_q} <= '0;
       {act_pole_q, act_gain_q, act_gp_q, act_gv_q} <= '0;
       {act_gamma_q, act_alpha_q, act_beta_q} <= '0;
@@ -442,7 +403,7 @@ module atmd_core #(
       act_clamped_q <= 1'b0;
       act_math_q <= 1'b0;
     end else if (restart) begin
-      act_fe_q <= load_valid ? shadow[CfgFaHzLsb +: 40] : cfg_q[CfgFaHzLsb +: 40];
+      act_fe_q <= load_valid ? shadow[atmd_pkg::CfgFaHzLsb +: 40] : cfg_q[atmd_pkg::CfgFaHzLsb +: 40];
       {act_b0_q, act_a1_q, act_a2_q} <= '0;
       {act_pole_q, act_gain_q, act_gp_q, act_gv_q} <= '0;
       {act_gamma_q, act_alpha_q, act_beta_q} <= '0;
@@ -450,20 +411,27 @@ module atmd_core #(
       act_clamped_q <= 1'b0;
       act_math_q <= 1'b0;
     end else if (sample) begin
-      act_fe_q <= set_fe;
-      act_b0_q <= set_b0;
-      act_a1_q <= set_a1;
-      act_a2_q <= set_a2;
-      act_pole_q <= set_pole;
-      act_gain_q <= set_gain;
-      act_gp_q <= set_gp;
-      act_gv_q <= set_gv;
-      act_gamma_q <= set_gamma;
-      act_alpha_q <= set_alpha;
-      act_beta_q <= set_beta;
-      act_feasible_q <= set_feasible;
-      act_clamped_q <= set_clamped;
-      act_math_q <= set_math;
+      // A swap loads the engine's set (a clock enable, no mux: the fast
+      // path reads the coefficients from its third clock on, and the trace
+      // below takes them at the update, both after this edge).
+      if (swap) begin
+        act_fe_q <= eng_fe;
+        act_b0_q <= eng_b0;
+        act_a1_q <= eng_a1;
+        act_a2_q <= eng_a2;
+        act_pole_q <= eng_pole;
+        act_gain_q <= eng_gain;
+        act_gp_q <= eng_gp;
+        act_gv_q <= eng_gv;
+        act_gamma_q <= eng_gamma;
+        act_alpha_q <= eng_alpha;
+        act_beta_q <= eng_beta;
+        act_feasible_q <= eng_feasible;
+        act_clamped_q <= eng_clamped;
+        act_math_q <= eng_math;
+      end else begin
+        act_math_q <= act_math_q | late;
+      end
     end
   end
 
@@ -528,16 +496,16 @@ module atmd_core #(
         ref_lost_o <= meter_lost;
         fe_valid_o <= meter_valid;
         config_rejected_o <= rejected_d;
-        math_error_o <= set_math || meter_math;
+        math_error_o <= act_math_q || meter_math;
         sensor_stuck_o <= sensor_stuck;
         sensor_fault_o <= sensor_fault;
         fe_o <= meter_fe;
         period_o <= meter_period;
-        gamma_o <= set_gamma;
-        alpha_o <= set_alpha;
-        beta_o <= set_beta;
-        gp_o <= set_gp;
-        gv_o <= set_gv;
+        gamma_o <= act_gamma_q;
+        alpha_o <= act_alpha_q;
+        beta_o <= act_beta_q;
+        gp_o <= act_gp_q;
+        gv_o <= act_gv_q;
       end
     end
   end
@@ -554,9 +522,28 @@ module atmd_core #(
     if (!wd_trip_q) wd_dec_q <= (dac_mag >> 6) == 16'd0 ? 16'd1 : dac_mag >> 6;
   end
 
-  assign status_word = {wd_seen_q, cancelled_q, overrun_q, sensor_fault_o, sensor_stuck_o, act_clamped_q, countdown_q != 3'd0, commit_pending_q, eng_busy, window_on_o,
-                        math_error_o, config_rejected_o, fe_valid_o, ref_lost_o, adc_clip_o,
-                        dac_saturated_o, limited_o, active_o};
+  // STATUS, each bit at its place in the generated list (atmd_pkg::Status*).
+  always_comb begin
+    status_word = '0;
+    status_word[atmd_pkg::StatusActive] = active_o;
+    status_word[atmd_pkg::StatusLimited] = limited_o;
+    status_word[atmd_pkg::StatusDacSaturated] = dac_saturated_o;
+    status_word[atmd_pkg::StatusAdcClip] = adc_clip_o;
+    status_word[atmd_pkg::StatusRefLost] = ref_lost_o;
+    status_word[atmd_pkg::StatusFeValid] = fe_valid_o;
+    status_word[atmd_pkg::StatusConfigRejected] = config_rejected_o;
+    status_word[atmd_pkg::StatusMathError] = math_error_o;
+    status_word[atmd_pkg::StatusWindowOn] = window_on_o;
+    status_word[atmd_pkg::StatusEngineBusy] = eng_busy;
+    status_word[atmd_pkg::StatusCommitPending] = commit_pending_q;
+    status_word[atmd_pkg::StatusSwapPending] = countdown_q != 3'd0;
+    status_word[atmd_pkg::StatusBetaClamped] = act_clamped_q;
+    status_word[atmd_pkg::StatusSensorStuck] = sensor_stuck_o;
+    status_word[atmd_pkg::StatusSensorFault] = sensor_fault_o;
+    status_word[atmd_pkg::StatusStrobeOverrun] = overrun_q;
+    status_word[atmd_pkg::StatusCommitCancelled] = cancelled_q;
+    status_word[atmd_pkg::StatusStrobeWatchdog] = wd_seen_q;
+  end
 
 endmodule
 

@@ -125,33 +125,48 @@ module atmd_period_meter (
     endcase
   end
 
-  // The product with its sign, 129 bits
-  logic signed [128:0] prod;
-  assign prod = neg_q ? -$signed({1'b0, mul_p}) : $signed({1'b0, mul_p});
-
   // ---------------------------------------------------------------------------
   // Roundings of the exact products
   // ---------------------------------------------------------------------------
-  localparam logic signed [128:0] One = 129'sd1;
-  logic signed [128:0] offset_r, mean_r, fe_r;
+  // Each at the width its product can reach (p = mul_p, the magnitude; s
+  // its sign): floor(s p / 2^k) is p >> k, or -(p >> k) less one when a bit
+  // below k is set, and rounding half up at bit d is
+  // (floor(s p / 2^(d-1)) + 1) >>> 1. No 129-bit negation, adder or
+  // comparator; the same bits as rounding the signed product.
+  //   offset: -p, p = inv ref < 2^86 (inv < 2^63, 0 <= ref < 2^23)
+  //   mean:   s = sign(sum), p = |sum| round(2^44 / N) < 2^96
+  //   fe:     s = sign(fs), p = |fs| inv < 2^126
+  /* verilator lint_off UNUSEDSIGNAL */
+  logic signed [60:0] off_f, off_t;   // floor(-p / 2^28), plus one
+  logic signed [54:0] mean_f, mean_t; // floor(s p / 2^43)
+  logic signed [73:0] fe_f, fe_t;     // floor(s p / 2^55)
+  /* verilator lint_on UNUSEDSIGNAL */
+  logic signed [59:0]  offset_r;
+  logic signed [53:0]  mean_r;
+  logic signed [72:0]  fe_r;
   logic signed [47:0]  offset, mean;
   logic signed [39:0]  fe;
   logic signed [49:0]  period_exact;
   logic signed [47:0]  period;
   logic signed [51:0]  sum;
   always_comb begin
-    offset_r = (-prod + (One <<< 28)) >>> 29;  // -ref inv, Q.61 -> Q.32
-    if (offset_r > ((One <<< 47) - One)) offset = 48'sh7fff_ffff_ffff;
-    else if (offset_r < -(One <<< 47)) offset = -48'sh7fff_ffff_ffff - 48'sd1;
-    else offset = offset_r[47:0];
-    mean_r = (prod + (One <<< 43)) >>> 44;  // sum / N, Q.76 -> Q.32
-    if (mean_r > ((One <<< 47) - One)) mean = 48'sh7fff_ffff_ffff;
-    else if (mean_r < -(One <<< 47)) mean = -48'sh7fff_ffff_ffff - 48'sd1;
-    else mean = mean_r[47:0];
-    fe_r = (prod + (One <<< 55)) >>> 56;  // fs / mean, Q.88 -> Q.32
-    if (fe_r > ((One <<< 39) - One)) fe = 40'sh7f_ffff_ffff;
-    else if (fe_r < -(One <<< 39)) fe = -40'sh7f_ffff_ffff - 40'sd1;
-    else fe = fe_r[39:0];
+    off_f = -$signed({1'b0, mul_p[87:28]}) - 61'(|mul_p[27:0]);
+    off_t = off_f + 61'sd1;
+    offset_r = off_t[60:1];
+    if (&offset_r[59:47] || !(|offset_r[59:47])) offset = offset_r[47:0];
+    else offset = {offset_r[59], {47{!offset_r[59]}}};
+    mean_f = neg_q ? -$signed({1'b0, mul_p[96:43]}) - 55'(|mul_p[42:0])
+                   : $signed({1'b0, mul_p[96:43]});
+    mean_t = mean_f + 55'sd1;
+    mean_r = mean_t[54:1];
+    if (&mean_r[53:47] || !(|mean_r[53:47])) mean = mean_r[47:0];
+    else mean = {mean_r[53], {47{!mean_r[53]}}};
+    fe_f = neg_q ? -$signed({1'b0, mul_p[127:55]}) - 74'(|mul_p[54:0])
+                 : $signed({1'b0, mul_p[127:55]});
+    fe_t = fe_f + 74'sd1;
+    fe_r = fe_t[73:1];
+    if (&fe_r[72:39] || !(|fe_r[72:39])) fe = fe_r[39:0];
+    else fe = {fe_r[72], {39{!fe_r[72]}}};
     period_exact = {2'b00, since_x_q, 32'd0} + {{2{offset_q[47]}}, offset_q} -
                    {{2{offset_last_q[47]}}, offset_last_q};
     if (period_exact > ((50'sd1 <<< 47) - 50'sd1)) period = 48'sh7fff_ffff_ffff;

@@ -28,7 +28,6 @@ module atmd_reciprocal (
 );
 
   localparam logic [63:0] Max = {1'b0, {63{1'b1}}};
-  localparam logic [127:0] One = 128'd1;
 
   // Seeds round(2^15 * 128 / (129 + 2 i)), the HLS model's table (generated
   // from the same formula; Yosys 0.23 reads neither constant functions with
@@ -122,7 +121,9 @@ module atmd_reciprocal (
   // The shared product
   logic         mul_start, mul_done;
   logic [63:0]  mul_a, mul_b;
-  logic [127:0] mul_p;
+  /* verilator lint_off UNUSEDSIGNAL */
+  logic [127:0] mul_p;  // below 2^125; each rounding takes the bits it needs
+  /* verilator lint_on UNUSEDSIGNAL */
   /* verilator lint_off PINCONNECTEMPTY */
   atmd_wide_mul #(.W(64)) u_mul (
     .clk_i, .rst_ni, .clear_i, .start_i(mul_start), .a_i(mul_a), .b_i(mul_b), .busy_o(),
@@ -143,45 +144,67 @@ module atmd_reciprocal (
     end
   end
 
-  // Mantissa to Q1.39, rounded half up when bits are dropped; a carry to
-  // 2.0 renormalizes.
-  // Exact wide intermediates of which the rounded results keep the low bits
-  // (the top bits are zero by construction).
-  /* verilator lint_off UNUSEDSIGNAL */
-  logic [127:0] m_w, e_exact, e_r, ye_r, r_round;
-  /* verilator lint_on UNUSEDSIGNAL */
-  logic [127:0] x_w, shifted;
+  // Every rounding below is written at the width its result needs: round
+  // half up of v at bit d is ((v >> (d - 1)) + 1) >> 1, so no adder or
+  // shifter is wider than the bits it keeps (128-bit intermediates cost
+  // thousands of LUTs and change no bit).
+
+  // Mantissa to Q1.39, rounded half up when bits are dropped (k > 39: x
+  // shifted right by k - 39); a carry to 2.0 renormalizes.
+  logic [41:0]  m_down;  // x >> (k - 40), k in 40..62: below 2^42
+  logic [40:0]  m_up;    // x << (39 - k), k in 0..39: below 2^40
+  logic [40:0]  m_r;
   logic [6:0]   k_adj;
   logic [39:0]  m;
+  logic [5:0]   down_sh, up_sh;
+  assign down_sh = 6'(k_q - 7'd40);
+  assign up_sh = 6'(7'd39 - k_q);
   always_comb begin
-    x_w = {64'd0, x_q};
-    if (k_q > 7'd39) m_w = (x_w + (One << (k_q - 7'd40))) >> (k_q - 7'd39);
-    else m_w = x_w << (7'd39 - k_q);
+    m_down = 42'(x_q[62:0] >> down_sh);
+    m_up = {1'b0, x_q[39:0]} << up_sh;
+    m_r = (k_q > 7'd39) ? 41'((m_down + 42'd1) >> 1) : m_up;
     k_adj = k_q;
-    m = m_w[39:0];
-    if (m_w[40]) begin
-      m = m_w[40:1];
+    m = m_r[39:0];
+    if (m_r[40]) begin
+      m = m_r[40:1];
       k_adj = k_q + 7'd1;
     end
   end
 
-  // Newton step halves: 2 - m y rounded to Q3.60 (m y is Q3.99), y e to Q2.60
+  // Newton step halves. e = 2 - m y rounded to Q3.60 (m y is Q3.99, below
+  // 2^102): floor((2^100 - p) / 2^38) = 2^62 - ceil(p / 2^38) (mod 2^64),
+  // then the half-up step. y e rounded to Q2.60: bits 59 up of p plus one.
+  logic [63:0] e_q38;
+  /* verilator lint_off UNUSEDSIGNAL */
+  logic [63:0] e_t;   // bit 0 is the rounding's, dropped
+  logic [62:0] ye_t;
+  /* verilator lint_on UNUSEDSIGNAL */
+  /* verilator lint_off UNUSEDSIGNAL */
+  logic [42:0] r_t;  // bit 42 is 0 (y < 2^61)
+  /* verilator lint_on UNUSEDSIGNAL */
   always_comb begin
-    e_exact = (One << 100) - mul_p;
-    e_r = (e_exact + (One << 38)) >> 39;
-    ye_r = (mul_p + (One << 59)) >> 60;
-    r_round = ({66'd0, y_q} + (One << 19)) >> 20;
+    e_q38 = (64'd1 << 62) - mul_p[101:38] - 64'(mul_p[37:0] != 38'd0);
+    e_t = e_q38 + 64'd1;
+    ye_t = mul_p[121:59] + 63'd1;
+    r_t = y_q[61:19] + 43'd1;
   end
 
-  // Denormalization: r 2^sh, rounded half up, saturated
-  logic [9:0] rsh;  // -sh_q, the right shift when sh_q < 0
+  // Denormalization: r 2^sh, rounded half up; sh >= 23 saturates (r >= 2^39
+  // there, the value at or past 2^62 and treated as too large, as the HLS
+  // routine's comparison of the whole shifted value); r << 22 and every
+  // right shift fit 63 bits.
+  logic [9:0]  rsh;  // -sh_q, the right shift when sh_q < 0
+  logic [62:0] shifted;
+  logic        too_big;
+  logic [41:0] r_down, r_half;
   assign rsh = -sh_q;
   always_comb begin
-    if (!sh_q[9]) begin
-      shifted = (sh_q >= 10'sd23) ? {128{1'b1}} : ({87'd0, r_q} << sh_q[4:0]);
-    end else begin
-      shifted = (rsh >= 10'd60) ? '0 : (({87'd0, r_q} + (One << (rsh[5:0] - 6'd1))) >> rsh[5:0]);
-    end
+    r_down = 42'({1'b0, r_q} >> (rsh[5:0] - 6'd1));
+    r_half = (r_down + 42'd1) >> 1;
+    too_big = !sh_q[9] && sh_q >= 10'sd23;
+    if (!sh_q[9]) shifted = 63'({22'd0, r_q} << sh_q[4:0]);
+    else if (rsh >= 10'd60) shifted = '0;
+    else shifted = {21'd0, r_half};
   end
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
@@ -212,11 +235,11 @@ module atmd_reciprocal (
         end
         Fin1: state_q <= Fin2;
         Fin2: begin
-          if (nonpos_q || shifted > {64'd0, Max}) begin
+          if (nonpos_q || too_big) begin
             y_out_q <= Max;
             bad_q <= 1'b1;
           end else begin
-            y_out_q <= shifted[63:0];
+            y_out_q <= {1'b0, shifted};
             bad_q <= 1'b0;
           end
           state_q <= Done;
@@ -239,10 +262,10 @@ module atmd_reciprocal (
       k_q <= k_adj;
       y_q <= {1'b0, seed(m[38:33]), 45'd0};
     end
-    if (state_q == WaitMy && mul_done) e_q <= e_r[62:0];
-    if (state_q == WaitYe && mul_done) y_q <= ye_r[61:0];
+    if (state_q == WaitMy && mul_done) e_q <= e_t[63:1];
+    if (state_q == WaitYe && mul_done) y_q <= ye_t[62:1];
     if (state_q == Fin1) begin
-      r_q <= r_round[40:0];
+      r_q <= r_t[41:1];  // y < 2^61: bit 42 is 0
       sh_q <= $signed({3'b000, f_q, 1'b0}) - $signed({3'b000, k_q}) - 10'sd40;
     end
   end

@@ -4,8 +4,8 @@
 # RTL under `ifdef FORMAL`). Asynchronous resets become synchronous for the
 # solver (async2sync); the base case starts in reset.
 #   bash scripts/formal.sh          both: the channel stage (seconds) and the
-#                                   register block (a few minutes)
-#   bash scripts/formal.sh skid     the channel stage only (CI runs this)
+#                                   register block (about 30 s; CI runs this)
+#   bash scripts/formal.sh skid     the channel stage only
 set -euo pipefail
 cd "$(dirname "$0")/.."
 which="${1:-all}"
@@ -30,5 +30,5 @@ prove() {  # top, files...
 
 prove atmd_axil_skid rtl/atmd_axil_skid.sv
 if [ "$which" = all ]; then
-  prove atmd_axil_regs rtl/atmd_axil_skid.sv rtl/atmd_axil_regs.sv
+  prove atmd_axil_regs rtl/generated/atmd_pkg.sv rtl/atmd_axil_skid.sv rtl/atmd_axil_regs.sv
 fi

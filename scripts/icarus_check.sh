@@ -29,7 +29,7 @@ incs=()
 for d in rtl rtl/generated; do [ -d "$d" ] && incs+=(-I "$d"); done
 log=build/icarus/compile.log
 rc=0
-iverilog -g2012 -Wall "${incs[@]}" -o build/icarus/rtl.vvp rtl/*.sv > "$log" 2>&1 || rc=$?
+iverilog -g2012 -Wall "${incs[@]}"  -o build/icarus/rtl.vvp rtl/generated/atmd_pkg.sv rtl/*.sv > "$log" 2>&1 || rc=$?
 notes=$(grep -c "sorry: constant selects in always_\* processes" "$log" || true)
 grep -v "sorry: constant selects in always_\* processes" "$log" || true
 if [ "$rc" -ne 0 ]; then

@@ -51,6 +51,9 @@ while [ $# -gt 0 ]; do
 done
 if [ -z "$files" ]; then files=$(ls "$root"/rtl/*.sv); fi
 abs_files=""
+# The generated package first (the modules name its constants), unless given.
+pkg="$root/rtl/generated/atmd_pkg.sv"
+case " $files " in *atmd_pkg.sv*) ;; *) [ -f "$pkg" ] && abs_files=" $(realpath "$pkg")" ;; esac
 for f in $files; do abs_files+=" $(realpath "$f")"; done
 # `include search path: rtl/ and the generated register map (SYNTH_INCDIRS).
 incdirs=${SYNTH_INCDIRS:-rtl rtl/generated}

@@ -21,6 +21,8 @@ gtest_discover_tests(rtl_blocks_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl)
 add_executable(rtl_fast_path_test rtl_fast_path_test.cpp)
 target_link_libraries(rtl_fast_path_test PRIVATE atmd_hls_host GTest::gtest_main)
 set(ATMD_RTL_INCLUDE -I${CMAKE_SOURCE_DIR}/rtl/generated ${CMAKE_SOURCE_DIR}/rtl/lint_waivers.vlt)
+# The generated package goes first: the modules after it name its constants.
+set(ATMD_PKG_RTL ${CMAKE_SOURCE_DIR}/rtl/generated/atmd_pkg.sv)
 set(ATMD_FAST_PATH_RTL
     ${CMAKE_SOURCE_DIR}/rtl/atmd_ram_1r1w.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_mac.sv
     ${CMAKE_SOURCE_DIR}/rtl/atmd_control_window.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_fast_path.sv)
@@ -39,7 +41,7 @@ gtest_discover_tests(rtl_period_meter_test DISCOVERY_TIMEOUT 60 PROPERTIES LABEL
 add_executable(rtl_coefficient_engine_test rtl_coefficient_engine_test.cpp)
 target_link_libraries(rtl_coefficient_engine_test PRIVATE atmd_hls_host GTest::gtest_main)
 verilate(rtl_coefficient_engine_test
-         SOURCES ${ATMD_RECIPROCAL_RTL} ${CMAKE_SOURCE_DIR}/rtl/atmd_coefficient_engine.sv
+         SOURCES ${ATMD_PKG_RTL} ${ATMD_RECIPROCAL_RTL} ${CMAKE_SOURCE_DIR}/rtl/atmd_coefficient_engine.sv
          TOP_MODULE atmd_coefficient_engine PREFIX Vatmd_coefficient_engine
          VERILATOR_ARGS ${ATMD_VERILATOR_ARGS} ${ATMD_RTL_INCLUDE})
 gtest_discover_tests(rtl_coefficient_engine_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl TIMEOUT 900)
@@ -47,7 +49,7 @@ gtest_discover_tests(rtl_coefficient_engine_test DISCOVERY_TIMEOUT 60 PROPERTIES
 # The whole core, Verilated once into a library shared by the regression
 # test, the atmd-rtl tool (regression, RTL in the loop, benchmark).
 set(ATMD_CORE_RTL
-    ${ATMD_RECIPROCAL_RTL} ${CMAKE_SOURCE_DIR}/rtl/atmd_period_meter.sv
+    ${ATMD_PKG_RTL} ${ATMD_RECIPROCAL_RTL} ${CMAKE_SOURCE_DIR}/rtl/atmd_period_meter.sv
     ${ATMD_FAST_PATH_RTL}
     ${CMAKE_SOURCE_DIR}/rtl/atmd_coefficient_engine.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_config_check.sv
     ${CMAKE_SOURCE_DIR}/rtl/atmd_axil_skid.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_axil_regs.sv
@@ -113,19 +115,21 @@ if(IVERILOG)
 endif()
 
 # Yosys 0.23 reads a narrower SystemVerilog than Verilator (no `return`, no
-# packages): every rtl/*.sv must elaborate under it (synthesis: scripts/synth.sh).
+# import: package names are qualified): every rtl/*.sv must elaborate under it
+# (synthesis: scripts/synth.sh).
 find_program(YOSYS yosys)
 if(YOSYS)
   file(GLOB ATMD_RTL_ALL CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/rtl/*.sv)
+  list(PREPEND ATMD_RTL_ALL ${ATMD_PKG_RTL})
   list(JOIN ATMD_RTL_ALL " " ATMD_RTL_ALL_STR)
   add_test(NAME RtlYosys.ElaboratesTheCore
            COMMAND ${YOSYS} -q -p "read_verilog -sv -I${CMAKE_SOURCE_DIR}/rtl/generated ${ATMD_RTL_ALL_STR}; hierarchy -check -top atmd_core")
   set_tests_properties(RtlYosys.ElaboratesTheCore PROPERTIES LABELS rtl TIMEOUT 600)
-  # The AXI channel stage's properties by induction (the register block's
-  # proof takes minutes: scripts/formal.sh, outside CI).
-  add_test(NAME RtlFormal.AxilSkidProvenByInduction
-           COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/formal.sh skid)
-  set_tests_properties(RtlFormal.AxilSkidProvenByInduction PROPERTIES LABELS rtl TIMEOUT 300)
+  # The AXI port's properties by induction: the channel stage and the
+  # register block (about 30 s together since the shadow is decoded per word).
+  add_test(NAME RtlFormal.AxilPortProvenByInduction
+           COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/formal.sh)
+  set_tests_properties(RtlFormal.AxilPortProvenByInduction PROPERTIES LABELS rtl TIMEOUT 600)
 endif()
 
 # The soak (scripts/soak.sh), not in CI: its own model, traced and -O3.

@@ -36,11 +36,17 @@ struct Result {
 // could be taken, and well inside the fast path's time.
 const long kMeterClockBound = 160;
 
-// ref(k) gives the reference code of sample k.
-Result run(int average, const std::function<std::int32_t(long)>& ref, long n) {
+using Cfg = decltype(atmd_hls::pack_config<F>(atmd::ControllerConfig{}));
+
+// ref(k) gives the reference code of sample k; tweak edits the packed
+// configuration (the block's inputs) before the run.
+Result run(
+    int average, const std::function<std::int32_t(long)>& ref, long n,
+    const std::function<void(Cfg&)>& tweak = [](Cfg&) {}) {
   atmd::ControllerConfig c = atmd::rig_controller_defaults();
   c.period_average = average;
-  const auto cfg = atmd_hls::pack_config<F>(c);
+  auto cfg = atmd_hls::pack_config<F>(c);
+  tweak(cfg);
   atmd_hls::PeriodMeterState<F> st;
   atmd_hls::period_meter_reset(st);
   auto ctx = std::make_unique<VerilatedContext>();
@@ -141,6 +147,46 @@ TEST(RtlPeriodMeter, NoisyFlatStuckTinyAndRandomReferences) {
   EXPECT_EQ(r.period, -1) << "first mismatch at " << r.period << " on " << r.signal;
   EXPECT_GT(r.lost, 0);  // the timeout was exercised
   EXPECT_GT(r.invalid, 0);
+}
+
+// The estimate's saturation: a reference far above the Q8.32 range (a
+// crossing every few samples) with the shortest period accepted, and the
+// sample rate of either sign (the product's sign path). Out of the core's
+// valid configurations (fs > 0 there), but the block's rounding is pinned
+// for any input, as the HLS routine defines it.
+TEST(RtlPeriodMeter, EstimateSaturatesAsTheHls) {
+  for (const double fs_sign : {1.0, -1.0}) {
+    const Result r = run(
+        2,
+        [](long k) {
+          static const std::int32_t pattern[] = {-400000, 300000, 500000, -200000, 600000};
+          return pattern[k % 5];
+        },
+        4000,
+        [&](Cfg& cfg) {
+          cfg.period_min = atmd_from_raw<decltype(cfg.period_min)>(1);
+          cfg.fs_hz = decltype(cfg.fs_hz)(fs_sign * 50000.0);
+        });
+    EXPECT_EQ(r.period, -1) << "first mismatch at " << r.period << " on " << r.signal;
+    EXPECT_GT(r.crossings, 100);
+    // In range, the negative product's rounding (floor of -p, then half up).
+    const Result n = run(
+        1, [](long k) { return volts_to_code(5.0 * std::sin(2 * M_PI * 49.3 * k * 20e-6)); }, 20000,
+        [&](Cfg& cfg) { cfg.fs_hz = decltype(cfg.fs_hz)(fs_sign * 50000.0); });
+    EXPECT_EQ(n.period, -1) << "first mismatch at " << n.period << " on " << n.signal;
+    EXPECT_GT(n.crossings, 15);
+  }
+  // The HLS model itself saturates here (a reference at 10 kHz reads as
+  // the format's limit, 128 Hz less one LSB): the branch is reached.
+  atmd::ControllerConfig c = atmd::rig_controller_defaults();
+  auto cfg = atmd_hls::pack_config<F>(c);
+  cfg.period_min = atmd_from_raw<decltype(cfg.period_min)>(1);
+  atmd_hls::PeriodMeterState<F> st;
+  atmd_hls::period_meter_reset(st);
+  static const std::int32_t pattern[] = {-400000, 300000, 500000, -200000, 600000};
+  for (long k = 0; k < 100; ++k)
+    atmd_hls::period_meter(atmd_from_raw<F::adc_t>(pattern[k % 5]), cfg, st);
+  EXPECT_EQ(atmd_raw(st.fe), (std::int64_t(1) << 39) - 1);
 }
 
 }  // namespace

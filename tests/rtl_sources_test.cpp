@@ -21,7 +21,7 @@ std::string read(const std::string& rel) {
 }
 
 TEST(RtlSources, GeneratedFilesAreUpToDate) {
-  EXPECT_EQ(read("rtl/generated/atmd_regmap.svh"), regmap_svh()) << "run atmd rtl-generate";
+  EXPECT_EQ(read("rtl/generated/atmd_pkg.sv"), rtl_package_sv()) << "run atmd rtl-generate";
   EXPECT_EQ(read("rtl/generated/atmd_regmap_defines.svh"), regmap_defines_svh());
   EXPECT_EQ(read("rtl/generated/atmd_regs.h"), regmap_c_header());
   EXPECT_EQ(read("rtl/generated/atmd_coefficient_program.svh"), coefficient_rom_sv());

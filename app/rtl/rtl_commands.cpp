@@ -280,10 +280,11 @@ ScenarioResult rtl_icarus_result(const ScenarioContext& ctx, const std::string& 
   const std::string copy = "rm -rf " + rtl_copy.string() + " && mkdir -p " + rtl_copy.string() +
                            " && for f in " + src + "/rtl/*.sv; do sed 's/always_comb/always @*/' " +
                            "\"$f\" > " + rtl_copy.string() + "/$(basename \"$f\"); done";
+  // The generated package first: the modules name its constants.
   if (shell(copy, &log) != 0) throw InputError("rtl icarus: cannot prepare the sources:\n" + log);
   const std::string compile = "iverilog -g2012 -I " + src + "/rtl/generated -o " + tb.string() +
-                              " " + rtl_copy.string() + "/*.sv " + src +
-                              "/testbench/icarus/atmd_core_tb.sv";
+                              " " + src + "/rtl/generated/atmd_pkg.sv " + rtl_copy.string() +
+                              "/*.sv " + src + "/testbench/icarus/atmd_core_tb.sv";
   if (shell(compile, &log) != 0) throw InputError("rtl icarus: iverilog failed:\n" + log);
   std::ostringstream t;
   t << "Icarus Verilog (second simulator) on the Verilator regression's vectors\n";

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "atmd_core.hpp"
 #include "coefficient_engine.hpp"
 #include "controller/controller_config.hpp"
 #include "host/pack_config.hpp"
@@ -226,25 +227,32 @@ const std::vector<std::pair<const char*, const char*> >& status_bits() {
   return b;
 }
 
-std::string regmap_svh() {
+std::string rtl_package_sv() {
   std::ostringstream o;
-  o << "// " << kGeneratedNote << "; do not edit.\n"
-    << "// Included inside modules (after atmd_regmap_defines.svh at file scope).\n"
+  o << "// " << kGeneratedNote << ", hls/coefficient_program.hpp,\n"
+    << "// hls/coefficient_engine.hpp and hls/atmd_core.hpp; do not edit.\n"
+    << "// Every constant the RTL shares with the HLS model. Yosys 0.23 takes no\n"
+    << "// import, so the RTL names them atmd_pkg::Name; port widths use the macro\n"
+    << "// of atmd_regmap_defines.svh (no package names in port lists either).\n"
     << "// The configuration is one flat vector of 32-bit words (word k at address\n"
     << "// 0x" << hex(kRegConfigBase, 3)
-    << " + 4 k); each field starts a word, at bit Cfg<Name>Lsb.\n\n";
-  o << "// A module uses only some of the map's names.\n/* verilator lint_off UNUSEDPARAM */\n";
-  o << "localparam int RegmapVersion = " << kRegmapVersion << ";\n";
-  o << "localparam logic [31:0] RegIdValue = 32'h" << hex(kIdValue, 8) << ";\n";
+    << " + 4 k); each field starts a word, at bit Cfg<Name>Lsb.\n"
+    << "package atmd_pkg;\n\n"
+    << "  // A module uses only some of the package's names.\n"
+    << "  /* verilator lint_off UNUSEDPARAM */\n\n";
+  o << "  // Register map\n";
+  o << "  localparam int RegmapVersion = " << kRegmapVersion << ";\n";
+  o << "  localparam logic [31:0] RegIdValue = 32'h" << hex(kIdValue, 8) << ";\n";
   for (const StatusRegister& r : status_registers())
-    o << "localparam logic [11:0] Reg" << camel(r.name) << "Addr = 12'h" << hex(r.address, 3)
+    o << "  localparam logic [11:0] Reg" << camel(r.name) << "Addr = 12'h" << hex(r.address, 3)
       << ";\n";
-  o << "localparam logic [11:0] RegConfigBase = 12'h" << hex(kRegConfigBase, 3) << ";\n";
-  o << "localparam int CfgWords = " << config_word_count() << ";\n";
-  o << "localparam int CfgBits = 32 * CfgWords;\n\n";
+  o << "  localparam logic [11:0] RegConfigBase = 12'h" << hex(kRegConfigBase, 3) << ";\n";
+  o << "  localparam logic [23:0] WatchdogDefault = 24'd" << kWatchdogDefaultClocks << ";\n";
+  o << "  localparam int CfgWords = " << config_word_count() << ";\n";
+  o << "  localparam int CfgBits = 32 * CfgWords;\n\n";
   for (const ConfigField& f : config_fields())
-    o << "localparam int Cfg" << camel(f.name) << "Lsb = " << f.lsb << ";  // " << f.width << " b "
-      << f.format << ": " << f.doc << "\n";
+    o << "  localparam int Cfg" << camel(f.name) << "Lsb = " << f.lsb << ";  // " << f.width
+      << " b " << f.format << ": " << f.doc << "\n";
   // Writable bits per word (the rest read as 0) and the reset values.
   std::vector<std::uint32_t> mask(static_cast<size_t>(config_word_count()), 0);
   for (const ConfigField& f : config_fields()) {
@@ -252,19 +260,70 @@ std::string regmap_svh() {
     mask[k] = f.width >= 32 ? 0xffffffffu : ((1u << f.width) - 1);
     if (f.width > 32) mask[k + 1] = f.width >= 64 ? 0xffffffffu : ((1u << (f.width - 32)) - 1);
   }
-  o << "\n// Bits that exist, per word.\nlocalparam logic [CfgBits-1:0] CfgMask = "
+  o << "\n  // Bits that exist, per word.\n  localparam logic [CfgBits-1:0] CfgMask = "
     << words_literal(mask) << ";\n";
   // The low words of fields wider than 32 bits (their high word follows):
   // a COMMIT with only one of the two written since the last is refused.
   std::string split(static_cast<size_t>(config_word_count()), '0');
   for (const ConfigField& f : config_fields())
     if (f.width > 32) split[static_cast<size_t>(config_word_count() - 1 - f.lsb / 32)] = '1';
-  o << "\n// Low words of the fields that span two words.\n"
-    << "localparam logic [CfgWords-1:0] CfgSplitLow = " << config_word_count() << "'b" << split
+  o << "\n  // Low words of the fields that span two words.\n"
+    << "  localparam logic [CfgWords-1:0] CfgSplitLow = " << config_word_count() << "'b" << split
     << ";\n";
-  o << "\n// Reset: the packed default rig configuration (atmd config --default).\n"
-    << "localparam logic [CfgBits-1:0] CfgReset = " << words_literal(config_words(reset_config()))
-    << ";\n/* verilator lint_on UNUSEDPARAM */\n";
+  o << "\n  // Reset: the packed default rig configuration (atmd config --default).\n"
+    << "  localparam logic [CfgBits-1:0] CfgReset = " << words_literal(config_words(reset_config()))
+    << ";\n\n";
+  o << "  // STATUS bits\n";
+  int bit = 0;
+  for (const auto& b : status_bits())
+    o << "  localparam int Status" << camel(b.first) << " = " << bit++ << ";  // " << b.second
+      << "\n";
+  o << "  localparam int StatusBits = " << bit << ";\n\n";
+  o << "  // Coefficient engine (hls/coefficient_engine.hpp, hls/coefficient_program.hpp)\n"
+    << "  localparam int EngineMaxCycles = " << kEngineMaxCycles << ";\n"
+    << "  localparam int EngineRecipClocks = " << kEngineRecipClocks << ";\n"
+    << "  // Operand space: constants, then inputs, then scratch\n"
+    << "  localparam int EngineFirstInput = " << engine::kFe << ";\n"
+    << "  localparam int EngineFirstScratch = " << engine::kOutK << ";\n"
+    << "  localparam int EngineScratch = " << engine::kRegisters - engine::kOutK << ";\n";
+  const struct {
+    const char* name;
+    int v;
+  } ops[] = {{"Mul", engine::kOpMul},
+             {"Recip", engine::kOpRecip},
+             {"RecipSigned", engine::kOpRecipSigned},
+             {"Quant", engine::kOpQuantCoef},
+             {"BranchGt", engine::kOpBranchGt},
+             {"BranchLe", engine::kOpBranchLe},
+             {"BranchCfg", engine::kOpBranchCfg},
+             {"Jump", engine::kOpJump},
+             {"Halt", engine::kOpHalt}},
+    modes[] = {{"Write", engine::kWrite},      {"Load", engine::kLoad},
+               {"LoadNeg", engine::kLoadNeg},  {"Add", engine::kAdd},
+               {"Sub", engine::kSub},          {"StoreAdd", engine::kStoreAdd},
+               {"StoreSub", engine::kStoreSub}},
+    outs[] = {{"B0", engine::kOutB0},
+              {"A1", engine::kOutA1},
+              {"A2", engine::kOutA2},
+              {"Pole", engine::kOutPole},
+              {"Gamma", engine::kOutGamma},
+              {"Alpha", engine::kOutAlpha},
+              {"Beta", engine::kOutBeta},
+              {"Clamped", engine::kOutClamped},
+              {"Feasible", engine::kOutFeasible},
+              {"Gp", engine::kOutGp},
+              {"Gv", engine::kOutGv}};
+  for (const auto& x : ops)
+    o << "  localparam logic [3:0] EngineOp" << x.name << " = 4'd" << x.v << ";\n";
+  for (const auto& x : modes)
+    o << "  localparam logic [2:0] EngineMode" << x.name << " = 3'd" << x.v << ";\n";
+  o << "  // Results: scratch words (index from EngineFirstScratch)\n";
+  for (const auto& x : outs)
+    o << "  localparam int EngineOut" << x.name << " = " << x.v - engine::kOutK << ";\n";
+  o << "\n  // Periods from a request to its coefficient set (hls/atmd_core.hpp)\n"
+    << "  localparam logic [2:0] CoefficientLatency = 3'd" << kCoefficientLatency << ";\n\n"
+    << "  /* verilator lint_on UNUSEDPARAM */\n\n"
+    << "endpackage\n";
   return o.str();
 }
 
@@ -272,7 +331,7 @@ std::string regmap_defines_svh() {
   std::ostringstream o;
   o << "// " << kGeneratedNote << "; do not edit.\n"
     << "// The configuration vector's width, for port declarations (a macro: Yosys\n"
-    << "// 0.23 takes neither packages nor localparams outside a module).\n"
+    << "// 0.23 takes no package names in port lists; atmd_pkg::CfgBits elsewhere).\n"
     << "`ifndef ATMD_REGMAP_DEFINES_SVH\n`define ATMD_REGMAP_DEFINES_SVH\n"
     << "`define ATMD_CFG_BITS " << 32 * config_word_count() << "\n`endif\n";
   return o.str();
@@ -444,18 +503,19 @@ std::string coefficient_rom_sv() {
   o << "// Inputs " << engine::kFe << ".." << engine::kInputEnd - 1
     << ": the frequency (Q8.32, widened exactly) and configuration fields.\n"
     << "function automatic logic [63:0] engine_input(input logic [4:0] k,\n"
-    << "                                             input logic [CfgBits-1:0] cfg,\n"
+    << "                                             input logic [atmd_pkg::CfgBits-1:0] cfg,\n"
     << "                                             input logic [39:0] fe);\n  case (k)\n"
     << "    5'd0: engine_input = {{12{fe[39]}}, fe, 12'd0};\n";
   for (const EngineInputField& e : kEngineInputs)
-    o << "    5'd" << e.index - engine::kFe << ": engine_input = cfg[Cfg" << camel(e.field)
-      << "Lsb +: 64];\n";
+    o << "    5'd" << e.index - engine::kFe << ": engine_input = cfg[atmd_pkg::Cfg"
+      << camel(e.field) << "Lsb +: 64];\n";
   o << "    default: engine_input = 64'h0;\n  endcase\nendfunction\n\n";
-  o << "function automatic logic engine_cfg_bit(input logic [1:0] k, input logic [CfgBits-1:0] "
-       "cfg);\n"
+  o << "function automatic logic engine_cfg_bit(input logic [1:0] k,\n"
+    << "                                       input logic [atmd_pkg::CfgBits-1:0] cfg);\n"
     << "  case (k)\n";
   for (int k = 0; k < 4; ++k)
-    o << "    2'd" << k << ": engine_cfg_bit = cfg[Cfg" << camel(kCfgBitFields[k]) << "Lsb];\n";
+    o << "    2'd" << k << ": engine_cfg_bit = cfg[atmd_pkg::Cfg" << camel(kCfgBitFields[k])
+      << "Lsb];\n";
   o << "    default: engine_cfg_bit = 1'b0;\n  endcase\nendfunction\n";
   return o.str();
 }

@@ -2,7 +2,7 @@
 // The core's AXI4-Lite register map, in one place: the control and status
 // registers and every configuration field of hls/core_config.hpp with its
 // word address, width and format. From this table `atmd rtl-generate`
-// writes the RTL's map (rtl/generated/atmd_regmap.svh), the C header for
+// writes the RTL's package (rtl/generated/atmd_pkg.sv), the C header for
 // drivers (rtl/generated/atmd_regs.h) and the README's register table; the
 // testbenches pack a configuration into register words with it.
 #include <cstdint>
@@ -24,6 +24,9 @@ inline constexpr std::uint32_t kIdValue = 0x41544D44;  // "ATMD"
 // is pending, sub-word stores at any offset, 64-bit high-word snapshot,
 // CTRL combinations, strobe overruns, commit_cancelled, ENABLE reset to 0
 inline constexpr std::uint32_t kRegmapVersion = 3;
+// WATCHDOG's reset value: clocks without a sample before the DAC is stepped
+// to 0 (five periods at 40 MHz and 50 kHz).
+inline constexpr std::uint32_t kWatchdogDefaultClocks = 4000;
 
 // CTRL bits. COMMIT: the shadow configuration is checked and, if valid,
 // applied after the next period's outputs (as the HLS core's config_write);
@@ -71,8 +74,10 @@ std::vector<std::uint32_t> config_words(const CoreConfig& c);
 // the RTL's reset values. Software enables the output.
 const CoreConfig& reset_config();
 
-// Generated sources (see rtl/generated/).
-std::string regmap_svh();
+// Generated sources (see rtl/generated/). rtl_package_sv: atmd_pkg.sv, every
+// constant the RTL shares with the HLS model (register map, STATUS bits,
+// engine opcodes and limits, coefficient latency).
+std::string rtl_package_sv();
 std::string regmap_defines_svh();
 std::string regmap_c_header();
 std::string regmap_markdown();

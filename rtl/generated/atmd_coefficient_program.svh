@@ -511,44 +511,45 @@ endfunction
 
 // Inputs 16..40: the frequency (Q8.32, widened exactly) and configuration fields.
 function automatic logic [63:0] engine_input(input logic [4:0] k,
-                                             input logic [CfgBits-1:0] cfg,
+                                             input logic [atmd_pkg::CfgBits-1:0] cfg,
                                              input logic [39:0] fe);
   case (k)
     5'd0: engine_input = {{12{fe[39]}}, fe, 12'd0};
-    5'd1: engine_input = cfg[CfgTheta0Lsb +: 64];
-    5'd2: engine_input = cfg[CfgThetaLatLsb +: 64];
-    5'd3: engine_input = cfg[CfgWacNLsb +: 64];
-    5'd4: engine_input = cfg[CfgK2NLsb +: 64];
-    5'd5: engine_input = cfg[CfgM2NLsb +: 64];
-    5'd6: engine_input = cfg[CfgFaInv2Lsb +: 64];
-    5'd7: engine_input = cfg[CfgBetaPoly0Lsb +: 64];
-    5'd8: engine_input = cfg[CfgBetaPoly1Lsb +: 64];
-    5'd9: engine_input = cfg[CfgBetaPoly2Lsb +: 64];
-    5'd10: engine_input = cfg[CfgBetaPoly3Lsb +: 64];
-    5'd11: engine_input = cfg[CfgBetaCenterLsb +: 64];
-    5'd12: engine_input = cfg[CfgAmpDcLsb +: 64];
-    5'd13: engine_input = cfg[CfgTauNLsb +: 64];
-    5'd14: engine_input = cfg[CfgBemfNLsb +: 64];
-    5'd15: engine_input = cfg[CfgHpfXLsb +: 64];
-    5'd16: engine_input = cfg[CfgLpfLeadNLsb +: 64];
-    5'd17: engine_input = cfg[CfgLpfLagNLsb +: 64];
-    5'd18: engine_input = cfg[CfgLpfKMinLsb +: 64];
-    5'd19: engine_input = cfg[CfgLpfKMaxLsb +: 64];
-    5'd20: engine_input = cfg[CfgM1NLsb +: 64];
-    5'd21: engine_input = cfg[CfgC1NLsb +: 64];
-    5'd22: engine_input = cfg[CfgK1NLsb +: 64];
-    5'd23: engine_input = cfg[CfgC2NLsb +: 64];
-    5'd24: engine_input = cfg[CfgSigmaNLsb +: 64];
+    5'd1: engine_input = cfg[atmd_pkg::CfgTheta0Lsb +: 64];
+    5'd2: engine_input = cfg[atmd_pkg::CfgThetaLatLsb +: 64];
+    5'd3: engine_input = cfg[atmd_pkg::CfgWacNLsb +: 64];
+    5'd4: engine_input = cfg[atmd_pkg::CfgK2NLsb +: 64];
+    5'd5: engine_input = cfg[atmd_pkg::CfgM2NLsb +: 64];
+    5'd6: engine_input = cfg[atmd_pkg::CfgFaInv2Lsb +: 64];
+    5'd7: engine_input = cfg[atmd_pkg::CfgBetaPoly0Lsb +: 64];
+    5'd8: engine_input = cfg[atmd_pkg::CfgBetaPoly1Lsb +: 64];
+    5'd9: engine_input = cfg[atmd_pkg::CfgBetaPoly2Lsb +: 64];
+    5'd10: engine_input = cfg[atmd_pkg::CfgBetaPoly3Lsb +: 64];
+    5'd11: engine_input = cfg[atmd_pkg::CfgBetaCenterLsb +: 64];
+    5'd12: engine_input = cfg[atmd_pkg::CfgAmpDcLsb +: 64];
+    5'd13: engine_input = cfg[atmd_pkg::CfgTauNLsb +: 64];
+    5'd14: engine_input = cfg[atmd_pkg::CfgBemfNLsb +: 64];
+    5'd15: engine_input = cfg[atmd_pkg::CfgHpfXLsb +: 64];
+    5'd16: engine_input = cfg[atmd_pkg::CfgLpfLeadNLsb +: 64];
+    5'd17: engine_input = cfg[atmd_pkg::CfgLpfLagNLsb +: 64];
+    5'd18: engine_input = cfg[atmd_pkg::CfgLpfKMinLsb +: 64];
+    5'd19: engine_input = cfg[atmd_pkg::CfgLpfKMaxLsb +: 64];
+    5'd20: engine_input = cfg[atmd_pkg::CfgM1NLsb +: 64];
+    5'd21: engine_input = cfg[atmd_pkg::CfgC1NLsb +: 64];
+    5'd22: engine_input = cfg[atmd_pkg::CfgK1NLsb +: 64];
+    5'd23: engine_input = cfg[atmd_pkg::CfgC2NLsb +: 64];
+    5'd24: engine_input = cfg[atmd_pkg::CfgSigmaNLsb +: 64];
     default: engine_input = 64'h0;
   endcase
 endfunction
 
-function automatic logic engine_cfg_bit(input logic [1:0] k, input logic [CfgBits-1:0] cfg);
+function automatic logic engine_cfg_bit(input logic [1:0] k,
+                                       input logic [atmd_pkg::CfgBits-1:0] cfg);
   case (k)
-    2'd0: engine_cfg_bit = cfg[CfgPositionFeedbackLsb];
-    2'd1: engine_cfg_bit = cfg[CfgRelativeLsb];
-    2'd2: engine_cfg_bit = cfg[CfgVcmLsb];
-    2'd3: engine_cfg_bit = cfg[CfgChainCompensationLsb];
+    2'd0: engine_cfg_bit = cfg[atmd_pkg::CfgPositionFeedbackLsb];
+    2'd1: engine_cfg_bit = cfg[atmd_pkg::CfgRelativeLsb];
+    2'd2: engine_cfg_bit = cfg[atmd_pkg::CfgVcmLsb];
+    2'd3: engine_cfg_bit = cfg[atmd_pkg::CfgChainCompensationLsb];
     default: engine_cfg_bit = 1'b0;
   endcase
 endfunction

@@ -187,7 +187,9 @@ def main():
 
     if a.list_modules:
         # $paramod$<hash>\name -> name: blocks are synthesized with default parameters.
-        names = {m.split("\\")[-1] for m in load(a.list_modules)["modules"]}
+        # ($paramod\name\P=value: the name is the second field.)
+        names = {m.split("\\")[1] if m.startswith("$paramod") else m
+                 for m in load(a.list_modules)["modules"]}
         print(" ".join(sorted(names - set(a.tops))))
         return 0
 
@@ -198,11 +200,21 @@ def main():
         for d in a.blocks:
             name = os.path.basename(d)
             r = collect(d, [name])
-            x, i, p = r["xilinx"], r["ice40"]["core"], r["ice40"]["pnr"]
-            lc = p["utilisation"].get("ICESTORM_LC", [0, 0])[0]
-            fmax = f"{p['fmax_mhz']:.2f}" if p["routed"] and p["fmax_mhz"] else "-"
-            print(f"{name:22} {x['LUT']:6} {x['FF']:5} {x['DSP48']:5} | {i['LUT4']:6} {i['FF']:5} "
-                  f"{i['SB_MAC16']:5} {lc:8} {'yes' if p['routed'] else 'no':>4} {fmax:>9}")
+            row = f"{name:22} "
+            if "xilinx" in r:  # a flow skipped (--no-xilinx / --no-ice40) prints "-"
+                x = r["xilinx"]
+                row += f"{x['LUT']:6} {x['FF']:5} {x['DSP48']:5} | "
+            else:
+                row += f"{'-':>6} {'-':>5} {'-':>5} | "
+            if "ice40" in r:
+                i, p = r["ice40"]["core"], r["ice40"]["pnr"]
+                lc = p["utilisation"].get("ICESTORM_LC", [0, 0])[0]
+                fmax = f"{p['fmax_mhz']:.2f}" if p["routed"] and p["fmax_mhz"] else "-"
+                row += (f"{i['LUT4']:6} {i['FF']:5} {i['SB_MAC16']:5} {lc:8} "
+                        f"{'yes' if p['routed'] else 'no':>4} {fmax:>9}")
+            else:
+                row += f"{'-':>6} {'-':>5} {'-':>5} {'-':>8} {'-':>4} {'-':>9}"
+            print(row)
             with open(os.path.join(d, "results.json"), "w") as f:
                 json.dump(r, f, indent=2)
         return 0

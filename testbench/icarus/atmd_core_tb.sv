@@ -2,7 +2,7 @@
 // same vectors as the Verilator regression (testbench/sim_vectors.hpp writes
 // them from a vector set). Every output and trace port is compared every
 // period; the first mismatch stops the run with its period and signal.
-//   iverilog -g2012 -I rtl/generated -o tb rtl/*.sv testbench/icarus/atmd_core_tb.sv
+//   iverilog -g2012 -I rtl/generated -o tb rtl/generated/atmd_pkg.sv rtl/*.sv testbench/icarus/atmd_core_tb.sv
 //   vvp tb +vectors=FILE
 `timescale 1ns / 1ps
 `default_nettype none
