@@ -6,7 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <memory>
+#include <utility>
 
+#include "atmd_core.hpp"
 #include "host/pack_config.hpp"
 #include "host/register_map.hpp"
 #include "host/vector_format.hpp"
@@ -131,9 +134,50 @@ TEST(RtlCore, StatusAndTraceRegistersReadTheLastPeriod) {
                                       {13, atmd_hls::kSensorStuck},   {14, atmd_hls::kSensorFault}};
   for (const auto& [bit, col] : bits)
     EXPECT_EQ((status >> bit) & 1u, static_cast<std::uint32_t>(want.v[col])) << "bit " << bit;
-  EXPECT_EQ((status >> 8) & 1u, core.model().window_on_o);
   EXPECT_EQ(status >> 15, 0u);              // no bits beyond the map
   EXPECT_EQ(want.v[atmd_hls::kActive], 1);  // the run got to control
+}
+
+// STATUS's state bits against the HLS core's state, read after every
+// period of a run through start-up, the window switching on and new
+// estimates: window_on (bit 8) is st.window_on, swap_pending (11) is a
+// countdown running, beta_clamped (12) the set in force's flag;
+// commit_pending (10) is 0 without a COMMIT. (engine_busy, bit 9, depends
+// on the clock within the period, which the HLS model does not count.)
+TEST(RtlCore, StatusStateBitsFollowTheHlsCoreEveryPeriod) {
+  const atmd_hls::VectorSet set = atmd_hls::generate_vectors("window-entry", 1, 0);
+  const auto cfg = atmd_hls::pack_config<atmd_hls::DefaultFormats>(set.configs[0]);
+  RtlCore core;
+  core.power_on(cfg);
+  auto st = std::make_unique<atmd_hls::CoreState>();
+  atmd_hls::core_reset(cfg, *st);
+  atmd_hls::VectorRow got{};
+  long mismatches = 0, window_on = 0, pending = 0, clamped = 0;
+  for (const auto& r : set.rows) {
+    const auto a = static_cast<std::int32_t>(r.v[atmd_hls::kAccelTable]);
+    const auto b = static_cast<std::int32_t>(r.v[atmd_hls::kAccelAbsorber]);
+    const auto ref = static_cast<std::int32_t>(r.v[atmd_hls::kReference]);
+    core.step(a, b, ref, got);
+    atmd_hls::CoreInputs in{a, b, ref, false};
+    atmd_hls::CoreOutputs out{};
+    atmd_hls::CoreStatus status{};
+    atmd_hls::CoreTrace tr{};
+    atmd_hls::core_step(in, cfg, out, status, tr, *st);
+    const std::uint32_t s = core.axi_read(atmd_hls::kRegStatus);
+    const std::pair<int, bool> want[] = {{8, st->window_on},
+                                         {10, false},
+                                         {11, st->countdown != 0},
+                                         {12, static_cast<bool>(st->active.gains.clamped)}};
+    for (const auto& [bit, v] : want) mismatches += (((s >> bit) & 1u) != 0) != v;
+    window_on += st->window_on;
+    pending += st->countdown != 0;
+    clamped += st->active.gains.clamped;
+  }
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_GT(window_on, 1000);  // the window switched on
+  EXPECT_GT(pending, 10);      // new sets were pending
+  std::printf("STATUS vs HLS state: %zu periods, window on %ld, swap pending %ld, clamped %ld\n",
+              set.rows.size(), window_on, pending, clamped);
 }
 
 }  // namespace
