@@ -116,13 +116,12 @@ module atmd_axil_regs #(
 
   assign do_write = aw_valid && w_valid && (!bvalid_q || bready_i);
   localparam int CfgIdxW = $clog2(atmd_pkg::CfgWords);
-  // Only the index of a configuration word is used (is_cfg checked).
-  /* verilator lint_off UNUSEDSIGNAL */
-  logic [9:0] aw_cfg_word;
-  /* verilator lint_on UNUSEDSIGNAL */
+  // A configuration word's index (is_cfg checked: in range).
+  function automatic logic [CfgIdxW-1:0] cfg_idx(input logic [11:2] word_addr);
+    cfg_idx = CfgIdxW'(cfg_word(word_addr));
+  endfunction
   logic [CfgIdxW-1:0] aw_cfg_idx;
-  assign aw_cfg_word = cfg_word(aw_word);
-  assign aw_cfg_idx = aw_cfg_word[CfgIdxW-1:0];
+  assign aw_cfg_idx = cfg_idx(aw_word);
   assign do_read  = ar_valid && (!rvalid_q || rready_i);
 
   // The shadow's write: per word and byte lane a decoded enable, so each bit
@@ -211,13 +210,8 @@ module atmd_axil_regs #(
   logic [31:0] snap_d;        // its high word
   logic        snap_hit;
 
-  // The shadow word read (is_cfg checked: the index is in range).
   logic [CfgIdxW-1:0] ar_cfg_idx;
-  /* verilator lint_off UNUSEDSIGNAL */
-  logic [9:0]         ar_cfg_word;  // only its index bits
-  /* verilator lint_on UNUSEDSIGNAL */
-  assign ar_cfg_word = cfg_word(ar_word);
-  assign ar_cfg_idx = ar_cfg_word[CfgIdxW-1:0];
+  assign ar_cfg_idx = cfg_idx(ar_word);
 
   logic [31:0] rd;
   logic        rd_ok;

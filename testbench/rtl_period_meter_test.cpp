@@ -154,15 +154,13 @@ TEST(RtlPeriodMeter, NoisyFlatStuckTinyAndRandomReferences) {
 // sample rate of either sign (the product's sign path). Out of the core's
 // valid configurations (fs > 0 there), but the block's rounding is pinned
 // for any input, as the HLS routine defines it.
+// A crossing every five samples (10 kHz at 50 kHz).
+const std::int32_t kFastPattern[] = {-400000, 300000, 500000, -200000, 600000};
+
 TEST(RtlPeriodMeter, EstimateSaturatesAsTheHls) {
   for (const double fs_sign : {1.0, -1.0}) {
     const Result r = run(
-        2,
-        [](long k) {
-          static const std::int32_t pattern[] = {-400000, 300000, 500000, -200000, 600000};
-          return pattern[k % 5];
-        },
-        4000,
+        2, [](long k) { return kFastPattern[k % 5]; }, 4000,
         [&](Cfg& cfg) {
           cfg.period_min = atmd_from_raw<decltype(cfg.period_min)>(1);
           cfg.fs_hz = decltype(cfg.fs_hz)(fs_sign * 50000.0);
@@ -183,9 +181,8 @@ TEST(RtlPeriodMeter, EstimateSaturatesAsTheHls) {
   cfg.period_min = atmd_from_raw<decltype(cfg.period_min)>(1);
   atmd_hls::PeriodMeterState<F> st;
   atmd_hls::period_meter_reset(st);
-  static const std::int32_t pattern[] = {-400000, 300000, 500000, -200000, 600000};
   for (long k = 0; k < 100; ++k)
-    atmd_hls::period_meter(atmd_from_raw<F::adc_t>(pattern[k % 5]), cfg, st);
+    atmd_hls::period_meter(atmd_from_raw<F::adc_t>(kFastPattern[k % 5]), cfg, st);
   EXPECT_EQ(atmd_raw(st.fe), (std::int64_t(1) << 39) - 1);
 }
 
