@@ -188,6 +188,11 @@ INSTANTIATE_TEST_SUITE_P(
              "2: key 'rig_controller.sensor_stuck_s': must be in [16 Ts, 65535 Ts]"},
         Case{"hold_beyond_counter", "{\"rig_controller\": {\n \"sensor_hold_s\": 2.0}}",
              "2: key 'rig_controller.sensor_hold_s': must be in [Ts, 65535 Ts]"},
+        Case{"tuner_step_above_one", "{\"rig_controller\": {\n \"tuner_step\": 1.5}}",
+             "2: key 'rig_controller.tuner_step': must be in (0, 1]"},
+        Case{"tuner_lock_in_too_short",
+             "{\"rig_controller\": {\n \"tuner_periods\": 20, \"tuner_max_periods\": 10}}",
+             "2: key 'rig_controller.tuner_max_periods': must be in tuner_periods..100000"},
         // nlohmann would keep the second value silently.
         Case{"duplicate_key", "{\n \"rig\": {\n  \"m1\": 2,\n  \"m1\": 3\n }\n}\n",
              "4: key 'rig.m1': set twice"}),

@@ -22,8 +22,9 @@ LinearPlant loop_plant(const LoopSetup& s, double f) {
   return s.kind == PlantKind::Rig ? rig_plant(s.rig, f) : engine_plant(s.engine);
 }
 
-SampledLoopModel::SampledLoopModel(const LoopSetup& setup, double fe_design)
-    : setup_(setup), fe_design_(fe_design) {}
+SampledLoopModel::SampledLoopModel(const LoopSetup& setup, double fe_design,
+                                   const TunerCorrection& correction)
+    : setup_(setup), fe_design_(fe_design), correction_(correction) {}
 
 SampledLoopModel::Loop SampledLoopModel::build(double f) const {
   const ControllerConfig& cfg = setup_.controller;
@@ -43,7 +44,7 @@ SampledLoopModel::Loop SampledLoopModel::build(double f) const {
   const Eigen::VectorXd G_new = s2.Gamma0.col(1);
 
   // Controller, frozen at the design frequency.
-  const CoefficientSet cs = compute_coefficients(cfg, fe_design_);
+  const CoefficientSet cs = compute_coefficients(cfg, fe_design_, correction_);
   const LowpassCoefficients& c = cs.lpf;
   const double p = cs.integrator_pole;
   // Per channel: state [a(n-1), a(n-2), y(n-1), y(n-2), v(n-1), x(n-1)], input a(n).

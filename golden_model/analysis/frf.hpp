@@ -18,6 +18,7 @@
 #include <complex>
 #include <string>
 
+#include "controller/tuner.hpp"
 #include "plant/linear_plant.hpp"
 #include "sim/loop_setup.hpp"
 
@@ -33,8 +34,10 @@ LinearPlant loop_plant(const LoopSetup& setup, double f_hz);
 class SampledLoopModel {
  public:
   // Controller coefficients frozen at fe_design_hz (what the slow path computes
-  // for that measured frequency), window on, ramp at 1, no current limit.
-  SampledLoopModel(const LoopSetup& setup, double fe_design_hz);
+  // for that measured frequency, with the self-tuner's correction), window on,
+  // ramp at 1, no current limit.
+  SampledLoopModel(const LoopSetup& setup, double fe_design_hz,
+                   const TunerCorrection& correction = {});
 
   // Steady-state phasor of a named plant output ("x1", "a1", "x_rel", "F_act", ...)
   // per unit excitation amplitude (Vs [V] for the rig, F [N] for the engine),
@@ -61,6 +64,7 @@ class SampledLoopModel {
 
   LoopSetup setup_;
   double fe_design_;
+  TunerCorrection correction_;
 };
 
 }  // namespace atmd

@@ -411,6 +411,23 @@ void bind(Binder& b, const char* key, ControllerConfig& c, const char* doc) {
   b.num("i_limit_a", c.i_limit_a, "current command limit [A]");
   b.num("sensor_stuck_s", c.sensor_stuck_s, "accelerometer code unchanged this long: stuck [s]");
   b.num("sensor_hold_s", c.sensor_hold_s, "sensor fault held after the last faulty sample [s]");
+  b.boolean("tuner_enable", c.tuner_enable, "self-tuner on: learn the gain corrections online");
+  b.num("tuner_step", c.tuner_step, "self-tuner: fraction of the error removed per update");
+  b.num("tuner_bin_hz", c.tuner_bin_hz, "self-tuner: correction table spacing [Hz]");
+  b.integer("tuner_periods", c.tuner_periods, "self-tuner: lock-in length [periods]");
+  b.integer("tuner_max_periods", c.tuner_max_periods, "self-tuner: longest lock-in [periods]");
+  b.integer("tuner_settle_periods", c.tuner_settle_periods,
+            "self-tuner: wait after an update [periods]");
+  b.num("tuner_max_step_rel", c.tuner_max_step_rel, "self-tuner: largest step per update / k2");
+  b.num("tuner_max_rel", c.tuner_max_rel, "self-tuner: largest correction / k2");
+  b.num("tuner_slew_rel_per_s", c.tuner_slew_rel_per_s, "self-tuner: correction slew / k2 [1/s]");
+  b.num("tuner_growth", c.tuner_growth, "self-tuner: absorber power growth per block = unstable");
+  b.num("tuner_reflex_beta_rel", c.tuner_reflex_beta_rel,
+        "self-tuner: damping added on growth / guard_c2");
+  b.num("tuner_reflex_holdoff_s", c.tuner_reflex_holdoff_s,
+        "self-tuner: reflex armed after engaging [s]");
+  b.num("tuner_noise_sigmas", c.tuner_noise_sigmas,
+        "self-tuner: step only above this many noise sigmas");
   b.end();
 }
 

@@ -33,13 +33,14 @@ double integrator_pole(const ControllerConfig& cfg) {
   return std::exp(-2.0 * std::numbers::pi * cfg.hpf_hz * cfg.Ts);
 }
 
-CoefficientSet compute_coefficients(const ControllerConfig& cfg, double fe) {
+CoefficientSet compute_coefficients(const ControllerConfig& cfg, double fe,
+                                    const TunerCorrection& corr) {
   CoefficientSet s;
   s.fe_hz = fe;
   s.lpf_K = lowpass_tangent(cfg, fe);
   s.lpf = butterworth_lowpass(s.lpf_K);
   s.integrator_pole = integrator_pole(cfg);
-  s.gains = schedule_gains(cfg, fe, s.lpf, s.integrator_pole);
+  s.gains = schedule_gains(cfg, fe, s.lpf, s.integrator_pole, corr);
   return s;
 }
 

@@ -41,6 +41,7 @@ struct CoefficientSet {
   ScheduledGains gains;
 };
 
-CoefficientSet compute_coefficients(const ControllerConfig& cfg, double fe_hz);
+CoefficientSet compute_coefficients(const ControllerConfig& cfg, double fe_hz,
+                                    const TunerCorrection& correction = {});
 
 }  // namespace atmd

@@ -1,6 +1,8 @@
 #include "controller/controller.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "sensors/accelerometer.hpp"
 
@@ -12,7 +14,8 @@ Controller::Controller(const ControllerConfig& cfg)
       meter_(cfg_),
       sensors_(cfg_),
       window_(cfg_),
-      output_(cfg_) {
+      output_(cfg_),
+      tuner_(cfg_) {
   cfg_.validate();
   accel_scale_ = cfg_.accel_adc_full_scale_v / std::ldexp(1.0, cfg_.accel_adc_bits - 1) /
                  cfg_.accel_sensitivity_v_per_g * kStandardGravity;
@@ -37,8 +40,31 @@ void Controller::reset() {
   active_ = CoefficientSet{};
   active_.fe_hz = cfg_.fa_hz;
   active_.gains.fe_hz = cfg_.fa_hz;
-  pending_ = compute_coefficients(cfg_, cfg_.fa_hz);
+  // The output is off until the first set lands: the learned correction may
+  // apply at once.
+  applied_ = tuner_.correction_at(cfg_.fa_hz);
+  slew_periods_ = 0;
+  pending_ = compute_coefficients(cfg_, cfg_.fa_hz, applied_);
   pending_countdown_ = kCoefficientLatency;
+}
+
+TunerCorrection Controller::slewed_correction(double fe) {
+  const TunerCorrection target = tuner_.correction_at(fe);
+  const double we = 2.0 * std::numbers::pi * fe;
+  const double ds = target.stiffness - applied_.stiffness;
+  const double db = we * (target.beta - applied_.beta);
+  const double dist = std::hypot(ds, db);
+  const long periods = std::min<long>(slew_periods_, kCoefficientLatency + 1);
+  const double budget =
+      cfg_.tuner_slew_rel_per_s * cfg_.k2 * cfg_.Ts * static_cast<double>(periods);
+  if (dist <= budget) {
+    applied_ = target;
+  } else {
+    applied_.stiffness += ds * budget / dist;
+    applied_.beta += db * budget / dist / we;
+  }
+  slew_periods_ = 0;
+  return applied_;
 }
 
 void Controller::reconfigure(const ControllerConfig& cfg) {
@@ -62,8 +88,9 @@ void Controller::reconfigure(const ControllerConfig& cfg) {
     pos_[k].retune(integrator_pole(cfg_), cfg_.Ts);
   }
   output_.retune(cfg_);
+  tuner_.retune(cfg_);
   const double fe = estimate_.valid ? estimate_.fe_hz : active_.fe_hz;
-  pending_ = compute_coefficients(cfg_, fe);
+  pending_ = compute_coefficients(cfg_, fe, slewed_correction(fe));
   pending_countdown_ = kCoefficientLatency;
 }
 
@@ -95,7 +122,7 @@ ControllerOutputs Controller::step(const ControllerInputs& in) {
   const PeriodEstimate est = estimate_;
   estimate_ = meter_.step(t.ref_filtered);
   if (est.updated) {
-    pending_ = compute_coefficients(cfg_, est.fe_hz);
+    pending_ = compute_coefficients(cfg_, est.fe_hz, slewed_correction(est.fe_hz));
     pending_countdown_ = kCoefficientLatency;
   }
   t.fe_hz = est.fe_hz;
@@ -109,6 +136,36 @@ ControllerOutputs Controller::step(const ControllerInputs& in) {
   t.out = output_.step(t.force_cmd, t.window_on);
   o.dac_code = t.out.dac_code;
   o.active = t.out.ramp > 0.0;
+
+  // The tuner learns only from the steady response of a set in force at full
+  // output: never while the window fades or the reference or a sensor is
+  // missing (under the current limit only while it makes progress: tuner.hpp).
+  t.tuner_engaged = t.window_on && t.out.ramp >= 1.0 && est.valid && !est.ref_lost &&
+                    !t.sensor.fault && active_.gains.feasible;
+  ++slew_periods_;
+  if (!cfg_.tuner_enable) return o;
+  // Settled: the set in force carries what the tuner has learned at fe (to
+  // within one slew step, which estimate jitter moves the target by).
+  const TunerCorrection target = tuner_.correction_at(est.fe_hz);
+  const double we = 2.0 * std::numbers::pi * est.fe_hz;
+  const double slew_step =
+      cfg_.tuner_slew_rel_per_s * cfg_.k2 * cfg_.Ts * (kCoefficientLatency + 1);
+  const bool settled = std::hypot(target.stiffness - applied_.stiffness,
+                                  we * (target.beta - applied_.beta)) <= slew_step;
+  TunerInputs ti;
+  ti.table_a = t.table.a;
+  ti.absorber_a = t.absorber.a;
+  ti.fe_hz = est.fe_hz;
+  ti.engaged = t.tuner_engaged && settled;
+  ti.beta_clamped = active_.gains.beta_clamped;
+  ti.limited = t.out.limited;
+  t.tuner_updated = tuner_.step(ti);
+  // Slew towards the learned value one set at a time.
+  if (pending_countdown_ == 0 && est.valid &&
+      (target.stiffness != applied_.stiffness || target.beta != applied_.beta || t.tuner_updated)) {
+    pending_ = compute_coefficients(cfg_, est.fe_hz, slewed_correction(est.fe_hz));
+    pending_countdown_ = kCoefficientLatency;
+  }
   return o;
 }
 

@@ -14,6 +14,7 @@
 #include "controller/period_meter.hpp"
 #include "controller/reference_prefilter.hpp"
 #include "controller/sensor_monitor.hpp"
+#include "controller/tuner.hpp"
 
 namespace atmd {
 
@@ -31,8 +32,10 @@ struct ControllerTrace {
   double force_cmd = 0.0;
   OutputResult out;
   bool window_on = false;
-  SensorStatus sensor;        // clip, stuck channel, fault (held): window closed
-  double ref_filtered = 0.0;  // the prefiltered reference the period meter sees [V]
+  SensorStatus sensor;         // clip, stuck channel, fault (held): window closed
+  double ref_filtered = 0.0;   // the prefiltered reference the period meter sees [V]
+  bool tuner_engaged = false;  // the tuner may measure this period
+  bool tuner_updated = false;  // it changed its table this period
 };
 
 struct ControllerOutputs {
@@ -60,9 +63,16 @@ class Controller {
   void reconfigure(const ControllerConfig& cfg);
   [[nodiscard]] const ControllerConfig& config() const { return cfg_; }
   [[nodiscard]] const CoefficientSet& coefficients() const { return active_; }
+  // The learned table: read, save, restore, freeze, reset to design. It
+  // survives reset() (a RESTART) and is cleared only by reset_to_design().
+  Tuner& tuner() { return tuner_; }
 
  private:
   ChannelEstimates filter(int ch, double accel_si);
+  // The tuner's correction for a new set: toward what it has learned at fe,
+  // by at most the slew budget since the last set (the gains move in small
+  // steps, so a learned correction never jumps the DAC code).
+  TunerCorrection slewed_correction(double fe_hz);
 
   ControllerConfig cfg_;
   double accel_scale_, ref_scale_;  // code -> m/s^2, code -> V
@@ -74,6 +84,9 @@ class Controller {
   Integrator vel_[2], pos_[2];
   ControlWindow window_;
   OutputStage output_;
+  Tuner tuner_;
+  TunerCorrection applied_;  // the correction in the newest set
+  long slew_periods_ = 0;    // since that set was computed
   CoefficientSet active_, pending_;
   int pending_countdown_ = 0;
 };

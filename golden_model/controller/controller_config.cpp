@@ -77,6 +77,28 @@ void ControllerConfig::validate() const {
       "sensor_stuck_s", "must be in [16 Ts, 65535 Ts]");
   require(std::isfinite(sensor_hold_s) && sensor_hold_s >= Ts && sensor_hold_s <= 65535 * Ts,
           "sensor_hold_s", "must be in [Ts, 65535 Ts]");
+  require(std::isfinite(tuner_step) && tuner_step > 0.0 && tuner_step <= 1.0, "tuner_step",
+          "must be in (0, 1]");
+  require(finite_pos(tuner_bin_hz) && (window_hi_hz - window_lo_hz) / tuner_bin_hz <= 256.0,
+          "tuner_bin_hz", "must be positive, at most 256 bins over the window");
+  require(tuner_periods >= 2 && tuner_periods <= 1000, "tuner_periods", "must be in 2..1000");
+  require(tuner_max_periods >= tuner_periods && tuner_max_periods <= 100000, "tuner_max_periods",
+          "must be in tuner_periods..100000");
+  require(tuner_settle_periods >= 0 && tuner_settle_periods <= 1000, "tuner_settle_periods",
+          "must be in 0..1000");
+  require(finite_pos(tuner_max_step_rel) && tuner_max_step_rel <= 1.0, "tuner_max_step_rel",
+          "must be in (0, 1]");
+  require(finite_pos(tuner_max_rel) && tuner_max_rel <= 1.0, "tuner_max_rel", "must be in (0, 1]");
+  require(finite_pos(tuner_slew_rel_per_s) && tuner_slew_rel_per_s <= 10.0, "tuner_slew_rel_per_s",
+          "must be in (0, 10]");
+  require(std::isfinite(tuner_growth) && tuner_growth > 1.0 && tuner_growth <= 10.0, "tuner_growth",
+          "must be in (1, 10]");
+  require(finite_nonneg(tuner_reflex_beta_rel) && tuner_reflex_beta_rel <= 1.0,
+          "tuner_reflex_beta_rel", "must be in [0, 1]");
+  require(finite_nonneg(tuner_reflex_holdoff_s) && tuner_reflex_holdoff_s <= 60.0,
+          "tuner_reflex_holdoff_s", "must be in [0, 60] s");
+  require(finite_nonneg(tuner_noise_sigmas) && tuner_noise_sigmas <= 10.0, "tuner_noise_sigmas",
+          "must be in [0, 10]");
 }
 
 ControllerConfig rig_controller_defaults() { return ControllerConfig{}; }

@@ -97,6 +97,22 @@ struct ControllerConfig {
   double sensor_stuck_s = 0.02;
   double sensor_hold_s = 0.2;
 
+  // --- self-tuner (tuner.hpp) ----------------------------------------------
+  bool tuner_enable = false;
+  double tuner_step = 0.8;            // fraction of the measured error removed per update
+  double tuner_bin_hz = 0.5;          // correction table spacing over the window
+  int tuner_periods = 10;             // shortest lock-in [excitation periods]
+  int tuner_max_periods = 640;        // longest, doubling from tuner_periods [periods]
+  int tuner_settle_periods = 5;       // wait after an update or a freeze [periods]
+  double tuner_max_step_rel = 0.05;   // one update moves the correction by <= this * k2
+  double tuner_max_rel = 0.4;         // |correction| <= this * k2 (beta: over we at window_hi)
+  double tuner_slew_rel_per_s = 0.1;  // the correction in force moves by <= this * k2 per second
+  double tuner_noise_sigmas = 2.5;
+  double tuner_growth = 1.1;            // absorber power growth per block that is instability
+  double tuner_reflex_beta_rel = 0.1;   // damping the growth reflex adds [* guard_c2]
+  double tuner_reflex_holdoff_s = 2.0;  // reflex armed this long after engaging [s]   // no step
+                                        // unless |E| stands this many noise sigmas out
+
   [[nodiscard]] double m2() const;  // k2 / (2 pi fa)^2
   void validate() const;            // throws InputError naming the field
 };

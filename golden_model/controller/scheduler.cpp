@@ -15,19 +15,33 @@ double eq9_beta(const ControllerConfig& cfg, double fe) {
 }
 
 ScheduledGains schedule_gains(const ControllerConfig& cfg, double fe,
-                              const LowpassCoefficients& lpf, double pole) {
+                              const LowpassCoefficients& lpf, double pole,
+                              const TunerCorrection& corr) {
   ScheduledGains g;
   g.fe_hz = fe;
   const double we = 2.0 * std::numbers::pi * fe;
   const double k2 = cfg.k2;
   if (cfg.feedback == Feedback::Position) {
     const double r = fe / cfg.fa_hz;
-    g.gamma = k2 * (r * r - 1.0);
+    g.gamma = k2 * (r * r - 1.0) + corr.stiffness;
   } else {
-    g.alpha = k2 / (we * we) - cfg.m2();
+    g.alpha = k2 / (we * we) - cfg.m2() - corr.stiffness / (we * we);
   }
-  g.beta_requested = eq9_beta(cfg, fe);
-  const GuardResult guard = stability_beta_min(cfg, g.alpha, g.gamma);
+  g.beta_requested = eq9_beta(cfg, fe) + corr.beta;
+  // A negative learned beta is measured damping the model lacks (the net
+  // damping at fe, c2 + beta, is what the tuner nulls): the guard counts it
+  // as absorber damping, or it would forbid the very beta that the plant
+  // needs (c2 x1.3). A positive one (less damping) leaves the model's c2:
+  // the guard stays as strict as designed and the tuner's growth reflex
+  // covers what the model overstates.
+  GuardResult guard;
+  if (corr.beta < 0.0) {
+    ControllerConfig learned = cfg;
+    learned.guard_c2 -= corr.beta;
+    guard = stability_beta_min(learned, g.alpha, g.gamma);
+  } else {
+    guard = stability_beta_min(cfg, g.alpha, g.gamma);
+  }
   g.feasible = guard.feasible;
   g.beta_min = guard.beta_min;
   g.beta = g.beta_requested;

@@ -18,6 +18,7 @@
 // hold, the latency and the current loop do to gain and phase.
 #include "controller/controller_config.hpp"
 #include "controller/lowpass.hpp"
+#include "controller/tuner.hpp"
 
 namespace atmd {
 
@@ -35,7 +36,10 @@ struct ScheduledGains {
 
 double eq9_beta(const ControllerConfig& cfg, double fe_hz);
 
+// correction: the self-tuner's (tuner.hpp), added to the design stiffness
+// and to the eq. 9 beta before the guard, so a tuned set is guarded as any.
 ScheduledGains schedule_gains(const ControllerConfig& cfg, double fe_hz,
-                              const LowpassCoefficients& lpf, double integrator_pole);
+                              const LowpassCoefficients& lpf, double integrator_pole,
+                              const TunerCorrection& correction = {});
 
 }  // namespace atmd

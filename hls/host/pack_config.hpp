@@ -34,6 +34,11 @@ CoreConfigT<F> pack_config(const atmd::ControllerConfig& c, bool enable = true) 
   c.validate();
   if (c.accel_adc_bits != 24 || c.ref_adc_bits != 24 || c.dac_bits != 16)
     throw atmd::InputError("controller: the HLS core is built for 24-bit ADCs and a 16-bit DAC");
+  // The self-tuner exists in the float model only so far: refusing it beats
+  // a fixed-point run that silently differs from its float reference.
+  if (c.tuner_enable)
+    throw atmd::InputError(
+        "controller.tuner_enable: the self-tuner is not in the fixed-point core yet (float only)");
   const PackedUnits u = packed_units(c);
   typedef typename F::slow_t S;
   CoreConfigT<F> r{};

@@ -1,0 +1,244 @@
+#include "controller/tuner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "io/errors.hpp"
+
+namespace atmd {
+
+namespace {
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+// The bin below fe and the weight of the one above it (fe clamped to the table).
+struct BinPosition {
+  int i;
+  double w;
+};
+BinPosition locate(const ControllerConfig& c, int n, double fe) {
+  const double u = std::clamp((fe - c.window_lo_hz) / c.tuner_bin_hz, 0.0, double(n - 1));
+  const int i = std::min(static_cast<int>(u), n - 2);
+  return {i, u - i};
+}
+}  // namespace
+
+Tuner::Tuner(const ControllerConfig& cfg) : cfg_(&cfg), bins_(bins_for(cfg)) {
+  restart_measurement(0);
+}
+
+int Tuner::bins_for(const ControllerConfig& c) const {
+  return std::max(
+      2,
+      static_cast<int>(std::ceil((c.window_hi_hz - c.window_lo_hz) / c.tuner_bin_hz - 1e-9)) + 1);
+}
+
+void Tuner::retune(const ControllerConfig& cfg) {
+  cfg_ = &cfg;
+  if (static_cast<int>(bins_.size()) != bins_for(cfg)) bins_.assign(bins_for(cfg), {});
+  restart_measurement(0);
+}
+
+void Tuner::reset_to_design() {
+  std::fill(bins_.begin(), bins_.end(), TunerCorrection{});
+  prev_error_ = 1e300;
+  restart_measurement(0);
+}
+
+void Tuner::set_frozen(bool frozen) {
+  frozen_ = frozen;
+  prev_error_ = 1e300;
+  restart_measurement(0);
+}
+
+void Tuner::load_table(const std::vector<TunerCorrection>& bins) {
+  if (bins.size() != bins_.size())
+    throw InputError("tuner table has " + std::to_string(bins.size()) + " bins, the window needs " +
+                     std::to_string(bins_.size()));
+  for (const TunerCorrection& b : bins)
+    if (!std::isfinite(b.stiffness) || !std::isfinite(b.beta))
+      throw InputError("tuner table entry is not finite");
+  bins_ = bins;
+  restart_measurement(0);
+}
+
+TunerCorrection Tuner::correction_at(double fe) const {
+  if (!cfg_->tuner_enable) return {};
+  const BinPosition p = locate(*cfg_, static_cast<int>(bins_.size()), fe);
+  const TunerCorrection& a = bins_[p.i];
+  const TunerCorrection& b = bins_[p.i + 1];
+  return {a.stiffness + p.w * (b.stiffness - a.stiffness), a.beta + p.w * (b.beta - a.beta)};
+}
+
+void Tuner::restart_measurement(long settle) {
+  acc_[0] = acc_[1] = sum_[0] = sum_[1] = {};
+  table_sq_ = 0.0;
+  block_power_ = prev_block_power_ = 0.0;
+  limited_ = 0;
+  samples_ = 0;
+  n_ = 0;
+  periods_ = 0;
+  settle_ = settle;
+}
+
+bool Tuner::add_damping(double fe, long period) {
+  const ControllerConfig& c = *cfg_;
+  restart_measurement(static_cast<long>(c.tuner_settle_periods) * period);
+  // Not right after engaging: the absorber's motion grows then by design
+  // while the ATMD takes the vibration over, and the window's ramp-in may
+  // touch the limit.
+  if (static_cast<double>(engaged_samples_) * c.Ts < c.tuner_reflex_holdoff_s) return false;
+  const BinPosition p = locate(c, static_cast<int>(bins_.size()), fe);
+  const double max_b = c.tuner_max_rel * c.k2 / (kTwoPi * c.window_hi_hz);
+  bool moved = false;
+  for (int i : {p.i, p.i + 1}) {
+    const double b = std::min(bins_[i].beta + c.tuner_reflex_beta_rel * c.guard_c2, max_b);
+    moved = moved || b != bins_[i].beta;
+    bins_[i].beta = b;
+  }
+  if (moved) ++reflexes_;
+  return moved;
+}
+
+bool Tuner::step(const TunerInputs& in) {
+  const ControllerConfig& c = *cfg_;
+  if (!c.tuner_enable) return false;
+  const double fe = in.fe_hz;
+  // Inside the window as the window itself counts it (its edges admit
+  // estimates within edge_tol); the table clamps to its end bins.
+  const bool inside =
+      fe >= c.window_lo_hz - c.window_edge_tol_hz && fe <= c.window_hi_hz + c.window_edge_tol_hz;
+  const long period = inside ? std::lround(1.0 / (fe * c.Ts)) : 0;
+  if (frozen_ || !in.engaged || !inside) {
+    // Whatever the loop did meanwhile is not the steady response of the set
+    // in force: measure afresh once it has settled.
+    restart_measurement(static_cast<long>(c.tuner_settle_periods) * period);
+    engaged_samples_ = 0;
+    return false;
+  }
+  ++engaged_samples_;
+  phase_ += kTwoPi * fe * c.Ts;
+  if (phase_ >= kTwoPi) phase_ -= kTwoPi;
+  if (settle_ > 0) {
+    --settle_;
+    return false;
+  }
+  if (n_ == 0 && periods_ == 0) {
+    fe_start_ = fe;
+    period_n_ = period;
+  } else if (std::abs(fe - fe_start_) > 0.25 * c.tuner_bin_hz) {
+    restart_measurement(static_cast<long>(c.tuner_settle_periods) * period);
+    return false;
+  }
+  if (in.limited) ++limited_;
+  ++samples_;
+  const std::complex<double> ref = std::polar(1.0, -phase_);
+  acc_[0] += in.table_a * ref;
+  acc_[1] += in.absorber_a * ref;
+  block_power_ += in.absorber_a * in.absorber_a;
+  if (++n_ < period_n_) return false;
+  // One period done: into the lock-in sums.
+  sum_[0] += acc_[0];
+  sum_[1] += acc_[1];
+  table_sq_ += std::norm(acc_[0]);
+  acc_[0] = acc_[1] = {};
+  n_ = 0;
+  ++periods_;
+  if (periods_ % c.tuner_periods == 0) {
+    // Growth reflex: the absorber's motion growing from the first block of
+    // tuner_periods periods of this lock-in to a later one is a loop that has
+    // lost its damping (a plant damped less than the model), which no
+    // lock-in at fe can measure cleanly: add damping and look again.
+    if (prev_block_power_ == 0.0) prev_block_power_ = block_power_;
+    const bool growing = block_power_ > c.tuner_growth * prev_block_power_;
+    block_power_ = 0.0;
+    if (growing) return add_damping(fe_start_, period);
+  }
+  // Test at doubling lengths from tuner_periods up to tuner_max_periods (few
+  // looks: the chance that noise alone passes one stays near exp(-c^2) each).
+  if (periods_ < c.tuner_periods || periods_ % c.tuner_periods != 0) return false;
+  const long looks = periods_ / c.tuner_periods;
+  if ((looks & (looks - 1)) != 0) return false;
+  const bool last_look = 2 * periods_ > c.tuner_max_periods;
+
+  const double m = static_cast<double>(periods_);
+  const std::complex<double> a1 = sum_[0] / m, a2 = sum_[1] / m;
+  // Variance of the mean table phasor, from its period-to-period spread.
+  const double var_a1 =
+      periods_ > 1 ? std::max(0.0, table_sq_ - m * std::norm(a1)) / (m - 1.0) / m : 0.0;
+  const double we = kTwoPi * fe_start_;
+  std::complex<double> scale;  // E = scale * a1
+  if (c.measurement == Measurement::Relative) {
+    if (!(std::abs(a2 - a1) > 0.0)) return false;  // absorber still: nothing to learn from
+    scale = c.m2() * we * we / (a2 - a1);
+  } else {
+    if (!(std::abs(a2) > 0.0)) return false;
+    scale = std::complex<double>(c.k2, we * c.guard_c2) / a2;
+  }
+  const std::complex<double> e = scale * a1;
+  const double noise2 = std::norm(scale) * var_a1;
+  if (!std::isfinite(e.real()) || !std::isfinite(e.imag()) || !std::isfinite(noise2)) {
+    restart_measurement(static_cast<long>(c.tuner_settle_periods) * period);
+    return false;
+  }
+  last_error_ = e;
+  last_noise_ = std::sqrt(noise2);
+  const double e2 = std::norm(e);
+  const double shrink =
+      e2 > 0.0 ? std::max(0.0, 1.0 - c.tuner_noise_sigmas * c.tuner_noise_sigmas * noise2 / e2)
+               : 0.0;
+  // Noise peaks clipped now and then do not move the fundamental; a limit
+  // that binds on more than 1 % of the samples does.
+  const bool was_limited = limited_ > samples_ / 100;
+  if (shrink == 0.0) {
+    // Under the limit with nothing measurable: a mode that the limit holds
+    // from growing (the reflex's power test cannot see it): add damping.
+    if (was_limited) return add_damping(fe_start_, period);
+    // Within its noise: average longer (the noise falls as 1/sqrt(periods)),
+    // or start over when the longest lock-in still finds nothing.
+    if (last_look) restart_measurement(0);
+    return false;
+  }
+  restart_measurement(static_cast<long>(c.tuner_settle_periods) * period);
+  const double prev = prev_error_;
+  prev_error_ = std::sqrt(e2);
+  // Under the limit: go on only while a fifth of the last step shows up in
+  // the measured error (the describing gain of the clipping, see tuner.hpp).
+  // A refusal keeps last_step_: the state has not changed, so neither will
+  // the verdict (no retry that would wind up by a step each time).
+  if (was_limited && !(prev - prev_error_ >= 0.2 * last_step_)) {
+    prev_error_ = prev;
+    // Stuck at the limit is either a plant that needs more than the limit
+    // or a mode the limit holds from growing: in both, damping is the safe
+    // way out (it lowers what an unstable mode draws; a point beyond the
+    // limit loses a little of what the limit allowed).
+    return add_damping(fe_start_, period);
+  }
+  std::complex<double> d = -c.tuner_step * shrink * e;
+  const double max_step = c.tuner_max_step_rel * c.k2;
+  if (std::abs(d) > max_step) d *= max_step / std::abs(d);
+  last_step_ = std::abs(d);
+  double d_beta = d.imag() / we;
+  if (in.beta_clamped && d_beta < 0.0) d_beta = 0.0;  // the guard holds beta: no wind-up
+  // Under the limit the measured error overstates what the unclipped loop
+  // lacks; removing damping on that evidence could leave a set that is
+  // unstable once the limit lets go, so only stiffness and added damping.
+  if (was_limited && d_beta < 0.0) d_beta = 0.0;
+
+  // Least-squares split: the interpolated value at fe moves by exactly d.
+  const BinPosition p = locate(c, static_cast<int>(bins_.size()), fe_start_);
+  const double w0 = 1.0 - p.w, w1 = p.w, norm = w0 * w0 + w1 * w1;
+  const double max_s = c.tuner_max_rel * c.k2;
+  const double max_b = c.tuner_max_rel * c.k2 / (kTwoPi * c.window_hi_hz);
+  auto move = [&](TunerCorrection& b, double w) {
+    b.stiffness = std::clamp(b.stiffness + w / norm * d.real(), -max_s, max_s);
+    b.beta = std::clamp(b.beta + w / norm * d_beta, -max_b, max_b);
+  };
+  move(bins_[p.i], w0);
+  move(bins_[p.i + 1], w1);
+  ++updates_;
+  return true;
+}
+
+}  // namespace atmd

@@ -1,0 +1,150 @@
+#pragma once
+// Self-tuner: learns the correction to the absorber's effective complex
+// stiffness that drives the table's vibration at fe to zero (float reference).
+//
+// Why a ratio of the two channels is the measurement. Write the force the
+// controller puts on m2 as -(s + j we beta) times the displacement it
+// measures (z = x2 - x1 relative, x2 absolute; scheduler.hpp), and
+//   E = k2 + s - m2 we^2 + j we (c2 + beta)
+// for the absorber's remaining dynamic stiffness at fe (what the tuner must
+// null: E = 0 is the anti-resonance that keeps the table still). The
+// absorber's equation of motion at fe gives, exactly, with A1, A2 the
+// table's and the absorber's acceleration phasors,
+//   relative:  E = m2 we^2 A1 / (A2 - A1)
+//   absolute:  E = (k2 + j we c2) A1 / A2
+// so the ratio of the two channels measures E without knowing the excitation
+// force, the table, or the gain and phase of the sensors and the filters
+// (both channels pass the same ones; they cancel). The factor in front comes
+// from the controller's model (k2, m2, guard_c2): an error there scales the
+// step, it does not move the zero.
+//
+// Update (a Newton step on E, damped): the correction Dc = Ds + j we Dbeta
+// adds to the design force, so E moves by Dc times the gain g of the real
+// actuator against the modelled one (Kf error, chain error: |g - 1| a few
+// percent to 10 %). Dc -= mu E makes E shrink by |1 - mu g| per update: for
+// mu <= 0.8 and |g - 1| <= 0.2 at most 0.36, and never a growth as long as
+// the phase of g stays within acos(mu |g| / 2) of zero (> 60 degrees). Each
+// step is clamped (tuner_max_step_rel k2) so that one noisy measurement
+// cannot throw the gains far, and every resulting set passes the stability
+// guard like any scheduled set (coefficients.hpp); a beta the guard clamps
+// is not pushed further (no wind-up).
+//
+// Measurement: lock-in over tuner_periods periods of the measured fe, with a
+// phase accumulator at fe (the same fe for both channels, so its phase
+// offset against the reference cancels in the ratio). An update waits
+// tuner_settle_periods periods after the last one (or after any freeze) for
+// the new set to land and the transient to fade.
+//
+// Noise. Near the optimum the table channel is mostly sensor noise: at the
+// rig's 78 dB the error E is ~0.3 N/m while one 10-period lock-in measures it
+// to ~2 N/m RMS, so an unconditioned step would stir the gains to ~60 dB.
+// The lock-in therefore also keeps the table phasor of every single period,
+// whose spread gives the variance sigma^2 of the mean, and the step shrinks
+// by the positive part (1 - c^2 sigma^2 / |E|^2) (c = tuner_noise_sigmas):
+// a full step when E stands far above its noise, none when it does not
+// (P(noise alone moves anything) = exp(-c^2) per look, 0.2 % at c = 2.5).
+// When E does not stand out, the lock-in goes on, looked at again at twice
+// the length (noise / sqrt 2 each time) up to tuner_max_periods: the tuner
+// keeps refining far below one short lock-in's noise. A transient
+// that changes the phasor from period to period counts as noise too: the
+// tuner does not learn from a loop that has not settled.
+//
+// Current limit. A clipped sine's fundamental is the unclipped one times a
+// gain in (0, 1] at the same phase (its describing function), so under the
+// limit E is still measured right and a step only does less than it should.
+// What must not happen is wind-up where the limit makes the zero
+// unreachable (the perfectly tuned state needs more current than the limit):
+// a lock-in that saw the limit bind updates only if |E| fell since the
+// previous measurement by at least a fifth of the step taken in between
+// (the describing gain still >= 0.2), so the tuner learns through an
+// overload on the way (a detuned start that draws more current than the
+// tuned state) and stops where more correction no longer buys less
+// vibration, instead of winding up to its bound. Under the limit it never
+// removes damping (the clipped error overstates what the unclipped loop
+// lacks; a set learned so could be unstable once the limit lets go).
+//
+// Growth reflex. A plant damped less than the model (c2 x0.7) can make the
+// design set itself unstable at the upper frequencies; the growing mode is
+// not at fe, so the lock-in only sees noise and would never act. When the
+// absorber's motion (sum of a2^2 over a block of tuner_periods periods)
+// grows by more than tuner_growth from the first block of a lock-in to a
+// later one (slow growth adds up over the blocks), the tuner adds
+// tuner_reflex_beta_rel * guard_c2 of damping at fe and looks again; the
+// Newton steps then take back what the reflex gave too much. The reflex is
+// armed tuner_reflex_holdoff_s after engaging: until then the absorber's
+// motion grows by design, as the ATMD takes the vibration over.
+//
+// Memory: corrections are kept per bin of tuner_bin_hz over the control
+// window and interpolated linearly; an update moves the two bins around fe
+// by the least-squares split that changes the interpolated value at fe by
+// exactly the step. Per bin rather than as physical corrections (Dk2, Dm2,
+// Dc2) because the errors that matter do not share one shape over
+// frequency: a k2 error is constant in s, an m2 error grows as we^2, a force
+// constant error follows the design force itself, which crosses zero at fa.
+#include <complex>
+#include <vector>
+
+#include "controller/controller_config.hpp"
+
+namespace atmd {
+
+struct TunerCorrection {
+  double stiffness = 0.0;  // added to the design stiffness s [N/m]
+  double beta = 0.0;       // added to the eq. 9 beta [Ns/m]
+};
+
+struct TunerInputs {
+  double table_a = 0.0, absorber_a = 0.0;  // the filtered accelerations [m/s^2]
+  double fe_hz = 0.0;
+  // Adaptation allowed: window on and the ramp at 1, reference present, no
+  // sensor fault, the set in force carrying the learned correction.
+  bool engaged = false;
+  bool limited = false;       // the current limit clipped the command this period
+  bool beta_clamped = false;  // the set in force has beta on the guard's bound
+};
+
+class Tuner {
+ public:
+  explicit Tuner(const ControllerConfig& cfg);
+  // One control period; true when the table changed (a new set is due).
+  bool step(const TunerInputs& in);
+  [[nodiscard]] TunerCorrection correction_at(double fe_hz) const;
+
+  void retune(const ControllerConfig& cfg);  // keeps the table if its bins still fit
+  void reset_to_design();                    // every bin back to zero
+  void set_frozen(bool frozen);
+  [[nodiscard]] bool frozen() const { return frozen_; }
+  [[nodiscard]] const std::vector<TunerCorrection>& table() const { return bins_; }
+  void load_table(const std::vector<TunerCorrection>& bins);  // InputError on a size mismatch
+  [[nodiscard]] long updates() const { return updates_; }
+  [[nodiscard]] long reflexes() const { return reflexes_; }  // growth reflexes taken
+  // The last measured remaining stiffness E and its noise (RMS) [N/m].
+  [[nodiscard]] std::complex<double> last_error() const { return last_error_; }
+  [[nodiscard]] double last_noise() const { return last_noise_; }
+
+ private:
+  void restart_measurement(long settle);
+  bool add_damping(double fe_hz, long period);  // the reflex; false at the bound
+  [[nodiscard]] int bins_for(const ControllerConfig& cfg) const;
+
+  const ControllerConfig* cfg_;
+  std::vector<TunerCorrection> bins_;
+  bool frozen_ = false;
+  double phase_ = 0.0;              // lock-in reference phase [rad]
+  std::complex<double> acc_[2];     // this period's phasors: table, absorber
+  std::complex<double> sum_[2];     // over the lock-in
+  double table_sq_ = 0.0;           // sum of |table phasor|^2 over its periods
+  long limited_ = 0, samples_ = 0;  // samples the limit bound on, of this lock-in's
+  double block_power_ = 0.0, prev_block_power_ = 0.0;  // absorber sum a^2: this, first block
+  long reflexes_ = 0;
+  long engaged_samples_ = 0;   // since the tuner was last disengaged
+  double prev_error_ = 1e300;  // |E| of the last completed measurement (none: huge)
+  double last_step_ = 0.0;     // |step| of the update since it (0: none)
+  long n_ = 0, period_n_ = 0, periods_ = 0, settle_ = 0;
+  double fe_start_ = 0.0;
+  long updates_ = 0;
+  std::complex<double> last_error_;
+  double last_noise_ = 0.0;
+};
+
+}  // namespace atmd

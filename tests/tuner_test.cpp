@@ -1,0 +1,295 @@
+// The self-tuner (golden_model/controller/tuner.hpp) on rigs whose absorber
+// differs from the controller's model: convergence, the nominal plant left
+// alone, stability after every update (exact sampled-data loop), freeze,
+// save and restore, the current limit, and bad tables.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <vector>
+
+#include "analysis/frf.hpp"
+#include "analysis/robustness.hpp"
+#include "analysis/sine_fit.hpp"
+#include "analysis/steady_state.hpp"
+#include "host/pack_config.hpp"
+#include "io/errors.hpp"
+#include "sim/closed_loop.hpp"
+
+namespace atmd {
+namespace {
+
+constexpr double kBlockS = 0.2;  // attenuation measured in 10-period blocks at 50 Hz
+
+LoopSetup rig(double fe, const PlantPerturbation& p, bool tuner = true) {
+  LoopSetup s;
+  s.controller.beta_poly = {-7.0, -0.3};  // the nominal characterization
+  s.controller.tuner_enable = tuner;
+  s.rig = perturbed(s.rig, p);
+  s.fe_of_t = [fe](double) { return fe; };
+  s.start_steady = true;
+  return s;
+}
+
+double passive_amplitude(const LoopSetup& s, double fe) {
+  LoopSetup p = s;
+  p.control = false;
+  p.rig.coil_open = true;
+  SteadyStateOptions o;
+  return measure_steady_state(p, fe, o).a1_amp;
+}
+
+// Runs the loop for `seconds` and returns the attenuation of every block;
+// `each` sees the controller after every period.
+struct LoopRun {
+  std::vector<double> att_db;
+  double i_peak = 0.0;
+};
+LoopRun run_loop(const LoopSetup& s, double passive, double seconds,
+                 const std::function<void(Controller&, const LoopSample&)>& each = {},
+                 Controller** out = nullptr) {
+  auto port = std::make_unique<FloatControllerPort>(s.controller);
+  Controller& c = port->controller();
+  ClosedLoop loop(s, std::move(port));
+  if (out) *out = &c;
+  LoopRun r;
+  const long per_block = std::lround(kBlockS / s.controller.Ts);
+  const long blocks = std::lround(seconds / kBlockS);
+  for (long b = 0; b < blocks; ++b) {
+    SineFit f;
+    for (long k = 0; k < per_block; ++k) {
+      const LoopSample& x = loop.step();
+      f.add(x.phase, x.a1);
+      r.i_peak = std::max(r.i_peak, std::abs(x.current));
+      if (each) each(c, x);
+    }
+    r.att_db.push_back(20.0 * std::log10(passive / std::abs(f.amplitude())));
+  }
+  return r;
+}
+
+double first_time_at(const LoopRun& r, double db) {
+  for (size_t i = 0; i < r.att_db.size(); ++i)
+    if (r.att_db[i] >= db) return kBlockS * static_cast<double>(i + 1);
+  return 1e9;
+}
+
+// Mean amplitude over the last n blocks, as attenuation.
+double settled_db(const LoopRun& r, size_t n) {
+  double sum = 0.0;
+  for (size_t i = r.att_db.size() - n; i < r.att_db.size(); ++i)
+    sum += std::pow(10.0, -r.att_db[i] / 20.0);
+  return -20.0 * std::log10(sum / static_cast<double>(n));
+}
+
+TEST(Tuner, ConvergesOnAStifferAbsorber) {
+  // k2 +1 %: 14.2 dB with the tuner off (the measurement).
+  const LoopSetup s = rig(50.0, {0.0, 0.01, 0.0, 1.0});
+  const double passive = passive_amplitude(s, 50.0);
+  const LoopRun r = run_loop(s, passive, 16.0);
+  const double t40 = first_time_at(r, 40.0), t60 = first_time_at(r, 60.0);
+  const double fin = settled_db(r, 20);
+  std::printf("k2 +1 %%: 40 dB after %.1f s, 60 dB after %.1f s, last 4 s %.1f dB\n", t40, t60,
+              fin);
+  EXPECT_LE(t40, 2.2);   // measured 1.8 s
+  EXPECT_LE(t60, 4.0);   // measured 3.2 s
+  EXPECT_GE(fin, 63.0);  // measured 66.2 dB
+}
+
+TEST(Tuner, LeavesTheNominalPlantAlone) {
+  // On the plant the model describes, every measurement of E is within its
+  // noise: the tuner must not stir the gains (78 dB would fall to ~60).
+  const LoopSetup on = rig(50.0, {}), off = rig(50.0, {}, false);
+  const double passive = passive_amplitude(on, 50.0);
+  Controller* c = nullptr;
+  const LoopRun r_on = run_loop(on, passive, 12.0, {}, &c);
+  const long updates = c->tuner().updates();
+  const LoopRun r_off = run_loop(off, passive, 12.0);
+  const double a_on = settled_db(r_on, 25), a_off = settled_db(r_off, 25);
+  std::printf("nominal plant: tuner on %.1f dB (%ld updates), off %.1f dB\n", a_on, updates, a_off);
+  EXPECT_LE(updates, 1);
+  EXPECT_GE(a_on, a_off - 1.0);
+}
+
+TEST(Tuner, NoUpdateDestabilizesTheTrueLoop) {
+  // After each update the learned set is checked on the exact sampled-data
+  // loop of the *true* plant. An update never takes a stable loop unstable;
+  // where the design set is unstable on its own (c2 x0.7: the design removes
+  // more damping than the plant has), the growth reflex makes it stable.
+  for (const PlantPerturbation& p : std::vector<PlantPerturbation>{
+           {0.0, 0.1, 0.0, 1.0}, {-0.1, 0.0, 0.1, 0.7}, {0.1, -0.1, -0.1, 1.3}})
+    for (double fe : {47.5, 52.5, 55.0}) {
+      const LoopSetup s = rig(fe, p);
+      double radius = SampledLoopModel(s, fe).spectral_radius(fe);
+      const double design = radius;
+      long checked = 0;
+      run_loop(s, 1.0, 10.0, [&](Controller& c, const LoopSample& x) {
+        if (!x.out.trace.tuner_updated) return;
+        const double next =
+            SampledLoopModel(s, fe, c.tuner().correction_at(fe)).spectral_radius(fe);
+        if (radius < 1.0) {
+          EXPECT_LT(next, 1.0) << p.label() << " at " << fe << " Hz";
+        }
+        radius = next;
+        ++checked;
+      });
+      std::printf("%s at %.1f Hz: %ld updates, spectral radius design %.7f, learned %.7f\n",
+                  p.label().c_str(), fe, checked, design, radius);
+      EXPECT_LT(radius, 1.0) << p.label() << " at " << fe << " Hz";
+    }
+}
+
+TEST(Tuner, LearningNeverStepsTheDacBeyondTheSteadyStateStep) {
+  // The correction slews (tuner_slew_rel_per_s): while the tuner moves the
+  // gains by 0.1 k2 on a k2 +10 % plant, no DAC code changes from one period
+  // to the next by more than the tuned steady state's largest change.
+  const LoopSetup s = rig(50.0, {0.0, 0.1, 0.0, 1.0});
+  int prev = 0;
+  long n = 0;
+  int step_learning = 0, step_steady = 0;
+  run_loop(s, 1.0, 12.0, [&](Controller&, const LoopSample& x) {
+    const int d = std::abs(x.out.dac_code - prev);
+    prev = x.out.dac_code;
+    if (++n < 2) return;
+    if (x.t < 6.0)
+      step_learning = std::max(step_learning, d);
+    else if (x.t >= 10.0)
+      step_steady = std::max(step_steady, d);
+  });
+  std::printf("largest DAC step: %d codes while learning, %d in the tuned steady state\n",
+              step_learning, step_steady);
+  EXPECT_LE(step_learning, step_steady);
+}
+
+TEST(Tuner, FrozenItLearnsNothingAndResumesWhenReleased) {
+  const LoopSetup s = rig(50.0, {0.0, 0.01, 0.0, 1.0});
+  const double passive = passive_amplitude(s, 50.0);
+  bool released = false;
+  long frozen_updates = -1;
+  const LoopRun r = run_loop(s, passive, 8.0, [&](Controller& c, const LoopSample& x) {
+    if (x.t == 0.0) c.tuner().set_frozen(true);
+    if (!released && x.t >= 3.0) {
+      frozen_updates = c.tuner().updates();
+      c.tuner().set_frozen(false);
+      released = true;
+    }
+  });
+  EXPECT_EQ(frozen_updates, 0);
+  // Frozen: the detuned 14 dB of the tuner off; released: the usual approach.
+  for (size_t i = 5; i < 15; ++i) EXPECT_LT(r.att_db[i], 20.0) << "block " << i;
+  const LoopRun tail{std::vector<double>(r.att_db.begin() + 15, r.att_db.end()), 0.0};
+  EXPECT_LE(first_time_at(tail, 40.0), 2.0);
+}
+
+TEST(Tuner, SavedTableRestoresTheAttenuationAndSurvivesRestart) {
+  const LoopSetup s = rig(50.0, {0.0, 0.01, 0.0, 1.0});
+  const double passive = passive_amplitude(s, 50.0);
+  std::vector<TunerCorrection> saved;
+  const LoopRun learn = run_loop(
+      s, passive, 10.0, [&](Controller& c, const LoopSample&) { saved = c.tuner().table(); });
+  double learned = 0.0;
+  for (const auto& b : saved) learned = std::min(learned, b.stiffness);
+  EXPECT_NEAR(learned, -407.1, 4.0);  // k2 * 1 %, to within 1 % of itself
+  // Restored: only the loop's own transient from the passive start remains
+  // (the same as with a perfect model), no learning.
+  const LoopRun restored = run_loop(s, passive, 4.0, [&](Controller& c, const LoopSample& x) {
+    if (x.t == 0.0) c.tuner().load_table(saved);
+  });
+  const double t_learn = first_time_at(learn, 60.0), t_restored = first_time_at(restored, 60.0);
+  std::printf("60 dB after %.1f s learning from the design, %.1f s from the restored table\n",
+              t_learn, t_restored);
+  EXPECT_LE(t_restored, 1.8);  // measured 1.4 s (learning: 3.2 s)
+  EXPECT_LT(t_restored, t_learn - 1.0);
+  // RESTART keeps the table; after it the loop settles to the tuned figure again.
+  long updates_after = -1;
+  const LoopRun restart = run_loop(s, passive, 6.0, [&](Controller& c, const LoopSample& x) {
+    if (x.t == 0.0) c.tuner().load_table(saved);
+    if (std::abs(x.t - 1.0) < 1e-9) {
+      c.reset();
+      EXPECT_DOUBLE_EQ(c.tuner().correction_at(50.0).stiffness, learned);
+      updates_after = c.tuner().updates();
+    }
+  });
+  EXPECT_EQ(updates_after, 0);
+  EXPECT_GE(
+      settled_db({std::vector<double>(restart.att_db.end() - 10, restart.att_db.end()), 0}, 10),
+      60.0);
+}
+
+TEST(Tuner, ResetToDesignClearsAndBadTablesAreRefused) {
+  ControllerConfig cfg;
+  cfg.tuner_enable = true;
+  Tuner t(cfg);
+  std::vector<TunerCorrection> bins(t.table().size(), {100.0, 1.0});
+  t.load_table(bins);
+  EXPECT_DOUBLE_EQ(t.correction_at(50.0).stiffness, 100.0);
+  t.reset_to_design();
+  EXPECT_DOUBLE_EQ(t.correction_at(50.0).stiffness, 0.0);
+  bins.pop_back();
+  EXPECT_THROW(t.load_table(bins), InputError);
+  bins.push_back({std::nan(""), 0.0});
+  EXPECT_THROW(t.load_table(bins), InputError);
+  ControllerConfig bad = cfg;
+  bad.tuner_step = 1.5;
+  EXPECT_THROW(bad.validate(), InputError);
+  bad = cfg;
+  bad.tuner_max_periods = 5;  // below tuner_periods
+  EXPECT_THROW(bad.validate(), InputError);
+}
+
+TEST(Tuner, OverLimitPlantKeepsTheLimitAndDoesNotWindUp) {
+  // 45 Hz with k2 +10 %: the tuned state needs ~1.14 A, more than the 1 A limit.
+  const PlantPerturbation p{0.0, 0.1, 0.0, 1.0};
+  const LoopSetup s = rig(45.0, p);
+  EXPECT_GT(perfectly_tuned_current_a(s.rig, 45.0), 1.0);
+  Controller* c = nullptr;
+  const LoopRun r = run_loop(s, passive_amplitude(s, 45.0), 12.0, {}, &c);
+  const double off = settled_db(run_loop(rig(45.0, p, false), passive_amplitude(s, 45.0), 4.0), 5);
+  const double on = settled_db(r, 10);
+  std::printf(
+      "45 Hz, k2 +10 %%: tuner off %.1f dB, on %.1f dB, |i| peak %.3f A, correction %.0f N/m, "
+      "%.2f Ns/m\n",
+      off, on, r.i_peak, c->tuner().correction_at(45.0).stiffness,
+      c->tuner().correction_at(45.0).beta);
+  EXPECT_LE(r.i_peak, 1.02);
+  // No wind-up: far from the table's bound of 0.4 k2 (the unlimited zero is
+  // -0.1 k2); damping added at the limit only, and the learned set stable
+  // on the true plant.
+  const TunerCorrection learned = c->tuner().correction_at(45.0);
+  EXPECT_GT(learned.stiffness, -0.15 * s.controller.k2);
+  EXPECT_LT(learned.stiffness, 0.05 * s.controller.k2);
+  EXPECT_GE(learned.beta, 0.0);
+  EXPECT_LT(SampledLoopModel(s, 45.0, learned).spectral_radius(45.0), 1.0);
+}
+
+TEST(Tuner, PerfectlyTunedCurrentMatchesTheConvergedLoop) {
+  for (const PlantPerturbation& p :
+       std::vector<PlantPerturbation>{{}, {0.0, 0.1, 0.0, 1.0}, {0.1, 0.0, -0.1, 0.7}}) {
+    const LoopSetup s = rig(50.0, p);
+    double i_amp = 0.0;
+    SineFit f;
+    run_loop(s, 1.0, 12.0, [&](Controller&, const LoopSample& x) {
+      if (x.t >= 11.0) f.add(x.phase, x.current);
+    });
+    i_amp = std::abs(f.amplitude());
+    const double predicted = perfectly_tuned_current_a(s.rig, 50.0);
+    std::printf("%s: VCM current at fe %.4f A, predicted %.4f A\n", p.label().c_str(), i_amp,
+                predicted);
+    EXPECT_NEAR(i_amp, predicted, 0.01 * predicted);
+  }
+}
+
+TEST(Tuner, FixedPointCoreRefusesItUntilItIsPorted) {
+  // The HLS core and the RTL have no tuner yet: a configuration asking for
+  // one must fail loudly, not run a fixed-point core that differs from its
+  // float reference.
+  ControllerConfig c;
+  c.tuner_enable = true;
+  EXPECT_THROW(atmd_hls::pack_config<atmd_hls::DefaultFormats>(c), InputError);
+  c.tuner_enable = false;
+  EXPECT_NO_THROW(atmd_hls::pack_config<atmd_hls::DefaultFormats>(c));
+}
+
+}  // namespace
+}  // namespace atmd
