@@ -93,7 +93,8 @@ const auto nonnegative = [](double v) { return v >= 0; };
 int run_scenarios(const CommonOptions& c, const std::vector<std::string>& names) {
   if (names.size() == 1 && names[0] == "list") {
     for (const auto& s : scenarios())
-      std::printf("  %-18s %s\n", s.name.c_str(), s.description.c_str());
+      std::printf("  %-18s %s%s\n", s.name.c_str(), s.description.c_str(),
+                  s.in_demo ? "" : " [not in demo]");
     return 0;
   }
   std::vector<const ScenarioInfo*> todo;
@@ -121,6 +122,7 @@ int run_demo(const CommonOptions& c) {
   std::vector<ScenarioResult> rs;
   const auto t0 = std::chrono::steady_clock::now();
   for (const auto& s : scenarios()) {
+    if (!s.in_demo) continue;
     if (ctx.progress) std::fprintf(stderr, "[%s] %s\n", s.name.c_str(), s.description.c_str());
     rs.push_back(s.run(ctx));
   }

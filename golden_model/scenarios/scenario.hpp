@@ -30,6 +30,7 @@ struct ScenarioResult {
 struct ScenarioInfo {
   std::string name, description;
   std::function<ScenarioResult(const ScenarioContext&)> run;
+  bool in_demo = true;  // false: too long for `atmd demo`, run by name
 };
 
 const std::vector<ScenarioInfo>& scenarios();

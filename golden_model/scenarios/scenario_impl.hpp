@@ -25,6 +25,7 @@ ScenarioResult run_stepped(const ScenarioContext& ctx, Feedback fb);  // Figs. 1
 ScenarioResult run_fig20(const ScenarioContext& ctx);
 ScenarioResult run_engine_grid(const ScenarioContext& ctx);
 ScenarioResult run_beta_characterization(const ScenarioContext& ctx);
+ScenarioResult run_robustness(const ScenarioContext& ctx);
 ScenarioResult run_attenuation(const ScenarioContext& ctx, double window_lo, double window_hi,
                                const std::string& name);
 
