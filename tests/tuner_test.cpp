@@ -217,6 +217,39 @@ TEST(Tuner, SavedTableRestoresTheAttenuationAndSurvivesRestart) {
       60.0);
 }
 
+TEST(Tuner, LearnedTableMakesFrequencyStepsQuick) {
+  // k2 +3 % (tuner off: 6-16 dB), 50 -> 47 -> 53 Hz twice, 10 s each: the
+  // first pass learns each frequency, the second starts from the table.
+  const double seq[6] = {50.0, 47.0, 53.0, 50.0, 47.0, 53.0};
+  LoopSetup s = rig(50.0, {0.0, 0.03, 0.0, 1.0});
+  s.fe_of_t = [&](double t) { return seq[std::min(5, static_cast<int>(t / 10.0))]; };
+  double passive[3];
+  for (int i = 0; i < 3; ++i) passive[i] = passive_amplitude(s, seq[i]);
+  auto port = std::make_unique<FloatControllerPort>(s.controller);
+  ClosedLoop loop(s, std::move(port));
+  const long per_block = std::lround(kBlockS / s.controller.Ts);
+  for (int seg = 0; seg < 6; ++seg) {
+    LoopRun r;
+    for (int b = 0; b < 50; ++b) {
+      SineFit f;
+      for (long k = 0; k < per_block; ++k) {
+        const LoopSample& x = loop.step();
+        f.add(x.phase, x.a1);
+      }
+      r.att_db.push_back(20.0 * std::log10(passive[seg % 3] / std::abs(f.amplitude())));
+    }
+    const double t40 = first_time_at(r, 40.0), fin = settled_db(r, 10);
+    std::printf("%s pass, %.0f Hz: 40 dB after %.1f s, last 2 s %.1f dB\n",
+                seg < 3 ? "first" : "second", seq[seg], t40, fin);
+    if (seg < 3) {
+      EXPECT_LE(t40, 2.6);  // measured 2.0-2.2 s
+    } else {
+      EXPECT_LE(t40, 1.2);  // measured 0.8-1.0 s
+    }
+    EXPECT_GE(fin, 57.0);  // measured 59.8-71.8 dB
+  }
+}
+
 TEST(Tuner, ResetToDesignClearsAndBadTablesAreRefused) {
   ControllerConfig cfg;
   cfg.tuner_enable = true;
