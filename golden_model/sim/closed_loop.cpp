@@ -7,13 +7,18 @@
 namespace atmd {
 
 namespace {
-LinearPlant build_plant(const LoopSetup& s, double fe) {
-  LinearPlant base = s.kind == PlantKind::Rig ? rig_plant(s.rig, fe) : engine_plant(s.engine);
-  return with_ac_coupling(base, {"a1", "a2"}, s.boundary.accel.ac_corner_hz);
-}
 // The rig's damping follows fe quasi-statically; re-discretize when it moves
 // by more than this (1 mHz of fe at the default slope: 3e-4 Ns/m).
 constexpr double kQuasiStaticStepHz = 1e-3;
+// A drifting k2 is re-discretized in steps of this fraction (0.4 N/m).
+constexpr double kK2DriftStep = 1e-5;
+
+LinearPlant build_plant(const LoopSetup& s, double fe, long k2_key = 0) {
+  RigParams rig = s.rig;
+  rig.k2 *= 1.0 + static_cast<double>(k2_key) * kK2DriftStep;
+  LinearPlant base = s.kind == PlantKind::Rig ? rig_plant(rig, fe) : engine_plant(s.engine);
+  return with_ac_coupling(base, {"a1", "a2"}, s.boundary.accel.ac_corner_hz);
+}
 }  // namespace
 
 ClosedLoop::ClosedLoop(const LoopSetup& setup, std::unique_ptr<ControllerPort> controller)
@@ -61,12 +66,17 @@ ClosedLoop::ClosedLoop(const LoopSetup& setup, std::unique_ptr<ControllerPort> c
   noise_sigma_v_ = setup_.boundary.accel.noise_sigma_v(1.0 / Ts_);
 }
 
-void ClosedLoop::update_quasi_static(double fe) {
-  if (setup_.kind != PlantKind::Rig || setup_.rig.c2_slope == 0.0) return;
-  const long key = std::lround(fe / kQuasiStaticStepHz);
-  if (key == c2_key_) return;
+void ClosedLoop::update_quasi_static(double fe, double t) {
+  if (setup_.kind != PlantKind::Rig) return;
+  const bool c2_moves = setup_.rig.c2_slope != 0.0;
+  const bool k2_moves = setup_.rig_k2_drift_per_s != 0.0;
+  if (!c2_moves && !k2_moves) return;
+  const long key = c2_moves ? std::lround(fe / kQuasiStaticStepHz) : c2_key_;
+  const long k2_key = k2_moves ? std::lround(setup_.rig_k2_drift_per_s * t / kK2DriftStep) : 0;
+  if (key == c2_key_ && k2_key == k2_key_) return;
   c2_key_ = key;
-  plant_->set_plant(build_plant(setup_, static_cast<double>(key) * kQuasiStaticStepHz));
+  k2_key_ = k2_key;
+  plant_->set_plant(build_plant(setup_, static_cast<double>(key) * kQuasiStaticStepHz, k2_key));
 }
 
 double ClosedLoop::excitation_at(double phase) const {
@@ -79,7 +89,7 @@ const LoopSample& ClosedLoop::step() {
   const double t = n_ * Ts_;
   const double fe = setup_.fe_of_t(t);
   const double fe_next = setup_.fe_of_t(t + Ts_);
-  update_quasi_static(fe);
+  update_quasi_static(fe, t);
   ramp0_(0) = excitation_at(phase_);
   const double phase_next = phase_ + std::numbers::pi * (fe + fe_next) * Ts_;
   ramp1_(0) = excitation_at(phase_next);

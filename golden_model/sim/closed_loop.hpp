@@ -57,7 +57,7 @@ class ClosedLoop {
   ControllerPort& controller() { return *controller_; }
 
  private:
-  void update_quasi_static(double fe);
+  void update_quasi_static(double fe, double t);
   [[nodiscard]] double excitation_at(double phase) const;
 
   LoopSetup setup_;
@@ -68,7 +68,7 @@ class ClosedLoop {
   Eigen::VectorXd x_, held_, held_new_, ramp0_, ramp1_;
   int idx_a1_, idx_a2_, idx_a1_ac_, idx_a2_ac_, idx_x1_, idx_x2_, idx_xrel_;
   int idx_force_ = -1, idx_i_ = -1;
-  long c2_key_ = 0;
+  long c2_key_ = 0, k2_key_ = 0;
   double phase_ = 0;
   std::mt19937_64 rng_;
   std::normal_distribution<double> gauss_{0.0, 1.0};

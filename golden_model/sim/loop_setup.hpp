@@ -43,6 +43,8 @@ struct LoopSetup {
   BoundarySetup boundary;
   ControllerConfig controller;
   bool control = true;  // false: the controller runs but its output is not applied
+  // Thermal drift of the rig's absorber spring: k2(t) = k2 (1 + rate t).
+  double rig_k2_drift_per_s = 0.0;
   // Start the plant in its periodic steady state at fe_of_t(0) with zero
   // command (a running machine before control starts), instead of at rest:
   // no start-up transient in the slow, lightly damped modes.
