@@ -45,14 +45,14 @@ double passive_amplitude(const LoopSetup& s, double fe) {
 struct LoopRun {
   std::vector<double> att_db;
   double i_peak = 0.0;
+  long updates = 0;         // the tuner's, at the end
+  TunerCorrection learned;  // its correction at the final fe
 };
 LoopRun run_loop(const LoopSetup& s, double passive, double seconds,
-                 const std::function<void(Controller&, const LoopSample&)>& each = {},
-                 Controller** out = nullptr) {
+                 const std::function<void(Controller&, const LoopSample&)>& each = {}) {
   auto port = std::make_unique<FloatControllerPort>(s.controller);
   Controller& c = port->controller();
   ClosedLoop loop(s, std::move(port));
-  if (out) *out = &c;
   LoopRun r;
   const long per_block = std::lround(kBlockS / s.controller.Ts);
   const long blocks = std::lround(seconds / kBlockS);
@@ -66,6 +66,8 @@ LoopRun run_loop(const LoopSetup& s, double passive, double seconds,
     }
     r.att_db.push_back(20.0 * std::log10(passive / std::abs(f.amplitude())));
   }
+  r.updates = c.tuner().updates();
+  r.learned = c.tuner().correction_at(s.fe_of_t(seconds));
   return r;
 }
 
@@ -75,12 +77,15 @@ double first_time_at(const LoopRun& r, double db) {
   return 1e9;
 }
 
-// Mean amplitude over the last n blocks, as attenuation.
-double settled_db(const LoopRun& r, size_t n) {
+// Mean amplitude over blocks [from, to), as attenuation.
+double mean_db(const std::vector<double>& att, size_t from, size_t to) {
   double sum = 0.0;
-  for (size_t i = r.att_db.size() - n; i < r.att_db.size(); ++i)
-    sum += std::pow(10.0, -r.att_db[i] / 20.0);
-  return -20.0 * std::log10(sum / static_cast<double>(n));
+  for (size_t i = from; i < to; ++i) sum += std::pow(10.0, -att[i] / 20.0);
+  return -20.0 * std::log10(sum / static_cast<double>(to - from));
+}
+// The same over the last n blocks.
+double settled_db(const LoopRun& r, size_t n) {
+  return mean_db(r.att_db, r.att_db.size() - n, r.att_db.size());
 }
 
 TEST(Tuner, ConvergesOnAStifferAbsorber) {
@@ -102,9 +107,8 @@ TEST(Tuner, LeavesTheNominalPlantAlone) {
   // noise: the tuner must not stir the gains (78 dB would fall to ~60).
   const LoopSetup on = rig(50.0, {}), off = rig(50.0, {}, false);
   const double passive = passive_amplitude(on, 50.0);
-  Controller* c = nullptr;
-  const LoopRun r_on = run_loop(on, passive, 12.0, {}, &c);
-  const long updates = c->tuner().updates();
+  const LoopRun r_on = run_loop(on, passive, 12.0);
+  const long updates = r_on.updates;
   const LoopRun r_off = run_loop(off, passive, 12.0);
   const double a_on = settled_db(r_on, 25), a_off = settled_db(r_off, 25);
   std::printf("nominal plant: tuner on %.1f dB (%ld updates), off %.1f dB\n", a_on, updates, a_off);
@@ -178,7 +182,8 @@ TEST(Tuner, FrozenItLearnsNothingAndResumesWhenReleased) {
   EXPECT_EQ(frozen_updates, 0);
   // Frozen: the detuned 14 dB of the tuner off; released: the usual approach.
   for (size_t i = 5; i < 15; ++i) EXPECT_LT(r.att_db[i], 20.0) << "block " << i;
-  const LoopRun tail{std::vector<double>(r.att_db.begin() + 15, r.att_db.end()), 0.0};
+  LoopRun tail;
+  tail.att_db.assign(r.att_db.begin() + 15, r.att_db.end());
   EXPECT_LE(first_time_at(tail, 40.0), 2.0);
 }
 
@@ -212,9 +217,7 @@ TEST(Tuner, SavedTableRestoresTheAttenuationAndSurvivesRestart) {
     }
   });
   EXPECT_EQ(updates_after, 0);
-  EXPECT_GE(
-      settled_db({std::vector<double>(restart.att_db.end() - 10, restart.att_db.end()), 0}, 10),
-      60.0);
+  EXPECT_GE(settled_db(restart, 10), 60.0);
 }
 
 TEST(Tuner, LearnedTableMakesFrequencyStepsQuick) {
@@ -263,12 +266,9 @@ TEST(Tuner, TracksAThermalDriftOfTheSpring) {
   const LoopRun on = run_loop(s, passive, 120.0);
   double worst = 1e9;
   for (size_t i = 80; i + 10 <= on.att_db.size(); i += 10)  // 2 s blocks from 16 s
-    worst = std::min(
-        worst,
-        settled_db({std::vector<double>(on.att_db.begin() + i, on.att_db.begin() + i + 10), 0.0},
-                   10));
+    worst = std::min(worst, mean_db(on.att_db, i, i + 10));
   std::printf("k2 -1 %%/min over 120 s: worst 2 s block after 16 s %.1f dB\n", worst);
-  EXPECT_GE(worst, 47.0);  // measured 48.7 dB
+  EXPECT_GE(worst, 47.0);  // measured 48.8 dB
 }
 
 TEST(Tuner, ResetToDesignClearsAndBadTablesAreRefused) {
@@ -297,20 +297,18 @@ TEST(Tuner, OverLimitPlantKeepsTheLimitAndDoesNotWindUp) {
   const PlantPerturbation p{0.0, 0.1, 0.0, 1.0};
   const LoopSetup s = rig(45.0, p);
   EXPECT_GT(perfectly_tuned_current_a(s.rig, 45.0), 1.0);
-  Controller* c = nullptr;
-  const LoopRun r = run_loop(s, passive_amplitude(s, 45.0), 12.0, {}, &c);
+  const LoopRun r = run_loop(s, passive_amplitude(s, 45.0), 12.0);
   const double off = settled_db(run_loop(rig(45.0, p, false), passive_amplitude(s, 45.0), 4.0), 5);
   const double on = settled_db(r, 10);
   std::printf(
       "45 Hz, k2 +10 %%: tuner off %.1f dB, on %.1f dB, |i| peak %.3f A, correction %.0f N/m, "
       "%.2f Ns/m\n",
-      off, on, r.i_peak, c->tuner().correction_at(45.0).stiffness,
-      c->tuner().correction_at(45.0).beta);
+      off, on, r.i_peak, r.learned.stiffness, r.learned.beta);
   EXPECT_LE(r.i_peak, 1.02);
   // No wind-up: far from the table's bound of 0.4 k2 (the unlimited zero is
   // -0.1 k2); damping added at the limit only, and the learned set stable
   // on the true plant.
-  const TunerCorrection learned = c->tuner().correction_at(45.0);
+  const TunerCorrection learned = r.learned;
   EXPECT_GT(learned.stiffness, -0.15 * s.controller.k2);
   EXPECT_LT(learned.stiffness, 0.05 * s.controller.k2);
   EXPECT_GE(learned.beta, 0.0);
