@@ -1,13 +1,12 @@
 #include "analysis/robustness.hpp"
 
-#include <atomic>
 #include <cmath>
 #include <complex>
 #include <cstdio>
 #include <numbers>
-#include <thread>
 
 #include "analysis/frf.hpp"
+#include "analysis/parallel_jobs.hpp"
 #include "analysis/sine_fit.hpp"
 
 namespace atmd {
@@ -100,7 +99,6 @@ std::vector<RobustnessPoint> robustness_runs(const LoopSetup& base,
   const size_t per_plant_fe = measurements.size();
   std::vector<RobustnessPoint> out(plants.size() * freqs.size() * per_plant_fe);
   const size_t jobs = plants.size() * freqs.size();
-  std::atomic<size_t> next{0}, done{0};
   SteadyStateOptions passive_opt;
   passive_opt.settle_s = opt.settle_passive_s;
   passive_opt.measure_s = opt.measure_s;
@@ -132,19 +130,8 @@ std::vector<RobustnessPoint> robustness_runs(const LoopSetup& base,
       r.stable = on.stable;
       r.tuner_updates = on.updates;
     }
-    done.fetch_add(1);
   };
-  auto worker = [&] {
-    for (size_t j; (j = next.fetch_add(1)) < jobs;) run_job(j);
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < std::max(1, opt.threads); ++t) pool.emplace_back(worker);
-  for (size_t j; (j = next.fetch_add(1)) < jobs;) {
-    run_job(j);
-    if (progress) progress(done.load(), jobs);
-  }
-  for (auto& t : pool) t.join();
-  if (progress) progress(jobs, jobs);
+  parallel_jobs(jobs, opt.threads, run_job, progress);
   return out;
 }
 

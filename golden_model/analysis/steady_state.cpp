@@ -1,9 +1,8 @@
 #include "analysis/steady_state.hpp"
 
-#include <atomic>
 #include <cmath>
-#include <thread>
 
+#include "analysis/parallel_jobs.hpp"
 #include "analysis/sine_fit.hpp"
 #include "sim/closed_loop.hpp"
 
@@ -64,28 +63,14 @@ std::vector<AttenuationPoint> attenuation_table(const LoopSetup& active,
   LoopSetup zero = active;
   zero.control = false;
   const size_t jobs = 3 * freqs.size();
-  std::atomic<size_t> next{0}, done{0};
   auto run_job = [&](size_t j) {
     const size_t i = j / 3;
     const double fe = freqs[i];
     if (j % 3 == 0) out[i].passive = measure_steady_state(passive, fe, opt);
     if (j % 3 == 1) out[i].zero_command = measure_steady_state(zero, fe, opt);
     if (j % 3 == 2) out[i].active = measure_steady_state(active, fe, opt, make);
-    done.fetch_add(1);
   };
-  auto worker = [&] {
-    for (size_t j; (j = next.fetch_add(1)) < jobs;) run_job(j);
-  };
-  std::vector<std::thread> pool;
-  const int n = std::max(1, opt.threads);
-  for (int t = 1; t < n; ++t) pool.emplace_back(worker);
-  // The calling thread works too and reports progress between jobs.
-  for (size_t j; (j = next.fetch_add(1)) < jobs;) {
-    run_job(j);
-    if (progress) progress(done.load(), jobs);
-  }
-  for (auto& t : pool) t.join();
-  if (progress) progress(jobs, jobs);
+  parallel_jobs(jobs, opt.threads, run_job, progress);
   for (size_t i = 0; i < out.size(); ++i) {
     AttenuationPoint& p = out[i];
     p.fe_hz = freqs[i];

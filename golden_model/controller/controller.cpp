@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "sensors/accelerometer.hpp"
 
@@ -50,18 +49,13 @@ void Controller::reset() {
 
 TunerCorrection Controller::slewed_correction(double fe) {
   const TunerCorrection target = tuner_.correction_at(fe);
-  const double we = 2.0 * std::numbers::pi * fe;
-  const double ds = target.stiffness - applied_.stiffness;
-  const double db = we * (target.beta - applied_.beta);
-  const double dist = std::hypot(ds, db);
-  const long periods = std::min<long>(slew_periods_, kCoefficientLatency + 1);
-  const double budget =
-      cfg_.tuner_slew_rel_per_s * cfg_.k2 * cfg_.Ts * static_cast<double>(periods);
+  const double dist = correction_distance(applied_, target, fe);
+  const double budget = slew_budget(std::min<long>(slew_periods_, kCoefficientLatency + 1));
   if (dist <= budget) {
     applied_ = target;
   } else {
-    applied_.stiffness += ds * budget / dist;
-    applied_.beta += db * budget / dist / we;
+    applied_.stiffness += (target.stiffness - applied_.stiffness) * budget / dist;
+    applied_.beta += (target.beta - applied_.beta) * budget / dist;
   }
   slew_periods_ = 0;
   return applied_;
@@ -147,11 +141,8 @@ ControllerOutputs Controller::step(const ControllerInputs& in) {
   // Settled: the set in force carries what the tuner has learned at fe (to
   // within one slew step, which estimate jitter moves the target by).
   const TunerCorrection target = tuner_.correction_at(est.fe_hz);
-  const double we = 2.0 * std::numbers::pi * est.fe_hz;
-  const double slew_step =
-      cfg_.tuner_slew_rel_per_s * cfg_.k2 * cfg_.Ts * (kCoefficientLatency + 1);
-  const bool settled = std::hypot(target.stiffness - applied_.stiffness,
-                                  we * (target.beta - applied_.beta)) <= slew_step;
+  const bool settled =
+      correction_distance(applied_, target, est.fe_hz) <= slew_budget(kCoefficientLatency + 1);
   TunerInputs ti;
   ti.table_a = t.table.a;
   ti.absorber_a = t.absorber.a;

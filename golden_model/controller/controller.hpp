@@ -73,6 +73,10 @@ class Controller {
   // by at most the slew budget since the last set (the gains move in small
   // steps, so a learned correction never jumps the DAC code).
   TunerCorrection slewed_correction(double fe_hz);
+  // How far the correction may move over this many periods [N/m].
+  [[nodiscard]] double slew_budget(long periods) const {
+    return cfg_.tuner_slew_rel_per_s * cfg_.k2 * cfg_.Ts * static_cast<double>(periods);
+  }
 
   ControllerConfig cfg_;
   double accel_scale_, ref_scale_;  // code -> m/s^2, code -> V

@@ -22,7 +22,15 @@ BinPosition locate(const ControllerConfig& c, int n, double fe) {
   const int i = std::min(static_cast<int>(u), n - 2);
   return {i, u - i};
 }
+// The bound on a learned beta: tuner_max_rel k2 of stiffness at the window's top.
+double beta_bound(const ControllerConfig& c) {
+  return c.tuner_max_rel * c.k2 / (kTwoPi * c.window_hi_hz);
+}
 }  // namespace
+
+double correction_distance(const TunerCorrection& a, const TunerCorrection& b, double fe) {
+  return std::hypot(b.stiffness - a.stiffness, kTwoPi * fe * (b.beta - a.beta));
+}
 
 Tuner::Tuner(const ControllerConfig& cfg) : cfg_(&cfg), bins_(bins_for(cfg)) {
   restart_measurement(0);
@@ -90,7 +98,7 @@ bool Tuner::add_damping(double fe, long period) {
   // touch the limit.
   if (static_cast<double>(engaged_samples_) * c.Ts < c.tuner_reflex_holdoff_s) return false;
   const BinPosition p = locate(c, static_cast<int>(bins_.size()), fe);
-  const double max_b = c.tuner_max_rel * c.k2 / (kTwoPi * c.window_hi_hz);
+  const double max_b = beta_bound(c);
   bool moved = false;
   for (int i : {p.i, p.i + 1}) {
     const double b = std::min(bins_[i].beta + c.tuner_reflex_beta_rel * c.guard_c2, max_b);
@@ -230,7 +238,7 @@ bool Tuner::step(const TunerInputs& in) {
   const BinPosition p = locate(c, static_cast<int>(bins_.size()), fe_start_);
   const double w0 = 1.0 - p.w, w1 = p.w, norm = w0 * w0 + w1 * w1;
   const double max_s = c.tuner_max_rel * c.k2;
-  const double max_b = c.tuner_max_rel * c.k2 / (kTwoPi * c.window_hi_hz);
+  const double max_b = beta_bound(c);
   auto move = [&](TunerCorrection& b, double w) {
     b.stiffness = std::clamp(b.stiffness + w / norm * d.real(), -max_s, max_s);
     b.beta = std::clamp(b.beta + w / norm * d_beta, -max_b, max_b);

@@ -93,6 +93,10 @@ struct TunerCorrection {
   double beta = 0.0;       // added to the eq. 9 beta [Ns/m]
 };
 
+// |Ds + j we Dbeta| between two corrections at fe: the complex stiffness
+// metric every tuner step and slew is measured in [N/m].
+double correction_distance(const TunerCorrection& a, const TunerCorrection& b, double fe_hz);
+
 struct TunerInputs {
   double table_a = 0.0, absorber_a = 0.0;  // the filtered accelerations [m/s^2]
   double fe_hz = 0.0;
