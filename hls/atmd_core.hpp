@@ -32,7 +32,12 @@
 
 namespace atmd_hls {
 
-const int kCoefficientLatency = 4;  // periods, as the float model
+// Periods from a request to its coefficient set, as the float model: the
+// engine's worst run (tests/hls_coefficient_engine_test.cpp) in
+// kEngineMaxCycles = 12 x 750 clocks.
+const int kCoefficientLatency = 12;
+static_assert(kEngineMaxCycles == kCoefficientLatency * 750,
+              "the engine's budget: the latency's periods at the shortest strobe spacing");
 
 struct CoreInputs {
   int32_t accel_table;  // 24-bit ADC codes (sign-extended)

@@ -12,14 +12,28 @@
 
 namespace atmd_hls {
 
-// Clocks the engine may take: kCoefficientLatency (4) periods of 800 clocks
-// at 40 MHz, less a margin for the request and the swap.
-const int kEngineMaxCycles = 3000;
-// Clocks of one reciprocal instruction in the RTL (rtl/atmd_reciprocal.sv
-// runs its Newton steps over clocks; the engine waits). Every other
-// instruction takes one. A run is cut where the next instruction would pass
-// kEngineMaxCycles, so the budget holds for any program path.
+// Clocks the engine may take: kCoefficientLatency periods of at least 750
+// clocks (800 at 40 MHz and 50 kHz), less a margin for the request and the
+// swap. A run is cut where the next instruction would pass it, so the
+// budget holds for any program path.
+const int kEngineMaxCycles = 9000;
+// Clocks of one instruction in the RTL (rtl/atmd_coefficient_engine.sv):
+// a product runs on a 64 x 16 multiplier, one limb of B per clock
+// (atmd_wide_mul: start, four limbs, the last sum, the rounding and write);
+// a reciprocal runs its Newton steps on its own multiplier while the engine
+// waits. A product by the constant one is exact (S(x 1) = x) and skips the
+// multiplier, as do the branches.
+const int kEngineMulClocks = 7;
 const int kEngineRecipClocks = 48;
+
+// The clocks instruction `in` takes (the RTL's cost, decoded from the word).
+inline int engine_clocks(const engine::Instr& in) {
+  if (in.op == engine::kOpRecip || in.op == engine::kOpRecipSigned) return kEngineRecipClocks;
+  if (in.op == engine::kOpQuantCoef) return kEngineMulClocks;
+  if (in.op == engine::kOpMul && in.a != engine::kOne && in.b != engine::kOne)
+    return kEngineMulClocks;
+  return 1;
+}
 
 template <class F>
 struct CoefficientSet {
@@ -172,8 +186,7 @@ INIT:
 EXECUTE:
   for (int cycle = 0; cycle < kEngineMaxCycles; ++cycle) {  // >= 1 clock each
     const engine::Instr& in = engine::kProgram.code[pc];
-    const int cost =
-        (in.op == engine::kOpRecip || in.op == engine::kOpRecipSigned) ? kEngineRecipClocks : 1;
+    const int cost = engine_clocks(in);
     if (cycles + cost > kEngineMaxCycles) break;  // out of clocks: flagged below
     cycles += cost;
     if (in.op == engine::kOpHalt) {

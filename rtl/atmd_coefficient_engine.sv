@@ -1,14 +1,19 @@
 // The coefficient engine: the slow path as a program on one multiplier,
 // bit-exact to hls/coefficient_engine.hpp (which interprets the same ROM,
-// generated into rtl/generated/atmd_coefficient_program.svh). One
-// instruction per clock, a reciprocal RecipClocks (48); a run takes at most
-// the clocks tests/hls_coefficient_engine_test.cpp bounds, within the
-// 3000-clock budget of the four periods its result has to land in.
-// cycles_o counts instructions (hls: EngineRun::cycles).
+// generated into rtl/generated/atmd_coefficient_program.svh). A product
+// takes MulClocks (7) on a 64 x 16 multiplier, a product by the constant one
+// (exact) and every other instruction one clock, a reciprocal RecipClocks
+// (48); a run takes at most the clocks tests/hls_coefficient_engine_test.cpp
+// bounds, within the MaxCycles budget (CoefficientLatency periods of 750
+// clocks) its result has to land in. cycles_o counts clocks
+// (hls: EngineRun::cycles, engine_clocks()).
 //
 //   rom[pc] -> operand A, B (constants | inputs: fe, configuration | 80 scratch, Q20.44)
-//   A * B (128 b exact) -> round half up at 2^-44, saturate to 64 b = p1
-//   p = neg ? sat(-p1) : p1 -> write | acc (72 b, exact) op | store sat(acc +- p)
+//   A * B + bias (atmd_wide_mul, signed, 128 b exact; 6 clocks, the engine
+//     stalled): the bias rounds half up at the bit each result keeps
+//   p1 = sat64(prod >>> 44)  (or p1 = the other operand, for a product by one)
+//   base +- x (72 b, one adder): write p = neg ? sat(-p1) : p1 | acc op |
+//     store sat(acc +- p)
 //   1/A (atmd_reciprocal over RecipClocks clocks, the engine stalled; 64 b
 //   Q20.44), quantize A * B to Q2.38 or Q1.47,
 //   compare A, B or a configuration bit -> pc
@@ -45,6 +50,7 @@ module atmd_coefficient_engine (
 
   localparam int MaxCycles = atmd_pkg::EngineMaxCycles;
   localparam int RecipClocks = atmd_pkg::EngineRecipClocks;  // atmd_reciprocal, start to done
+  localparam int MulClocks = atmd_pkg::EngineMulClocks;      // atmd_wide_mul: start, 4 limbs, sum, finish
   localparam int Scratch = atmd_pkg::EngineScratch;
   localparam logic [6:0] FirstInput = 7'(atmd_pkg::EngineFirstInput);
   localparam logic [6:0] FirstScratch = 7'(atmd_pkg::EngineFirstScratch);
@@ -52,12 +58,12 @@ module atmd_coefficient_engine (
   localparam logic signed [63:0] Max64 = {1'b0, {63{1'b1}}};
   localparam logic signed [63:0] Min64 = {1'b1, 63'd0};
 
-  // Roundings and saturations at the widths they need. Round half up at bit
-  // d of x is ((x >>> (d - 1)) + 1) >>> 1 (adding 2^(d-1) carries only into
-  // the bits at and above d - 1), so each adder spans the bits it keeps;
-  // saturating an m-bit value to n bits is a check that bits m-1 .. n-1
-  // agree. The same results as the HLS AP_RND, AP_SAT assignments, without
-  // the 128-bit adders and comparators the plain expressions would build.
+  // Roundings and saturations at the widths they need. A product is rounded
+  // half up at bit d by the multiplier's bias 2^(d-1) (p >>> d is then the
+  // rounded value, no adder); saturating an m-bit value to n bits is a check
+  // that bits m-1 .. n-1 agree. The same results as the HLS AP_RND, AP_SAT
+  // assignments, without the 128-bit adders and comparators the plain
+  // expressions would build.
   function automatic logic signed [63:0] neg_sat64(input logic signed [63:0] x);
     neg_sat64 = (x == Min64) ? Max64 : -x;
   endfunction
@@ -68,6 +74,7 @@ module atmd_coefficient_engine (
   logic signed [71:0]   acc_q;
   logic signed [39:0]   fe_q;
   logic                 bad_q;
+  logic                 wait_q;  // a product or reciprocal in flight: started, not done
   logic [63:0]          regs_q [Scratch];
 
   // Decode
@@ -106,15 +113,10 @@ module atmd_coefficient_engine (
   assign b = operand(ib, regs_q[rb], cfg_i, fe_q);
 
   // Datapath
-  /* verilator lint_off UNUSEDSIGNAL */
-  logic signed [127:0] prod;  // the roundings take bits 40 and up
-  /* verilator lint_on UNUSEDSIGNAL */
-  logic signed [63:0]  qcoef, qpole;
-  logic signed [63:0]  p;
-  logic signed [71:0]  p72, acc_d, sum;
+  logic signed [63:0]  p1, addend, recip_x, recip_y, recip_w, qcoef, qpole;
+  logic signed [71:0]  base, res, acc_d;
   logic signed [63:0]  store, wdata;
-  logic                write;
-  logic signed [63:0]  recip_x, recip_y, recip_w;
+  logic                write, sub, by_one, is_product;
   logic                recip_bad, recip_neg;
 
   // The reciprocal's input apart from the block that uses its output.
@@ -123,13 +125,20 @@ module atmd_coefficient_engine (
     recip_x = recip_neg ? neg_sat64(a) : a;
   end
 
-  // The reciprocal instruction: started at its first clock, the engine
-  // stalled until its done (rec_wait_q: started, not yet done).
-  logic is_recip, rec_start, rec_done, rec_wait_q, stall, cut;
+  // A product by the constant one is the other operand (S(x 1) = x): one
+  // clock. Every other product, and every quantization, runs on the
+  // multiplier.
+  assign by_one = ia == atmd_pkg::EngineConstOne || ib == atmd_pkg::EngineConstOne;
+  assign is_product = (op == atmd_pkg::EngineOpMul && !by_one) || op == atmd_pkg::EngineOpQuant;
+
+  // Reciprocals and products: started at the instruction's first clock, the
+  // engine stalled until their done (wait_q: started, not yet done).
+  logic is_recip, rec_start, rec_done, mul_start, mul_done, stall, cut;
   logic [15:0] cost;
   assign is_recip = op == atmd_pkg::EngineOpRecip || op == atmd_pkg::EngineOpRecipSigned;
-  assign rec_start = running_q && is_recip && !rec_wait_q && !start_i && !cut;
-  assign stall = is_recip && !rec_done;
+  assign rec_start = running_q && is_recip && !wait_q && !start_i && !cut;
+  assign mul_start = running_q && is_product && !wait_q && !start_i && !cut;
+  assign stall = (is_recip && !rec_done) || (is_product && !mul_done);
   /* verilator lint_off PINCONNECTEMPTY */
   atmd_reciprocal u_reciprocal (
     .clk_i, .rst_ni, .clear_i(start_i), .start_i(rec_start), .x_i(recip_x), .f_i(6'd44),
@@ -137,56 +146,72 @@ module atmd_coefficient_engine (
   );
   /* verilator lint_on PINCONNECTEMPTY */
 
-  // Product roundings (|prod| <= 2^126): to Q20.44 (drop 44, 64 b), to
-  // Q2.38 (drop 50, 40 b) and to Q1.47 by way of Q8.40 as the HLS model
-  // (drop 41, 48 b; then drop 3).
+  // The product A * B + bias, exact (|A B| <= 2^126). The bias rounds half up
+  // where the result is taken: 2^43 for Q20.44 (bits 44 up), 2^49 for the
+  // low-pass coefficient's Q2.38 (bits 50 up), 2^40 for the pole's first
+  // rounding to Q8.40 (bits 41 up).
+  logic [63:0]  mul_bias;
   /* verilator lint_off UNUSEDSIGNAL */
-  // Bit 0 of each sum is the rounding bit, dropped; q48's two low bits are
-  // below the second rounding's half.
-  logic signed [84:0] t44;
-  logic signed [78:0] t50;
-  logic signed [87:0] t41;
-  logic signed [46:0] t3;
+  logic [127:0] mul_p;  // bits 41 and up are taken; the rest only carried the rounding
+  /* verilator lint_on UNUSEDSIGNAL */
+  always_comb begin
+    if (op == atmd_pkg::EngineOpQuant) mul_bias = (mode == 3'd0) ? 64'd1 << 49 : 64'd1 << 40;
+    else mul_bias = 64'd1 << 43;
+  end
+  /* verilator lint_off PINCONNECTEMPTY */
+  atmd_wide_mul #(.W(64), .Signed(1'b1)) u_mul (
+    .clk_i, .rst_ni, .clear_i(start_i), .start_i(mul_start), .a_i(a), .b_i(b), .bias_i(mul_bias),
+    .busy_o(), .done_o(mul_done), .p_o(mul_p)
+  );
+  /* verilator lint_on PINCONNECTEMPTY */
+
+  // The rounded products (bits below each rounding are not needed).
+  /* verilator lint_off UNUSEDSIGNAL */
   logic signed [83:0] r44;
   logic signed [77:0] r50;
   logic signed [86:0] r41;
-  logic signed [63:0] p1;
+  logic signed [46:0] t3;
   logic signed [39:0] q40;
   logic signed [47:0] q48;
   /* verilator lint_on UNUSEDSIGNAL */
   always_comb begin
-    prod = a * b;  // exact: 64 x 64 signed, widened by the context (one DSP array, not 128 x 128)
-    t44 = prod[127:43] + 85'sd1;
-    r44 = t44[84:1];
-    p1 = (&r44[83:63] || !(|r44[83:63])) ? r44[63:0] : (r44[83] ? Min64 : Max64);
-    p = neg ? neg_sat64(p1) : p1;
-    p72 = {{8{p[63]}}, p};
-    // Quantize the exact product: Q2.38 (88 -> 38 fraction bits), back into
-    // Q20.44 exactly; Q1.47 (88 -> 47), back into Q20.44 rounded half up.
-    t50 = prod[127:49] + 79'sd1;
-    r50 = t50[78:1];
+    r44 = $signed(mul_p[127:44]);
+    r50 = $signed(mul_p[127:50]);
+    r41 = $signed(mul_p[127:41]);
+    // Q20.44, saturated; a product by one is exact.
+    if (by_one) p1 = (ia == atmd_pkg::EngineConstOne) ? b : a;
+    else p1 = (&r44[83:63] || !(|r44[83:63])) ? r44[63:0] : (r44[83] ? Min64 : Max64);
+    // Quantize the exact product: Q2.38, back into Q20.44 exactly; Q1.47 by
+    // way of Q8.40 as the HLS model (then 3 more bits rounded half up), back
+    // into Q20.44 rounded half up.
     q40 = (&r50[77:39] || !(|r50[77:39])) ? r50[39:0] : {r50[77], {39{!r50[77]}}};
     qcoef = {{18{q40[39]}}, q40, 6'd0};
-    t41 = prod[127:40] + 88'sd1;
-    r41 = t41[87:1];
     q48 = (&r41[86:47] || !(|r41[86:47])) ? r41[47:0] : {r41[86], {47{!r41[86]}}};
     t3 = {q48[47], q48[47:2]} + 47'sd1;
     qpole = {{18{t3[46]}}, t3[46:1]};
     recip_w = recip_neg ? -recip_y : recip_y;
 
+    // One adder for every mode: res = base + p or base - p, p = neg ?
+    // sat(-p1) : p1. Negating p folds into the add's sign; sat(-Min) = Max
+    // is -(Min + 1), so the addend is p1 with Min replaced by Min + 1 when
+    // negated.
+    addend = (neg && p1 == Min64) ? Min64 + 64'sd1 : p1;
+    base = (mode == atmd_pkg::EngineModeWrite || mode == atmd_pkg::EngineModeLoad ||
+            mode == atmd_pkg::EngineModeLoadNeg) ? 72'sd0 : acc_q;
+    sub = neg ^ (mode == atmd_pkg::EngineModeLoadNeg || mode == atmd_pkg::EngineModeSub ||
+                 mode == atmd_pkg::EngineModeStoreSub);
+    res = sub ? base - 72'(addend) : base + 72'(addend);
+    store = (&res[71:63] || !(|res[71:63])) ? res[63:0] : (res[71] ? Min64 : Max64);
+
     acc_d = acc_q;
-    sum = (mode == atmd_pkg::EngineModeStoreAdd) ? acc_q + p72 : acc_q - p72;
-    store = (&sum[71:63] || !(|sum[71:63])) ? sum[63:0] : (sum[71] ? Min64 : Max64);
-    wdata = p;
+    wdata = res[63:0];
     write = 1'b0;
     case (op)
       atmd_pkg::EngineOpMul: begin
         case (mode)
           atmd_pkg::EngineModeWrite: write = 1'b1;
-          atmd_pkg::EngineModeLoad: acc_d = p72;
-          atmd_pkg::EngineModeLoadNeg: acc_d = -p72;
-          atmd_pkg::EngineModeAdd: acc_d = acc_q + p72;
-          atmd_pkg::EngineModeSub: acc_d = acc_q - p72;
+          atmd_pkg::EngineModeLoad, atmd_pkg::EngineModeLoadNeg, atmd_pkg::EngineModeAdd,
+          atmd_pkg::EngineModeSub: acc_d = res;
           default: begin  // store-add, store-sub
             wdata = store;
             acc_d = {{8{store[63]}}, store};
@@ -219,8 +244,8 @@ module atmd_coefficient_engine (
 
   // A run is cut before an instruction that would pass MaxCycles clocks
   // (hls: the same rule), so the budget holds on any path.
-  assign cost = is_recip ? RecipClocks[15:0] : 16'd1;
-  assign cut = !rec_wait_q && ({16'd0, cycle_q} + {16'd0, cost} > MaxCycles);
+  assign cost = is_recip ? RecipClocks[15:0] : is_product ? MulClocks[15:0] : 16'd1;
+  assign cut = !wait_q && ({16'd0, cycle_q} + {16'd0, cost} > MaxCycles);
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
@@ -231,9 +256,9 @@ module atmd_coefficient_engine (
       acc_q <= '0;
       fe_q <= '0;
       bad_q <= 1'b0;
-      rec_wait_q <= 1'b0;
+      wait_q <= 1'b0;
     end else if (start_i) begin
-      rec_wait_q <= 1'b0;
+      wait_q <= 1'b0;
       running_q <= 1'b1;
       pc_q <= '0;
       cycle_q <= '0;
@@ -245,10 +270,10 @@ module atmd_coefficient_engine (
       cycles_q <= cycle_q;
       bad_q <= 1'b1;  // out of clocks before the program's end: the set is flagged
     end else if (running_q && stall) begin
-      rec_wait_q <= 1'b1;
+      wait_q <= 1'b1;
       cycle_q <= cycle_q + 16'd1;
     end else if (running_q) begin
-      rec_wait_q <= 1'b0;
+      wait_q <= 1'b0;
       acc_q <= acc_d;
       pc_q <= take ? target : pc_q + 9'd1;
       cycle_q <= cycle_q + 16'd1;

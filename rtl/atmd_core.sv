@@ -10,7 +10,7 @@
 //       window, output stage; started at the strobe, the window |
 //       decision at the update), outputs registered at its done |
 //   atmd_coefficient_engine: started on a new estimate, a COMMIT or a
-//     RESTART; its set is swapped in whole kCoefficientLatency (4) periods
+//     RESTART; its set is swapped in whole kCoefficientLatency (12) periods
 //     later, at an update (as the HLS model's countdown).
 //   atmd_axil_regs: shadow configuration, CTRL, status and trace reads;
 //     atmd_config_check: a COMMIT applies the shadow only if it is valid.
@@ -23,7 +23,7 @@
 // register path is one clock: no multicycle path. valid_o rises 171 clocks
 // after the clock edge that samples strobe_i (the fast path's 170 and the
 // output register). Strobes must be at least 750 clocks apart (the engine's
-// 3000-clock budget over four periods); 800 at 40 MHz and 50 kHz.
+// 9000-clock budget over twelve periods); 800 at 40 MHz and 50 kHz.
 `default_nettype none
 `include "atmd_regmap_defines.svh"
 
@@ -99,7 +99,7 @@ module atmd_core #(
   logic rst_n;
   atmd_reset_sync u_reset_sync (.clk_i, .rst_ni, .rst_no(rst_n));
 
-  localparam logic [2:0] CoefficientLatency = atmd_pkg::CoefficientLatency;
+  localparam logic [3:0] CoefficientLatency = atmd_pkg::CoefficientLatency;
 
   // ---------------------------------------------------------------------------
   // Registers and commands
@@ -239,7 +239,7 @@ module atmd_core #(
   logic signed [47:0] act_pole_q, act_gain_q, act_gp_q, act_gv_q;
   logic signed [63:0] act_gamma_q, act_alpha_q, act_beta_q;
   logic               act_feasible_q, act_math_q, act_clamped_q;
-  logic [2:0]         countdown_q;
+  logic [3:0]         countdown_q;
   logic               boot_q, rejected_q, cancelled_q;
 
   logic               swap;
@@ -253,8 +253,8 @@ module atmd_core #(
   // A sample starts: the strobe taken (the fast path starts in this clock).
   assign sample = strobe_edge && !busy_q && !meter_busy && !restart;
   assign admit = !ramp_nz_q || fp_admit;
-  assign swap = sample && countdown_q == 3'd1 && !eng_busy && admit;
-  assign late = sample && countdown_q == 3'd1 && eng_busy;  // flagged, admitted or not
+  assign swap = sample && countdown_q == 4'd1 && !eng_busy && admit;
+  assign late = sample && countdown_q == 4'd1 && eng_busy;  // flagged, admitted or not
   assign overrun = strobe_edge && !sample && !restart;
 
   // Requests: a new estimate, a valid COMMIT (latched after this period's
@@ -385,7 +385,7 @@ module atmd_core #(
           if (commit_pending_q) reason_q <= reason_now;
           if (apply_commit) cfg_q <= shadow;
           if (request) countdown_q <= CoefficientLatency;
-          else if (countdown_q != 3'd0 && !late_q) countdown_q <= countdown_q - 3'd1;
+          else if (countdown_q != 4'd0 && !late_q) countdown_q <= countdown_q - 4'd1;
         end
       end
     end
@@ -536,7 +536,7 @@ module atmd_core #(
     status_word[atmd_pkg::StatusWindowOn] = window_on_o;
     status_word[atmd_pkg::StatusEngineBusy] = eng_busy;
     status_word[atmd_pkg::StatusCommitPending] = commit_pending_q;
-    status_word[atmd_pkg::StatusSwapPending] = countdown_q != 3'd0;
+    status_word[atmd_pkg::StatusSwapPending] = countdown_q != 4'd0;
     status_word[atmd_pkg::StatusBetaClamped] = act_clamped_q;
     status_word[atmd_pkg::StatusSensorStuck] = sensor_stuck_o;
     status_word[atmd_pkg::StatusSensorFault] = sensor_fault_o;

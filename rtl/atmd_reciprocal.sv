@@ -126,7 +126,7 @@ module atmd_reciprocal (
   /* verilator lint_on UNUSEDSIGNAL */
   /* verilator lint_off PINCONNECTEMPTY */
   atmd_wide_mul #(.W(64)) u_mul (
-    .clk_i, .rst_ni, .clear_i, .start_i(mul_start), .a_i(mul_a), .b_i(mul_b), .busy_o(),
+    .clk_i, .rst_ni, .clear_i, .start_i(mul_start), .a_i(mul_a), .b_i(mul_b), .bias_i('0), .busy_o(),
     .done_o(mul_done), .p_o(mul_p)
   );
   /* verilator lint_on PINCONNECTEMPTY */

@@ -201,7 +201,10 @@ void RtlCore::step(std::int32_t accel_table, std::int32_t accel_absorber, std::i
   if (pacing_ == Pacing::Real) {
     while (period_clocks_ < kClocksPerPeriod) tick();
   } else {
-    while (m.busy_o) tick();
+    // Idle clocks skipped, but no period longer than a real one: the
+    // engine's run spans periods (its budget counts them at 750 clocks or
+    // more), and the strobe watchdog must not see a gap.
+    while (m.busy_o && period_clocks_ < kClocksPerPeriod) tick();
   }
   period_clocks_ = 0;
   m.accel_table_i = static_cast<std::uint32_t>(accel_table) & 0xFFFFFFu;

@@ -180,7 +180,8 @@ TEST(RtlPins, EveryCtrlCombinationHasItsMeaning) {
   RtlCore core(RtlCore::Pacing::Fast);
   core.power_on(rig_config());
   atmd_hls::VectorRow row{};
-  for (int n = 0; n < 10; ++n) core.step(0, 0, 0, row);  // no crossings: nothing pending
+  // No crossings: once the boot set has landed, nothing is pending.
+  for (int n = 0; n < atmd_hls::kCoefficientLatency + 2; ++n) core.step(0, 0, 0, row);
   const std::uint32_t swap = status_bit("swap_pending"), pending = status_bit("commit_pending");
   ASSERT_EQ(core.axi_read(kRegStatus) & (swap | pending), 0u);
   for (std::uint32_t v : {3u, 4u, 5u, 7u}) {
@@ -206,7 +207,7 @@ TEST(RtlPins, ARestartCancellingACommitIsReported) {
   RtlCore core(RtlCore::Pacing::Fast);
   core.power_on(rig_config());
   atmd_hls::VectorRow row{};
-  for (int n = 0; n < 10; ++n) core.step(0, 0, 0, row);
+  for (int n = 0; n < atmd_hls::kCoefficientLatency + 2; ++n) core.step(0, 0, 0, row);
   const std::uint32_t cancelled = status_bit("commit_cancelled");
   EXPECT_EQ(core.axi_write(kRegCtrl, atmd_hls::kCtrlCommit), 0);
   EXPECT_EQ(core.axi_write(kRegCtrl, atmd_hls::kCtrlRestart), 0);

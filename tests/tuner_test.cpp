@@ -268,7 +268,7 @@ TEST(Tuner, TracksAThermalDriftOfTheSpring) {
   for (size_t i = 80; i + 10 <= on.att_db.size(); i += 10)  // 2 s blocks from 16 s
     worst = std::min(worst, mean_db(on.att_db, i, i + 10));
   std::printf("k2 -1 %%/min over 120 s: worst 2 s block after 16 s %.1f dB\n", worst);
-  EXPECT_GE(worst, 47.0);  // measured 48.8 dB
+  EXPECT_GE(worst, 47.0);  // measured 48.4 dB
 }
 
 TEST(Tuner, ResetToDesignClearsAndBadTablesAreRefused) {

@@ -47,8 +47,9 @@ struct ControllerOutputs {
 class Controller {
  public:
   // Slow-path results become active this many periods after the estimate that
-  // triggered them (the RTL coefficient engine's time budget; same in HLS).
-  static constexpr int kCoefficientLatency = 4;
+  // triggered them (the RTL coefficient engine's time budget: its products
+  // run on a 64 x 16 multiplier; same in HLS).
+  static constexpr int kCoefficientLatency = 12;
 
   explicit Controller(const ControllerConfig& cfg);
   // Blocks hold a pointer to cfg_: no copies.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string>
 
@@ -28,11 +29,14 @@ double beta_bound(const ControllerConfig& c) {
 }
 }  // namespace
 
+constexpr double kNoFloor = -std::numeric_limits<double>::infinity();
+
 double correction_distance(const TunerCorrection& a, const TunerCorrection& b, double fe) {
   return std::hypot(b.stiffness - a.stiffness, kTwoPi * fe * (b.beta - a.beta));
 }
 
-Tuner::Tuner(const ControllerConfig& cfg) : cfg_(&cfg), bins_(bins_for(cfg)) {
+Tuner::Tuner(const ControllerConfig& cfg)
+    : cfg_(&cfg), bins_(bins_for(cfg)), beta_floor_(bins_.size(), kNoFloor) {
   restart_measurement(0);
 }
 
@@ -44,12 +48,16 @@ int Tuner::bins_for(const ControllerConfig& c) const {
 
 void Tuner::retune(const ControllerConfig& cfg) {
   cfg_ = &cfg;
-  if (static_cast<int>(bins_.size()) != bins_for(cfg)) bins_.assign(bins_for(cfg), {});
+  if (static_cast<int>(bins_.size()) != bins_for(cfg)) {
+    bins_.assign(bins_for(cfg), {});
+    beta_floor_.assign(bins_.size(), kNoFloor);
+  }
   restart_measurement(0);
 }
 
 void Tuner::reset_to_design() {
   std::fill(bins_.begin(), bins_.end(), TunerCorrection{});
+  std::fill(beta_floor_.begin(), beta_floor_.end(), kNoFloor);
   prev_error_ = 1e300;
   restart_measurement(0);
 }
@@ -68,6 +76,7 @@ void Tuner::load_table(const std::vector<TunerCorrection>& bins) {
     if (!std::isfinite(b.stiffness) || !std::isfinite(b.beta))
       throw InputError("tuner table entry is not finite");
   bins_ = bins;
+  std::fill(beta_floor_.begin(), beta_floor_.end(), kNoFloor);
   restart_measurement(0);
 }
 
@@ -104,6 +113,7 @@ bool Tuner::add_damping(double fe, long period) {
     const double b = std::min(bins_[i].beta + c.tuner_reflex_beta_rel * c.guard_c2, max_b);
     moved = moved || b != bins_[i].beta;
     bins_[i].beta = b;
+    beta_floor_[i] = std::max(beta_floor_[i], b);
   }
   if (moved) ++reflexes_;
   return moved;
@@ -239,12 +249,13 @@ bool Tuner::step(const TunerInputs& in) {
   const double w0 = 1.0 - p.w, w1 = p.w, norm = w0 * w0 + w1 * w1;
   const double max_s = c.tuner_max_rel * c.k2;
   const double max_b = beta_bound(c);
-  auto move = [&](TunerCorrection& b, double w) {
+  auto move = [&](int i, double w) {
+    TunerCorrection& b = bins_[i];
     b.stiffness = std::clamp(b.stiffness + w / norm * d.real(), -max_s, max_s);
-    b.beta = std::clamp(b.beta + w / norm * d_beta, -max_b, max_b);
+    b.beta = std::max(std::clamp(b.beta + w / norm * d_beta, -max_b, max_b), beta_floor_[i]);
   };
-  move(bins_[p.i], w0);
-  move(bins_[p.i + 1], w1);
+  move(p.i, w0);
+  move(p.i + 1, w1);
   ++updates_;
   return true;
 }

@@ -133,6 +133,11 @@ class Tuner {
 
   const ControllerConfig* cfg_;
   std::vector<TunerCorrection> bins_;
+  // Per bin, the damping a growth reflex found missing: a later Newton step
+  // does not take it back (measured near marginal stability, E is biased by
+  // the response still growing or decaying, and a step that removed the
+  // reflex's damping could leave the loop unstable again).
+  std::vector<double> beta_floor_;
   bool frozen_ = false;
   double phase_ = 0.0;              // lock-in reference phase [rad]
   std::complex<double> acc_[2];     // this period's phasors: table, absorber

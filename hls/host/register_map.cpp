@@ -282,6 +282,9 @@ std::string rtl_package_sv() {
   o << "  // Coefficient engine (hls/coefficient_engine.hpp, hls/coefficient_program.hpp)\n"
     << "  localparam int EngineMaxCycles = " << kEngineMaxCycles << ";\n"
     << "  localparam int EngineRecipClocks = " << kEngineRecipClocks << ";\n"
+    << "  localparam int EngineMulClocks = " << kEngineMulClocks << ";\n"
+    << "  // The constant one: a product by it is exact and skips the multiplier\n"
+    << "  localparam logic [6:0] EngineConstOne = 7'd" << engine::kOne << ";\n"
     << "  // Operand space: constants, then inputs, then scratch\n"
     << "  localparam int EngineFirstInput = " << engine::kFe << ";\n"
     << "  localparam int EngineFirstScratch = " << engine::kOutK << ";\n"
@@ -321,7 +324,7 @@ std::string rtl_package_sv() {
   for (const auto& x : outs)
     o << "  localparam int EngineOut" << x.name << " = " << x.v - engine::kOutK << ";\n";
   o << "\n  // Periods from a request to its coefficient set (hls/atmd_core.hpp)\n"
-    << "  localparam logic [2:0] CoefficientLatency = 3'd" << kCoefficientLatency << ";\n\n"
+    << "  localparam logic [3:0] CoefficientLatency = 4'd" << kCoefficientLatency << ";\n\n"
     << "  /* verilator lint_on UNUSEDPARAM */\n\n"
     << "endpackage\n";
   return o.str();

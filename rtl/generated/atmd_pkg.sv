@@ -267,8 +267,11 @@ package atmd_pkg;
   localparam int StatusBits = 18;
 
   // Coefficient engine (hls/coefficient_engine.hpp, hls/coefficient_program.hpp)
-  localparam int EngineMaxCycles = 3000;
+  localparam int EngineMaxCycles = 9000;
   localparam int EngineRecipClocks = 48;
+  localparam int EngineMulClocks = 7;
+  // The constant one: a product by it is exact and skips the multiplier
+  localparam logic [6:0] EngineConstOne = 7'd1;
   // Operand space: constants, then inputs, then scratch
   localparam int EngineFirstInput = 16;
   localparam int EngineFirstScratch = 48;
@@ -303,7 +306,7 @@ package atmd_pkg;
   localparam int EngineOutGv = 15;
 
   // Periods from a request to its coefficient set (hls/atmd_core.hpp)
-  localparam logic [2:0] CoefficientLatency = 3'd4;
+  localparam logic [3:0] CoefficientLatency = 4'd12;
 
   /* verilator lint_on UNUSEDPARAM */
 

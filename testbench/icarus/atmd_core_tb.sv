@@ -133,7 +133,7 @@ module atmd_core_tb;
   endfunction
 
   string       path;
-  integer      fd, code, k, periods;
+  integer      fd, code, k, periods, since;
   logic [7:0]  tag;
   logic [31:0] w_addr, w_data, in0, in1, in2;
   logic [63:0] expected [26];
@@ -162,6 +162,7 @@ module atmd_core_tb;
     #5 rst_n = 1'b0;
     #30 rst_n = 1'b1;
     periods = 0;
+    since = 0;
     forever begin
       code = $fscanf(fd, " %c", tag);
       if (code != 1) begin
@@ -176,7 +177,12 @@ module atmd_core_tb;
       end else if (tag == "S") begin
         code = $fscanf(fd, "%h %h %h", in0, in1, in2);
         for (k = 0; k < 26; k = k + 1) code = $fscanf(fd, "%h", expected[k]);
-        while (busy) @(negedge clk);
+        // Idle clocks skipped, no period longer than a real one (800): the
+        // engine's run spans periods and the strobe watchdog must see none.
+        while (busy && since < 799) begin
+          @(negedge clk);
+          since = since + 1;
+        end
         @(negedge clk);
         a_tab = in0[23:0];
         a_abs = in1[23:0];
@@ -184,7 +190,11 @@ module atmd_core_tb;
         strobe = 1'b1;
         @(negedge clk);
         strobe = 1'b0;
-        while (!valid) @(negedge clk);
+        since = 1;
+        while (!valid) begin
+          @(negedge clk);
+          since = since + 1;
+        end
         for (k = 0; k < 26; k = k + 1) begin
           if (actual(k) !== expected[k]) begin
             $display("MISMATCH at period %0d, signal '%s': expected %0d, RTL %0d", periods,
