@@ -133,35 +133,44 @@ module atmd_coefficient_engine (
 
   // Reciprocals and products: started at the instruction's first clock, the
   // engine stalled until their done (wait_q: started, not yet done).
-  logic is_recip, rec_start, rec_done, mul_start, mul_done, stall, cut;
+  logic is_recip, rec_start, rec_done, mul_start, stall, cut;
   logic [15:0] cost;
   assign is_recip = op == atmd_pkg::EngineOpRecip || op == atmd_pkg::EngineOpRecipSigned;
   assign rec_start = running_q && is_recip && !wait_q && !start_i && !cut;
   assign mul_start = running_q && is_product && !wait_q && !start_i && !cut;
   assign stall = (is_recip && !rec_done) || (is_product && !mul_done);
+  // The reciprocal's Newton products run on the engine's multiplier: the
+  // engine waits while it runs, so the two never want it at once.
+  logic         rec_mul_start;
+  logic [63:0]  rec_mul_a, rec_mul_b;
+  logic [127:0] mul_p;
+  logic         mul_done;
   /* verilator lint_off PINCONNECTEMPTY */
   atmd_reciprocal u_reciprocal (
     .clk_i, .rst_ni, .clear_i(start_i), .start_i(rec_start), .x_i(recip_x), .f_i(6'd44),
-    .busy_o(), .done_o(rec_done), .y_o(recip_y), .bad_o(recip_bad)
+    .busy_o(), .done_o(rec_done), .y_o(recip_y), .bad_o(recip_bad),
+    .mul_start_o(rec_mul_start), .mul_a_o(rec_mul_a), .mul_b_o(rec_mul_b),
+    .mul_done_i(mul_done), .mul_p_i(mul_p)
   );
   /* verilator lint_on PINCONNECTEMPTY */
 
   // The product A * B + bias, exact (|A B| <= 2^126). The bias rounds half up
   // where the result is taken: 2^43 for Q20.44 (bits 44 up), 2^49 for the
   // low-pass coefficient's Q2.38 (bits 50 up), 2^40 for the pole's first
-  // rounding to Q8.40 (bits 41 up).
-  logic [63:0]  mul_bias;
-  /* verilator lint_off UNUSEDSIGNAL */
-  logic [127:0] mul_p;  // bits 41 and up are taken; the rest only carried the rounding
-  /* verilator lint_on UNUSEDSIGNAL */
+  // rounding to Q8.40 (bits 41 up). While a reciprocal runs, its products
+  // (unbiased, operands below 2^63) take the multiplier.
+  logic [63:0]  mul_bias, mul_a, mul_b;
   always_comb begin
-    if (op == atmd_pkg::EngineOpQuant) mul_bias = (mode == 3'd0) ? 64'd1 << 49 : 64'd1 << 40;
+    if (is_recip) mul_bias = '0;
+    else if (op == atmd_pkg::EngineOpQuant) mul_bias = (mode == 3'd0) ? 64'd1 << 49 : 64'd1 << 40;
     else mul_bias = 64'd1 << 43;
+    mul_a = is_recip ? rec_mul_a : a;
+    mul_b = is_recip ? rec_mul_b : b;
   end
   /* verilator lint_off PINCONNECTEMPTY */
   atmd_wide_mul #(.W(64), .Signed(1'b1)) u_mul (
-    .clk_i, .rst_ni, .clear_i(start_i), .start_i(mul_start), .a_i(a), .b_i(b), .bias_i(mul_bias),
-    .busy_o(), .done_o(mul_done), .p_o(mul_p)
+    .clk_i, .rst_ni, .clear_i(start_i), .start_i(mul_start || rec_mul_start), .a_i(mul_a),
+    .b_i(mul_b), .bias_i(mul_bias), .busy_o(), .done_o(mul_done), .p_o(mul_p)
   );
   /* verilator lint_on PINCONNECTEMPTY */
 

@@ -1,7 +1,8 @@
 // Period measurement of the excitation reference, bit-exact to
 // hls/period_meter.hpp. A sample's step (strobe_i) is a few compares; a
 // crossing's arithmetic then runs over the following clocks on one
-// atmd_reciprocal and one atmd_wide_mul, and its results (the outputs) are
+// atmd_reciprocal and one atmd_wide_mul (which the reciprocal borrows for its
+// Newton products), and its results (the outputs) are
 // in place well before the next strobe: the core acts on them one period
 // late, as the HLS core does (period_meter_estimate before period_meter).
 //
@@ -77,10 +78,16 @@ module atmd_period_meter (
   logic               rec_start, rec_done, rec_bad;
   logic signed [63:0] rec_x, rec_y;
   logic        [5:0]  rec_f;
+  // The reciprocal's Newton products run on the meter's multiplier: the
+  // crossing's steps are sequential, so the two never want it at once.
+  logic         rec_mul_start, rec_active;
+  logic [63:0]  rec_mul_a, rec_mul_b;
   /* verilator lint_off PINCONNECTEMPTY */
   atmd_reciprocal u_reciprocal (
-    .clk_i, .rst_ni, .clear_i, .start_i(rec_start), .x_i(rec_x), .f_i(rec_f), .busy_o(),
-    .done_o(rec_done), .y_o(rec_y), .bad_o(rec_bad)
+    .clk_i, .rst_ni, .clear_i, .start_i(rec_start), .x_i(rec_x), .f_i(rec_f), .busy_o(rec_active),
+    .done_o(rec_done), .y_o(rec_y), .bad_o(rec_bad),
+    .mul_start_o(rec_mul_start), .mul_a_o(rec_mul_a), .mul_b_o(rec_mul_b),
+    .mul_done_i(mul_done), .mul_p_i(mul_p)
   );
   /* verilator lint_on PINCONNECTEMPTY */
   assign rec_start = state_q == RecipD || state_q == RecipP;
@@ -89,14 +96,16 @@ module atmd_period_meter (
   assign rec_f = (state_q == RecipD) ? 6'd38 : 6'd44;
 
   logic         mul_start, mul_done;
-  logic [63:0]  mul_a, mul_b;
+  logic [63:0]  mul_a, mul_b, own_a, own_b;
   logic [127:0] mul_p;
   logic [3:0]   n_avg;
   logic [63:0]  inv_n;
+  assign mul_a = rec_active ? rec_mul_a : own_a;
+  assign mul_b = rec_active ? rec_mul_b : own_b;
   /* verilator lint_off PINCONNECTEMPTY */
   atmd_wide_mul #(.W(64)) u_mul (
-    .clk_i, .rst_ni, .clear_i, .start_i(mul_start), .a_i(mul_a), .b_i(mul_b), .bias_i('0), .busy_o(),
-    .done_o(mul_done), .p_o(mul_p)
+    .clk_i, .rst_ni, .clear_i, .start_i(mul_start || rec_mul_start), .a_i(mul_a), .b_i(mul_b),
+    .bias_i('0), .busy_o(), .done_o(mul_done), .p_o(mul_p)
   );
   /* verilator lint_on PINCONNECTEMPTY */
 
@@ -111,16 +120,16 @@ module atmd_period_meter (
   always_comb begin
     case (state_q)
       MulOffset: begin  // ref >= 0 at a crossing, inv > 0 (max when saturated)
-        mul_a = rec_y;
-        mul_b = {{40{1'b0}}, r_q};
+        own_a = rec_y;
+        own_b = {{40{1'b0}}, r_q};
       end
       MulMean: begin
-        mul_a = mag64(sum_w);
-        mul_b = inv_n;
+        own_a = mag64(sum_w);
+        own_b = inv_n;
       end
       default: begin  // MulFe: inv_p >= 0
-        mul_a = mag64(fs_q);
-        mul_b = rec_y;
+        own_a = mag64(fs_q);
+        own_b = rec_y;
       end
     endcase
   end

@@ -1,6 +1,9 @@
 // Fixed-point reciprocal over clocks, bit-exact to hls/reciprocal.hpp: the
-// Newton steps' six products on one atmd_wide_mul (64 x 16 per clock), so
-// the reciprocal costs a few DSP slices instead of six full-width arrays.
+// Newton steps' six products on its parent's atmd_wide_mul (64 x 16 per
+// clock; the mul_* port), so the reciprocal has no multiplier of its own and
+// shares the one its parent (period meter, coefficient engine) uses between
+// reciprocals. Every operand is below 2^63 and every product below 2^125, so
+// a signed and an unsigned multiplier give the same bits.
 //
 //   start_i: x_i (64 b, f_i fraction bits) taken
 //   x > 0 = m 2^e, m in [1, 2) rounded to Q1.39      LZC, NORM (2 clocks)
@@ -24,7 +27,15 @@ module atmd_reciprocal (
   output logic               busy_o,
   output logic               done_o,    // one clock; y_o, bad_o valid from here
   output logic signed [63:0] y_o,
-  output logic               bad_o
+  output logic               bad_o,
+  // The parent's multiplier (atmd_wide_mul, bias 0): a product started by
+  // mul_start_o with mul_a_o, mul_b_o; mul_p_i valid at mul_done_i. The
+  // parent routes it here while this unit is busy.
+  output logic               mul_start_o,
+  output logic        [63:0] mul_a_o,
+  output logic        [63:0] mul_b_o,
+  input  logic               mul_done_i,
+  input  logic       [127:0] mul_p_i
 );
 
   localparam logic [63:0] Max = {1'b0, {63{1'b1}}};
@@ -119,20 +130,15 @@ module atmd_reciprocal (
   logic         bad_q, nonpos_q;
 
   // The shared product
-  logic         mul_start, mul_done;
-  logic [63:0]  mul_a, mul_b;
+  logic         mul_done;
   /* verilator lint_off UNUSEDSIGNAL */
   logic [127:0] mul_p;  // below 2^125; each rounding takes the bits it needs
   /* verilator lint_on UNUSEDSIGNAL */
-  /* verilator lint_off PINCONNECTEMPTY */
-  atmd_wide_mul #(.W(64)) u_mul (
-    .clk_i, .rst_ni, .clear_i, .start_i(mul_start), .a_i(mul_a), .b_i(mul_b), .bias_i('0), .busy_o(),
-    .done_o(mul_done), .p_o(mul_p)
-  );
-  /* verilator lint_on PINCONNECTEMPTY */
-  assign mul_start = state_q == IssueMy || state_q == IssueYe;
-  assign mul_a = (state_q == IssueMy) ? {24'd0, m_q} : {2'd0, y_q};
-  assign mul_b = (state_q == IssueMy) ? {2'd0, y_q} : {1'd0, e_q};
+  assign mul_done = mul_done_i;
+  assign mul_p = mul_p_i;
+  assign mul_start_o = state_q == IssueMy || state_q == IssueYe;
+  assign mul_a_o = (state_q == IssueMy) ? {24'd0, m_q} : {2'd0, y_q};
+  assign mul_b_o = (state_q == IssueMy) ? {2'd0, y_q} : {1'd0, e_q};
 
   // Leading one (x_q > 0 here: bit 63 clear)
   logic [6:0] k;

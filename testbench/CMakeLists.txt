@@ -6,8 +6,10 @@ target_link_libraries(rtl_blocks_test PRIVATE atmd_hls_host GTest::gtest_main)
 target_include_directories(rtl_blocks_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 set(ATMD_VERILATOR_ARGS -Wall -Wno-fatal --x-assign unique --x-initial unique)
 set(ATMD_RECIPROCAL_RTL ${CMAKE_SOURCE_DIR}/rtl/atmd_wide_mul.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_reciprocal.sv)
-verilate(rtl_blocks_test SOURCES ${ATMD_RECIPROCAL_RTL}
-         TOP_MODULE atmd_reciprocal PREFIX Vatmd_reciprocal VERILATOR_ARGS ${ATMD_VERILATOR_ARGS})
+# The reciprocal has no multiplier of its own (its parent lends one): its
+# bench's top gives it one, as the period meter and the engine do.
+verilate(rtl_blocks_test SOURCES ${ATMD_RECIPROCAL_RTL} ${CMAKE_CURRENT_SOURCE_DIR}/atmd_reciprocal_bench.sv
+         TOP_MODULE atmd_reciprocal_bench PREFIX Vatmd_reciprocal VERILATOR_ARGS ${ATMD_VERILATOR_ARGS})
 verilate(rtl_blocks_test SOURCES ${CMAKE_SOURCE_DIR}/rtl/atmd_strobe.sv
          TOP_MODULE atmd_strobe PREFIX Vatmd_strobe VERILATOR_ARGS ${ATMD_VERILATOR_ARGS})
 verilate(rtl_blocks_test SOURCES ${CMAKE_SOURCE_DIR}/rtl/atmd_reference_prefilter.sv
