@@ -20,6 +20,7 @@
 // start_i (re)starts a run with fe_i; the results hold until the next start.
 `default_nettype none
 `include "atmd_regmap_defines.svh"
+`include "atmd_assert.svh"
 
 module atmd_coefficient_engine (
   input  logic                      clk_i,
@@ -336,6 +337,46 @@ module atmd_coefficient_engine (
   assign gp_o         = to_q8_40(regs_q[atmd_pkg::EngineOutGp]);
   assign gv_o         = to_q8_40(regs_q[atmd_pkg::EngineOutGv]);
   assign math_error_o = bad_q;
+
+  // ---------------------------------------------------------------------------
+  // Assertions (simulation only: atmd_assert.svh)
+  // ---------------------------------------------------------------------------
+  // The 9-bit pc addresses the whole program; the 7-bit operand index every scratch word.
+  `ATMD_ASSERT_INIT(EngineRomFitsPc, EngineProgramSize <= 512)
+  `ATMD_ASSERT_INIT(EngineScratchFitsIndex, atmd_pkg::EngineFirstScratch + Scratch <= 128)
+  // A running pc past the program's end would execute the ROM's default word, not the program.
+  `ATMD_ASSERT(EnginePcInProgram, running_q |-> pc_q < 9'(EngineProgramSize), clk_i, rst_ni)
+  // A write to an index outside the 80 scratch words would be lost (or alias another word).
+  `ATMD_ASSERT(EngineWriteToScratch, (running_q && write) |-> (7'(dst - FirstScratch) < 7'(Scratch)),
+               clk_i, rst_ni)
+  // The MaxCycles budget (CoefficientLatency periods of 750 clocks) is what lets a set land in time.
+  `ATMD_ASSERT(EngineCyclesInBudget, cycle_q <= 16'(MaxCycles) && cycles_q <= 16'(MaxCycles),
+               clk_i, rst_ni)
+  // One reciprocal at a time: a start on a busy unit would abandon the one in flight.
+  `ATMD_ASSERT(EngineRecipStartIdle, rec_start |-> !u_reciprocal.busy_o, clk_i, rst_ni)
+  // The shared multiplier: a product issued only when it is idle (a restart
+  // would drop the one in flight), by the engine or its reciprocal, not both.
+  `ATMD_ASSERT(EngineMulIssueIdle, (mul_start || rec_mul_start) |-> !u_mul.busy_o, clk_i, rst_ni)
+  `ATMD_ASSERT(EngineMulOneUser, !(mul_start && rec_mul_start), clk_i, rst_ni)
+`ifdef ATMD_ASSERT_ON
+  // A scratch word changes only when its instruction retires: never on a
+  // stall (product or reciprocal in flight), a cut (budget spent), a
+  // restart or idle.
+  logic        asrt_held_q;
+  logic [6:0]  asrt_widx_q;
+  logic [63:0] asrt_wold_q, asrt_wnow;
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) asrt_held_q <= 1'b0;
+    else asrt_held_q <= !running_q || start_i || stall || cut;
+  end
+  always_ff @(posedge clk_i) begin
+    asrt_widx_q <= dst - FirstScratch;
+    asrt_wold_q <= regs_q[dst - FirstScratch];
+  end
+  assign asrt_wnow = regs_q[asrt_widx_q];  // (Verilator 5.006: no array select in a property)
+  `ATMD_ASSERT(EngineNoWriteWhenHeld,
+               (asrt_held_q && asrt_widx_q < 7'(Scratch)) |-> asrt_wnow == asrt_wold_q, clk_i, rst_ni)
+`endif
 
 endmodule
 

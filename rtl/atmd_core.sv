@@ -26,6 +26,7 @@
 // 9000-clock budget over twelve periods); 800 at 40 MHz and 50 kHz.
 `default_nettype none
 `include "atmd_regmap_defines.svh"
+`include "atmd_assert.svh"
 
 module atmd_core #(
   // 1: strobe_i comes from another clock domain (an ADC's data-ready): two
@@ -281,7 +282,11 @@ module atmd_core #(
   logic signed [47:0] fp_force, fp_command, fp_a1, fp_a2;
   logic signed [55:0] fp_v1, fp_x1, fp_v2, fp_x2;
 
-  logic fp_busy, fp_done;
+  logic fp_busy, fp_done, fp_taken;
+  // A sample's results are taken only while it is in flight: a RESTART in
+  // the clock before its done drops it (busy_q cleared), and its done must
+  // not write the DAC after the RESTART has zeroed it.
+  assign fp_taken = fp_done && busy_q;
 
   atmd_fast_path u_fast_path (
     .clk_i, .rst_ni(rst_n), .start_i(sample), .clear_i(restart || boot_q), .go_i(update),
@@ -374,7 +379,7 @@ module atmd_core #(
           acc_abs_q <= accel_absorber_i;
           ref_q <= reference_i;
         end
-        if (fp_done) begin
+        if (fp_taken) begin
           busy_q <= 1'b0;
           ramp_nz_q <= fp_ramp != 32'd0;
         end
@@ -473,9 +478,9 @@ module atmd_core #(
       end
       active_o <= 1'b0;
     end else begin
-      valid_o <= fp_done;
+      valid_o <= fp_taken;
       // The fast path's outputs at its done, the rest at the update.
-      if (fp_done) begin
+      if (fp_taken) begin
         dac_o <= fp_dac;
         active_o <= fp_ramp != 32'd0;
         limited_o <= fp_limited;
@@ -544,6 +549,37 @@ module atmd_core #(
     status_word[atmd_pkg::StatusCommitCancelled] = cancelled_q;
     status_word[atmd_pkg::StatusStrobeWatchdog] = wd_seen_q;
   end
+
+  // ---------------------------------------------------------------------------
+  // Assertions (simulation only: atmd_assert.svh), on the synchronized reset
+  // ---------------------------------------------------------------------------
+  // The set in force changes only at a period boundary, whole: a swap is a sample.
+  `ATMD_ASSERT(CoreSwapAtSample, swap |-> sample, clk_i, rst_n)
+  // A set still being computed is never taken (it is flagged late instead).
+  `ATMD_ASSERT(CoreSwapEngineIdle, swap |-> !eng_busy, clk_i, rst_n)
+  // Observed on the registers: the coefficients the fast path reads change
+  // only at a sample with the engine idle, or at a RESTART (the safe set).
+  `ATMD_ASSERT(CoreSetChangesAtSample,
+               !$stable({act_fe_q, act_b0_q, act_a1_q, act_a2_q, act_pole_q, act_gain_q, act_gp_q,
+                         act_gv_q, act_gamma_q, act_alpha_q, act_beta_q, act_feasible_q,
+                         act_clamped_q}) |-> $past(restart || (sample && !eng_busy)),
+               clk_i, rst_n)
+  // The configuration in force changes only at a valid COMMIT's update or a RESTART with LOAD.
+  `ATMD_ASSERT(CoreCfgChangesAtApply, !$stable(cfg_q) |-> $past(apply_commit || (restart && load_valid)),
+               clk_i, rst_n)
+  // A sample starts the fast path only when it is idle (its program would restart mid-period).
+  `ATMD_ASSERT(CoreFastPathStartIdle, sample |-> !fp_busy, clk_i, rst_n)
+  // valid_o marks new outputs: a fast path's done or a watchdog step, nothing else.
+  `ATMD_ASSERT(CoreValidFromDoneOrStep, valid_o |-> $past(fp_taken || wd_step), clk_i, rst_n)
+  // The swap countdown never underflows (0 - 1 would be a swap fifteen periods late)
+  // nor passes its start.
+  `ATMD_ASSERT(CoreCountdownInRange, countdown_q <= CoefficientLatency, clk_i, rst_n)
+  `ATMD_ASSERT(CoreCountdownHoldsAtZero,
+               $past(countdown_q) == 4'd0 |-> (countdown_q == 4'd0 || countdown_q == CoefficientLatency),
+               clk_i, rst_n)
+  // The sample port and the busy flag are never X (a 4-state simulator's check).
+  `ATMD_ASSERT_KNOWN(CoreValidKnown, valid_o, clk_i, rst_n)
+  `ATMD_ASSERT_KNOWN(CoreBusyKnown, busy_o, clk_i, rst_n)
 
 endmodule
 

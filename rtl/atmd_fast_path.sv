@@ -25,6 +25,7 @@
 //     clear program writes zeros to the 32 state words; busy_o until done.
 // Every register-to-register path is one clock: no multicycle path.
 `default_nettype none
+`include "atmd_assert.svh"
 
 module atmd_fast_path (
   input  logic               clk_i,
@@ -343,6 +344,33 @@ module atmd_fast_path (
   end
 
   assign busy_o = run_q || u1_v_q;
+
+  // ---------------------------------------------------------------------------
+  // Assertions (simulation only: atmd_assert.svh)
+  // ---------------------------------------------------------------------------
+  // The program's layout as the sequencer assumes it: the 8-bit pc spans the
+  // ROM, the clear program follows the sample program, the wait is inside it.
+  `ATMD_ASSERT_INIT(FpRomFitsPc, RomWords <= 256)
+  `ATMD_ASSERT_INIT(FpRomLayout, ClearEntry == SampleLength && WaitPc < SampleLength &&
+                                 SampleEntry == 0)
+  // A sample run stays inside the sample program (else it would run into the clear program).
+  `ATMD_ASSERT(FpPcInSample, (run_q && !clear_mode_q) |-> pc_q <= SampleLast, clk_i, rst_ni)
+  // A clear run stays inside the clear program, hence inside the ROM.
+  `ATMD_ASSERT(FpPcInClear, (run_q && clear_mode_q) |-> (pc_q >= PcW'(ClearEntry) &&
+                                                         pc_q <= ClearLast), clk_i, rst_ni)
+  // A start in flight would restart the program over a half-finished period.
+  `ATMD_ASSERT(FpStartWhenIdle, (start_i && !clear_i) |-> !busy_o, clk_i, rst_ni)
+  // done_o is one clock (the core registers its outputs on it).
+  `ATMD_ASSERT(FpDoneOneClock, done_o |=> !done_o, clk_i, rst_ni)
+  // The RAM's one write port has one writer: stage 1's micro-op, never a bubble.
+  `ATMD_ASSERT(FpRamWriteFromUop, we |-> u1_v_q, clk_i, rst_ni)
+  // The RAM returns the old word on a read of the word written in the same
+  // clock; the program never relies on that (no product reads it there).
+  `ATMD_ASSERT(FpRamNoReadOfWrite, (we && u1[Uop_mac_Lsb] &&
+                                    u1[Uop_a_src_Lsb +: Uop_a_src_W] == ARam) |-> waddr != raddr,
+               clk_i, rst_ni)
+  // RESTART's clear program writes zeros only (the state words it clears).
+  `ATMD_ASSERT(FpClearWritesZero, (we && clear_mode_q) |-> wdata == '0, clk_i, rst_ni)
 
 endmodule
 

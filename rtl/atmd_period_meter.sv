@@ -17,6 +17,7 @@
 // Strobes must be further apart than a crossing's arithmetic (busy_o); the
 // core's fast path takes longer, so it never meets one in flight.
 `default_nettype none
+`include "atmd_assert.svh"
 
 module atmd_period_meter (
   input  logic               clk_i,
@@ -343,6 +344,25 @@ module atmd_period_meter (
   assign ref_lost_o = ref_lost_q;
   assign updated_o = updated_q;
   assign math_error_o = math_error_q;
+
+  // ---------------------------------------------------------------------------
+  // Assertions (simulation only: atmd_assert.svh)
+  // ---------------------------------------------------------------------------
+  // The documented contract: strobes further apart than a crossing's
+  // arithmetic. A strobe in flight would freeze it, or restart it on a crossing.
+  `ATMD_ASSERT(MeterStrobeWhenIdle, (strobe_i && !clear_i) |-> !busy_o, clk_i, rst_ni)
+  // The state register holds one of the thirteen states.
+  `ATMD_ASSERT(MeterStateLegal, state_q <= WaitFe, clk_i, rst_ni)
+  // The shared product is issued only on an idle multiplier (a restart would
+  // drop the product in flight, and the wide multiplier allows one), by one
+  // user at a time (the meter's own steps or the reciprocal's).
+  `ATMD_ASSERT(MeterMulIssueIdle, (mul_start || rec_mul_start) |-> !u_mul.busy_o, clk_i, rst_ni)
+  `ATMD_ASSERT(MeterMulOneUser, !(mul_start && rec_mul_start), clk_i, rst_ni)
+  // The crossing's averaging length is the clamped 1..8 (the ring and 2^44 / N table).
+  `ATMD_ASSERT(MeterAverageInRange, (state_q != Idle) |-> (n_q >= 4'd1 && n_q <= 4'd8),
+               clk_i, rst_ni)
+  // An estimate is never valid while the reference is reported lost.
+  `ATMD_ASSERT(MeterValidNotLost, valid_o |-> !ref_lost_o, clk_i, rst_ni)
 
 endmodule
 

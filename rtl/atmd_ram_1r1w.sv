@@ -4,6 +4,7 @@
 // same address returns the old word; the fast path's program never does
 // that (hls/host/fast_path_program.cpp checks it).
 `default_nettype none
+`include "atmd_assert.svh"
 
 module atmd_ram_1r1w #(
   parameter int Words = 64,
@@ -24,6 +25,12 @@ module atmd_ram_1r1w #(
     if (we_i) mem_q[waddr_i] <= wdata_i;
     rdata_o <= mem_q[raddr_i];
   end
+
+  // Assertions (simulation only: atmd_assert.svh); the RAM has no reset.
+  // A write outside the array would be dropped (Words not a power of two).
+  `ATMD_ASSERT(RamWriteInRange, we_i |-> 32'(waddr_i) < Words, clk_i, 1'b1)
+  // The write enable is never X (a 4-state simulator's check).
+  `ATMD_ASSERT_KNOWN(RamWeKnown, we_i, clk_i, 1'b1)
 
 endmodule
 

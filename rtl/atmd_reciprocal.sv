@@ -16,6 +16,7 @@
 //   engine's clock count is modelled in HLS), y_o, bad_o held
 // x <= 0 gives the largest value and bad_o.
 `default_nettype none
+`include "atmd_assert.svh"
 
 module atmd_reciprocal (
   input  logic               clk_i,
@@ -280,6 +281,19 @@ module atmd_reciprocal (
   assign done_o = state_q == Done;
   assign y_o = y_out_q;
   assign bad_o = bad_q;
+
+  // ---------------------------------------------------------------------------
+  // Assertions (simulation only: atmd_assert.svh)
+  // ---------------------------------------------------------------------------
+  // Every user waits for done_o (or clears) before a start: a start in flight
+  // would silently abandon the reciprocal and break the fixed latency.
+  `ATMD_ASSERT(RecipStartWhenIdle, (start_i && !clear_i) |-> !busy_o, clk_i, rst_ni)
+  // done_o is one clock: Done always leaves for Idle (or Lzc on a new start).
+  `ATMD_ASSERT(RecipDoneOneClock, done_o |=> !done_o, clk_i, rst_ni)
+  // The state register holds one of the ten states.
+  `ATMD_ASSERT(RecipStateLegal, state_q <= Done, clk_i, rst_ni)
+  // (That each product is issued on an idle multiplier is asserted where the
+  // multiplier is: the period meter and the coefficient engine.)
 
 endmodule
 

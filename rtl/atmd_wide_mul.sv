@@ -16,6 +16,7 @@
 // p_o >>> d the product rounded half up at bit d (0 <= bias < 2^(W-2)).
 // A start while busy restarts; clear_i stops a product.
 `default_nettype none
+`include "atmd_assert.svh"
 
 module atmd_wide_mul #(
   parameter int W = 64,       // a multiple of 16
@@ -119,6 +120,18 @@ module atmd_wide_mul #(
   assign busy_o = issuing_q || pp_valid_q;
   assign done_o = done_q;
   assign p_o = {hi_q, lo_q};
+
+  // ---------------------------------------------------------------------------
+  // Assertions (simulation only: atmd_assert.svh)
+  // ---------------------------------------------------------------------------
+  // (A start while busy is allowed here: it restarts. Its users' assertions
+  // check they never do it.)
+  // done_o is one clock: a product completes once.
+  `ATMD_ASSERT(MulDoneOneClock, done_o |=> !done_o, clk_i, rst_ni)
+  // Exactly Limbs partial products per product: the issue count stays within them.
+  `ATMD_ASSERT(MulIssueInRange, issuing_q |-> issue_q <= LastIssue, clk_i, rst_ni)
+  // done_o comes only from the last limb's accumulate.
+  `ATMD_ASSERT(MulDoneAfterLastLimb, done_o |-> $past(pp_valid_q && last_pp_q), clk_i, rst_ni)
 
 endmodule
 

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Lint the RTL as CI's reviewers do: verilator -Wall over every rtl/*.sv with
 # the generated package and includes (rtl/generated/) and the waivers (rtl/lint_waivers.vlt,
-# a reason each), top atmd_core plus the optional atmd_strobe.
+# a reason each), top atmd_core plus the optional atmd_strobe. Without
+# ATMD_ASSERT_ON: the assertions (rtl/atmd_assert.svh) are the benches' part.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-verilator --lint-only -Wall -Irtl/generated rtl/lint_waivers.vlt rtl/generated/atmd_pkg.sv \
+verilator --lint-only -Wall -Irtl -Irtl/generated rtl/lint_waivers.vlt rtl/generated/atmd_pkg.sv \
   $(ls rtl/*.sv | grep -v atmd_strobe.sv) --top-module atmd_core
 verilator --lint-only -Wall rtl/atmd_strobe.sv
 echo "lint: rtl/ clean"

@@ -4,7 +4,10 @@ find_package(verilator REQUIRED HINTS $ENV{VERILATOR_ROOT} /usr/share/verilator)
 add_executable(rtl_blocks_test rtl_blocks_test.cpp)
 target_link_libraries(rtl_blocks_test PRIVATE atmd_hls_host GTest::gtest_main)
 target_include_directories(rtl_blocks_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-set(ATMD_VERILATOR_ARGS -Wall -Wno-fatal --x-assign unique --x-initial unique)
+# --assert -DATMD_ASSERT_ON: the RTL's invariants (rtl/atmd_assert.svh) are
+# checked in every bench; a failing one aborts the process (a failed test).
+set(ATMD_VERILATOR_ARGS -Wall -Wno-fatal --x-assign unique --x-initial unique
+    -I${CMAKE_SOURCE_DIR}/rtl --assert -DATMD_ASSERT_ON)
 set(ATMD_RECIPROCAL_RTL ${CMAKE_SOURCE_DIR}/rtl/atmd_wide_mul.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_reciprocal.sv)
 # The reciprocal has no multiplier of its own (its parent lends one): its
 # bench's top gives it one, as the period meter and the engine do.
@@ -125,7 +128,7 @@ if(YOSYS)
   list(PREPEND ATMD_RTL_ALL ${ATMD_PKG_RTL})
   list(JOIN ATMD_RTL_ALL " " ATMD_RTL_ALL_STR)
   add_test(NAME RtlYosys.ElaboratesTheCore
-           COMMAND ${YOSYS} -q -p "read_verilog -sv -I${CMAKE_SOURCE_DIR}/rtl/generated ${ATMD_RTL_ALL_STR}; hierarchy -check -top atmd_core")
+           COMMAND ${YOSYS} -q -p "read_verilog -sv -I${CMAKE_SOURCE_DIR}/rtl -I${CMAKE_SOURCE_DIR}/rtl/generated ${ATMD_RTL_ALL_STR}; hierarchy -check -top atmd_core")
   set_tests_properties(RtlYosys.ElaboratesTheCore PROPERTIES LABELS rtl TIMEOUT 600)
   # The AXI port's properties by induction: the channel stage and the
   # register block (about 30 s together since the shadow is decoded per word).

@@ -176,6 +176,30 @@ TEST(RtlPins, RestartBringsTheDacToZeroAtOnce) {
   EXPECT_EQ(m.active_o, 0);
 }
 
+TEST(RtlPins, ARestartInAnyClockOfASampleLeavesTheDacAtZero) {
+  // A RESTART lands at every clock offset around the fast path's done (valid_o
+  // at 171): the sample in flight is dropped, and its done must not write
+  // its code after the RESTART zeroed the DAC (it did at one offset).
+  RtlCore core(RtlCore::Pacing::Fast);
+  core.power_on(rig_config());
+  Vatmd_core& m = core.model();
+  atmd_hls::VectorRow row{};
+  Drive d;
+  for (int offset = 150; offset <= 180; offset += 1) {
+    for (int n = 0; n < 40000 && row.v[atmd_hls::kDac] == 0; ++n) d.step(core, row);
+    for (int n = 0; n < 200; ++n) d.step(core, row);
+    ASSERT_NE(m.dac_o, 0) << "the output is on before the restart";
+    m.strobe_i = 1;  // one more sample, by hand
+    core.tick();
+    m.strobe_i = 0;
+    for (int k = 1; k < offset; ++k) core.tick();
+    core.axi_write(kRegCtrl, atmd_hls::kCtrlRestart);
+    for (int k = 0; k < 400; ++k) core.tick();
+    EXPECT_EQ(m.dac_o, 0) << "RESTART " << offset << " clocks after the strobe";
+    row.v[atmd_hls::kDac] = 0;
+  }
+}
+
 TEST(RtlPins, EveryCtrlCombinationHasItsMeaning) {
   RtlCore core(RtlCore::Pacing::Fast);
   core.power_on(rig_config());

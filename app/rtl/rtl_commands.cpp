@@ -282,9 +282,11 @@ ScenarioResult rtl_icarus_result(const ScenarioContext& ctx, const std::string& 
                            "\"$f\" > " + rtl_copy.string() + "/$(basename \"$f\"); done";
   // The generated package first: the modules name its constants.
   if (shell(copy, &log) != 0) throw InputError("rtl icarus: cannot prepare the sources:\n" + log);
-  const std::string compile = "iverilog -g2012 -I " + src + "/rtl/generated -o " + tb.string() +
-                              " " + src + "/rtl/generated/atmd_pkg.sv " + rtl_copy.string() +
-                              "/*.sv " + src + "/testbench/icarus/atmd_core_tb.sv";
+  // -I rtl: atmd_assert.svh (its macros empty: Icarus runs without ATMD_ASSERT_ON).
+  const std::string compile = "iverilog -g2012 -I " + src + "/rtl -I " + src +
+                              "/rtl/generated -o " + tb.string() + " " + src +
+                              "/rtl/generated/atmd_pkg.sv " + rtl_copy.string() + "/*.sv " + src +
+                              "/testbench/icarus/atmd_core_tb.sv";
   if (shell(compile, &log) != 0) throw InputError("rtl icarus: iverilog failed:\n" + log);
   std::ostringstream t;
   t << "Icarus Verilog (second simulator) on the Verilator regression's vectors\n";
