@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Shared by the subcommand files: the scenario context from the common
 // options, and the one way results are reported (text, --json, report file).

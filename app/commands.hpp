@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The atmd subcommands. Each returns the process exit code: 0 success, 1 a
 // scenario's own acceptance figures were not met, 2 bad input (InputError).

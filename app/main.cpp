@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // atmd: the command-line front end of the golden model. One subcommand per
 // job; every job reads the same config file, writes CSV/PNG into --out and
 // prints a summary (or, with --json, one JSON document on stdout).

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # libFuzzer targets (ATMD_FUZZ=ON, clang only; run them with scripts/fuzz.sh).
 # The whole build is compiled with -fsanitize=fuzzer-no-link (coverage feedback
 # inside the parsers and the core, not just the harness) plus ASan and UBSan;

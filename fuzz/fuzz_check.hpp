@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The fuzz targets' assertion: abort (which libFuzzer reports as a crash, with
 // the input saved) when an invariant fails. assert() would vanish under NDEBUG.

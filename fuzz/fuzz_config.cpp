@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: the config parser (JSON with comments,
 // golden_model/config/project_config.hpp) and the one-line controller JSON of
 // vector-file headers. Every input is either accepted or refused with an

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: the strict CSV reader (golden_model/io/csv.hpp) that
 // `atmd identify` reads measurements with. Every input either gives a
 // consistent table or an InputError naming the file; any other exception, a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: the HLS core (hls/atmd_core.hpp) fed input sequences
 // built from the fuzzer's bytes: segments of sine references and
 // accelerations (so the period meter locks and the control turns on),

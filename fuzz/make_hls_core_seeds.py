@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: Apache-2.0
 """Writes the seed inputs of fuzz_hls_core (fuzz/corpus/hls_core/) in the
 harness's byte layout (see fuzz_hls_core.cpp): op byte, u16 length, params."""
 import os

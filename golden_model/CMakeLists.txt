@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The golden model: plants, sensors, float controller, analysis, scenarios,
 # identification and file I/O. Every .cpp under this folder is part of it.
 file(GLOB_RECURSE ATMD_GOLDEN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The HLS core: synthesizable C++14.
 
 # Compile-only check that the fixed-point header is strict, warning-free C++14.

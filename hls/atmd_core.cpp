@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Synthesis top of the HLS core (C++14).
 #include "atmd_core.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The HLS core: one call per 20 us control period (fixed-point twin of
 // golden_model/controller/controller). ADC codes in, DAC code out, every

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Every signal's fixed-point format in the HLS core, in one place (C++14).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Slow path, part 2: the chain's complex gains at fe in the core's units
 // (fixed-point twin of golden_model/controller/chain_model). Per unit true

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The coefficient engine: a small sequential machine that runs the slow path
 // (coefficient_program.hpp) once per new frequency estimate or configuration

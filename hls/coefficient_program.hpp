@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The coefficient engine's instruction set and its one program (C++14,
 // built at compile time). The HLS model interprets it

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Slow path, part 1: low-pass coefficients from the measured frequency, and
 // the integrator constants (fixed-point twin of golden_model/controller/

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The configuration's range checks as one table (C++14): config_valid()
 // (atmd_core.hpp) evaluates it, `atmd rtl-generate` writes the RTL checker

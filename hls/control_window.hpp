@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Control window with hysteresis (fixed-point twin of golden_model/
 // controller/control_window): edges count as inside up to edge_tol; once on,

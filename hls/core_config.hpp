@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The core's configuration registers, in the core's own units (see
 // atmd_formats.hpp). The host computes them from physical values

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Feedback law u = -(g_p p + g_v v') on relative (absorber minus table) or
 // absolute (absorber) estimates, p = x' (position feedback) or a_f

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Integration followed by the high-pass, as the one leaky integrator it equals
 // (fixed-point twin of golden_model/controller/integrator):

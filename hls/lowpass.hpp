@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Second-order Butterworth low-pass, Direct Form 1 (fixed-point twin of
 // golden_model/controller/lowpass).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Output stage (fixed-point twin of golden_model/controller/output_stage):
 // command (DAC FS) -> limit -> bumpless ramp -> 16-bit DAC code.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Period measurement of the excitation reference (fixed-point twin of
 // golden_model/controller/period_meter).

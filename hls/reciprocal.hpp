@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Fixed-point reciprocal: a 64-entry seed table and three Newton steps on the
 // normalized mantissa (C++14, synthesizable; bounded iterations, no division).

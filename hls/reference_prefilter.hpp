@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Low-pass on the reference ahead of the period meter (fixed-point twin of
 // golden_model/controller/reference_prefilter): two one-pole stages whose

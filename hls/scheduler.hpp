@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Slow path, part 4: the gain scheduler (fixed-point twin of golden_model/
 // controller/scheduler). Design gains in the core's units,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Accelerometer channel supervision (twin of golden_model/controller/
 // sensor_monitor; integer logic, identical in all three models):

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Arithmetic of the coefficient engine, all in one format S (slow_t):
 // complex numbers, small-angle series, reciprocal-based division. Each

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Slow path, part 3: Routh-Hurwitz guard on the eq. 5 denominator with decay
 // margin sigma (fixed-point twin of golden_model/controller/stability_guard).

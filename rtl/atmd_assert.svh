@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Runtime invariants of the RTL, checked in simulation only (the idea of
 // lowRISC's prim_assert.sv, written for this core). With ATMD_ASSERT_ON
 // defined (the Verilator benches: --assert -DATMD_ASSERT_ON) each macro is a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // AXI4-Lite slave with the core's register map (rtl/generated/atmd_pkg.sv,
 // generated from hls/host/register_map.cpp): the shadow configuration, the
 // CTRL command bits and the read-only status and trace registers.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // One AXI channel's input stage: a two-entry skid buffer with a registered
 // READY, so a channel is taken at one transfer per clock while the consumer
 // takes one, and READY never depends combinationally on the consumer.

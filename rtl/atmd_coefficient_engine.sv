@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The coefficient engine: the slow path as a program on one multiplier,
 // bit-exact to hls/coefficient_engine.hpp (which interprets the same ROM,
 // generated into rtl/generated/atmd_coefficient_program.svh). A product

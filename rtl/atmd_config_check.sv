@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Whether a configuration may be applied: every rule of hls/config_rules.hpp
 // holds (the rules generated into atmd_config_rules.svh, the same table
 // config_valid() evaluates in the HLS core). A rejected configuration is never

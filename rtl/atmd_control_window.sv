@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Control window with hysteresis, bit-exact to hls/control_window.hpp. The
 // decision for this period is on_o; it is kept on strobe_i.
 //   off -> on  when lo - edge_tol <= fe <= hi + edge_tol

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The ATMD controller core, bit-exact to the HLS core (hls/atmd_core.hpp):
 // per control period the ADC codes in, the DAC code, status and every trace
 // signal out; configuration and status over AXI4-Lite.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The per-period datapath of the core, bit-exact to the fast path of
 // hls/atmd_core.hpp: per channel lowpass -> integrator -> integrator, the
 // feedback law, the control window and the output stage, time-multiplexed

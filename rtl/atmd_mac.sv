@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The fast path's arithmetic pipeline: one 16 x 31 multiplier and a column
 // accumulator, bit-exact to the model in hls/host/fast_path_machine.cpp
 // (stages 3 to 6 there, stage 3 in two clocks). Products of 15-bit A limbs and 30-bit B limb

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Period measurement of the excitation reference, bit-exact to
 // hls/period_meter.hpp. A sample's step (strobe_i) is a few compares; a
 // crossing's arithmetic then runs over the following clocks on one

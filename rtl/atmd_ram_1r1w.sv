@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Simple dual-port RAM, one write and one registered read port, no reset:
 // the form Yosys and the vendor tools infer as block RAM (iCE40 EBR,
 // Xilinx RAMB18 or distributed RAM). A read in the clock of a write to the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fixed-point reciprocal over clocks, bit-exact to hls/reciprocal.hpp: the
 // Newton steps' six products on its parent's atmd_wide_mul (64 x 16 per
 // clock; the mul_* port), so the reciprocal has no multiplier of its own and

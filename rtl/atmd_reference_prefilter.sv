@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Low-pass on the reference ahead of the period meter, bit-exact to
 // hls/reference_prefilter.hpp: two one-pole stages, gain 2^-shift by an
 // arithmetic shift (no multiplier). State advances on strobe_i; ref_o is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Reset synchronizer: asserted asynchronously with rst_ni, released two
 // clocks after rst_ni rises, on a clock edge, so every flop of the core
 // leaves reset in the same cycle whatever the timing of the board's reset.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Accelerometer channel supervision, bit-exact to hls/sensor_monitor.hpp.
 // State advances on strobe_i; the flags are this period's (combinational).
 //   clip_o:  a code on a rail

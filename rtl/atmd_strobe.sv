@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The control-period strobe from the system clock: one clock-wide pulse
 // every ClockHz / SampleHz clocks (800 at the cRIO's 40 MHz and 50 kHz), for
 // a system without an ADC data-ready to strobe atmd_core with. The ratio

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A wide product, one 16-bit limb of B per clock: the slow path's
 // multiplier (period meter, reciprocal, coefficient engine). A W x 16
 // partial product per clock and a (W + 16)-bit add that retires 16 low

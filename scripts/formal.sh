@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Formal proofs of the AXI4-Lite port's properties with Yosys's SAT-based
 # induction (read_verilog -formal defines FORMAL; the properties sit in the
 # RTL under `ifdef FORMAL`). Asynchronous resets become synchronous for the

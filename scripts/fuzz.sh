@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Builds the libFuzzer targets (fuzz/: clang, ASan + UBSan, CMake preset "fuzz")
 # and runs each for N seconds from its seeds in fuzz/corpus/<target>/:
 #   bash scripts/fuzz.sh         # 20 s each, as CI runs it

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Compiles every rtl/*.sv with Icarus Verilog (Debian's iverilog 11, -g2012)
 # in one elaboration: every module is instantiated or a root, so each is
 # elaborated at least once. Exit 1 on any error. Not a simulation.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Lint the RTL as CI's reviewers do: verilator -Wall over every rtl/*.sv with
 # the generated package and includes (rtl/generated/) and the waivers (rtl/lint_waivers.vlt,
 # a reason each), top atmd_core plus the optional atmd_strobe. Without

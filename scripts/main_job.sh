@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # The main job, end to end on a fresh Debian machine: install the packages,
 # build, generate vector sets from the golden model, then `atmd demo`: every
 # scenario of the golden model, the HLS core against the float one, the

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Verilator line and toggle coverage of atmd_core over the CI regression
 # (985 000 periods), the random differential test and the register test: a separate build in
 # build/coverage/, the merged data and an annotated copy of the RTL there.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Installs every Debian package the project needs. Idempotent: packages already
 # present are skipped by apt, and the package index is refreshed only when a
 # package is missing.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # The soak: at least 100 million control periods of the RTL against the HLS
 # model with the stimulus changing every 3 s (not part of CI; 9 to 30 min on
 # two cores). Arguments: [periods] [threads].

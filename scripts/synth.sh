@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Synthesis of the RTL: Yosys for Xilinx 7-series (out of context, resource
 # counts) and Yosys + nextpnr for a Lattice iCE40 UP5K at 40 MHz (fit, use,
 # fmax). Not part of CI: atmd_core takes about 20 minutes of CPU (32 minutes

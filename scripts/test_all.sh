@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Every test, on a fresh Debian machine: install the packages, build, run ctest;
 # then the unit tests again under ASan + UBSan, and each libFuzzer target briefly.
 set -euo pipefail

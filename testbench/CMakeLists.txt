@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Verilator benches: each RTL block against the HLS model, bit for bit.
 find_package(verilator REQUIRED HINTS $ENV{VERILATOR_ROOT} /usr/share/verilator)
 

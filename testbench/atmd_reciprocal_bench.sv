@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The reciprocal with a multiplier of its own, as its users (period meter,
 // coefficient engine) give it one: the top of the reciprocal's Verilator
 // bench (rtl_blocks_test), with the ports the reciprocal had before its

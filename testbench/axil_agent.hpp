@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A randomized AXI4-Lite master with a protocol checker, for the Verilated
 // atmd_core (any model with its s_axil_* ports). Called around every rising

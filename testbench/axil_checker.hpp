@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A passive AXI4-Lite protocol checker on a Verilated model's s_axil_*
 // ports, whoever drives them: RtlCore runs it on every clock of every RTL

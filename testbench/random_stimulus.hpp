@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Random stimulus for the HLS-vs-RTL differential runs (the differential
 // test and the soak): ADC codes in modes (sinusoids with noise, noisy

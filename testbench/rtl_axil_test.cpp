@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The AXI4-Lite port of atmd_core as a bus sees it: the orders and stalls a
 // real interconnect produces, each hazard the old slave got wrong (READY in
 // reset, sub-word stores, a torn 64-bit read, one transfer per two clocks),

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // RTL blocks against the HLS model, bit for bit, on random stimuli that cover
 // the formats' full ranges (saturation included) and on realistic signals.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // atmd_coefficient_engine against the HLS engine (hls/coefficient_engine.hpp):
 // every result field and the clock count, bit for bit, for the rig and engine
 // configurations over frequency and for perturbed configurations that reach

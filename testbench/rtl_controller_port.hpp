@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // RTL in the loop: the Verilated atmd_core behind the closed loop's
 // ControllerPort, where the float controller or the HLS core otherwise run,

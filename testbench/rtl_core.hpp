@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The Verilated atmd_core driven as a host drives the real core: 40 MHz
 // clock, a strobe per control period, configuration over AXI4-Lite (shadow

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The core's bit-accuracy regression under ctest: vector sets from the
 // golden model (the CI subset of rtl_regression.hpp, 1 135 000 periods)
 // through the Verilated atmd_core, every output and trace signal every

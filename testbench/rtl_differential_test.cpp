@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Random-stimulus differential test: the HLS core and the Verilated
 // atmd_core side by side on random ADC codes (sinusoids with noise, uniform
 // full-scale codes, rails), random configuration writes (perturbed valid

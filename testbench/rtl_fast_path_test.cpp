@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The RTL fast path (atmd_fast_path.sv, the time-multiplexed datapath)
 // against the HLS core, bit for bit, every period of closed-loop runs: the
 // HLS core drives the plant, the RTL gets the same ADC codes and the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The RTL core driving the rig through the fault scenarios, beside the HLS
 // core in its own loop: the same DAC code and flags every period, so the
 // behaviour tests/fault_behaviour_test.cpp asserts of the HLS core holds for

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The RTL period meter against the HLS model, every sample: sweeps, steps,
 // a noisy reference, a flat and a stuck reference, tiny amplitudes (the
 // crossing division at its limits), random codes, several averaging lengths.

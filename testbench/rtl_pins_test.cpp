@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The core's pins as a board meets them: the state after reset, the reset
 // synchronizer, a level strobe, a strobe while busy, RESTART's effect on the
 // DAC, every CTRL combination, a COMMIT cancelled by RESTART, and the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The bit-accuracy regression: a vector set's inputs and events drive the
 // Verilated core period by period, every output and trace column is

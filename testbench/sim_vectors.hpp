@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A vector set as a plain stimulus file for HDL testbenches (Icarus reads it
 // with $fscanf): what the host does over AXI4-Lite, and per period the ADC

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // atmd-soak: the long soak of the RTL against the HLS model, outside CI.
 //   atmd-soak [periods=100000000] [threads=2]
 // Random stimulus (testbench/random_stimulus.hpp) in seeds of 1.5 million

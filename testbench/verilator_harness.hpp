@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Shared by the Verilator benches: raw-bit conversions between the HLS
 // model's fixed-point values and a Verilated model's ports, and the clock and

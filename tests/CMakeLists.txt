@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # One GoogleTest executable per test file; ctest discovers every case.
 include(GoogleTest)
 file(GLOB ATMD_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Bad input to the tools (issue 5), case by case for the three file kinds a
 // user hands to atmd: measurement CSVs, configs and vector files. Each case
 // must be refused with an InputError that starts with "<file>:<line>:" and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Closed-loop acceptance figures of the golden model (issue: golden model).
 // These run real simulations (about a minute in all on two cores).
 #include "sim/closed_loop.hpp"

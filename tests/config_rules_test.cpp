@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The configuration's range rules (hls/config_rules.hpp) as config_valid()
 // applies them: every field just outside, on and just inside each of its
 // bounds (one stored LSB apart), from the rig's and the engine's default

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The configuration file: defaults, round trip, and errors that name the
 // file, line and key.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The float controller's blocks, each against a physical or mathematical fact.
 #include <gtest/gtest.h>
 

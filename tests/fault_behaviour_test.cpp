@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Faults the core must survive, with the HLS core driving the rig in closed
 // loop (the RTL matches it bit for bit on the same scenarios' vectors: the
 // regression in testbench/, and testbench/rtl_fault_loop_test.cpp in the loop).

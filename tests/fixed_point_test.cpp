@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests for hls/fixed/fixed_point.hpp: every operation and every quantization / overflow mode,
 // bit for bit against SystemC's sc_fixed / sc_ufixed, over randomized operands (fixed seeds) plus
 // the edge cases: most negative and largest values, rounding ties of both signs, overflow by one

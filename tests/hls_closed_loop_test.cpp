@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The fixed-point core in the closed loop, through the exact DAC/ADC boundary
 // (issue: HLS core): >= 60 dB at fe at every 0.5 Hz from 45 to 55 Hz for
 // relative and absolute measurement, and within 0.3 dB of the float

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The coefficient engine's program against the structured slow path it was
 // written from: the same bits in every field, for the rig and engine
 // configurations, both feedbacks and measurements, with and without the VCM

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The synthesizable sources obey the HLS coding rules (issue: HLS core): no
 // floating point, no heap, no exceptions, no recursion, no unbounded loops,
 // no standard containers; the C++14 compile of them is the atmd_hls target

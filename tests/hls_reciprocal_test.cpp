@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The core's reciprocal: error bound and monotonicity over its whole input
 // range (every value of the top 23 mantissa bits, low bits zero, one, random).
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The fixed-point core against the float reference, same ADC inputs every
 // period (issue: HLS core): frequency within 0.1 mHz in steady state, DAC
 // code error RMS <= 0.5 LSB and peak <= 2 LSB while control is active, no

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests for golden_model/io: CSV round trip and strict parsing, atomic
 // output files, gnuplot PNGs and the progress bar.
 #include <gtest/gtest.h>

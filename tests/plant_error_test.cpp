@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Robustness to plant error: the controller keeps its nominal configuration
 // (m2, k2, c2 of the design) while the rig's absorber has m2, k2 and c2 each
 // off by -10, 0 or +10 % (27 plants). At every fe of 45-55 Hz (1 Hz steps)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Plants and their exact discretization.
 #include <gtest/gtest.h>
 

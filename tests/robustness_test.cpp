@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The robustness grid (analysis/robustness.hpp) on a subset of its plants:
 // the corners that the self-tuner finds hardest (stiffness, mass, force
 // constant and damping all off together), both measurements, two

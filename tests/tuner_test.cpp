@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The self-tuner (golden_model/controller/tuner.hpp) on rigs whose absorber
 // differs from the controller's model: convergence, the nominal plant left
 // alone, stability after every update (exact sampled-data loop), freeze,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Test vectors: the committed sets regenerate bit for bit, replay through the
 // HLS model with 0 mismatches, a flipped bit is caught at its exact period and
 // signal, and malformed files are refused with file, line and field.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // atmd rtl: the Verilated RTL core from the command line.
 //   regress  the bit-accuracy regression over vector sets (ci | long | names)
 //   loop     RTL in the loop: attenuation table and the Fig. 20 sweep, against the HLS core

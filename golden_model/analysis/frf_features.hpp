@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Features of a magnitude response |H(f)|: resonance peaks, anti-resonance
 // notches and the band where it stays below a limit. Found on a grid, then

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Independent simulation runs spread over threads: job(j) for every j in
 // [0, jobs), each exactly once, the calling thread working too and reporting

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Robustness of the attenuation to a plant that differs from the
 // controller's model: the rig with its absorber mass, stiffness, VCM force

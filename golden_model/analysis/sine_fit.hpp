@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Least-squares fit y ~ c cos(phi) + s sin(phi) + d against a known phase
 // track phi(t) (the excitation's own phase): the steady-state amplitude at fe

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Steady-state figures of one closed-loop run at a constant excitation
 // frequency, and the attenuation table built from them (physics notes 6):

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The one configuration file of the tools: plant truth (rig, engine), the FPGA
 // boundary (sensors, converters) and the controllers' settings. JSON with

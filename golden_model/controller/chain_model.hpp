@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What the controller knows of the chain between the masses' motion and the
 // force the actuator puts on them, as complex gains at one frequency f (float

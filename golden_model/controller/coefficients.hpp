@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Slow path: everything that depends only on the measured frequency, computed
 // once per new estimate and swapped in whole at a period boundary (float

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Control window with hysteresis (float reference of hls/control_window).
 // Closed interval [lo, hi]: a measured frequency within edge_tol of an edge

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The floating-point controller: the whole FPGA signal chain in double, block
 // for block what hls/atmd_core computes in fixed point. One call per 20 us

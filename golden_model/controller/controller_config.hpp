@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Everything the controller is told: the FPGA boundary scaling, the absorber
 // design, what it knows of the actuator chain, the filter rules, the control

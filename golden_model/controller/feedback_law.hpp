@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Feedback law (paper eq. 4) with the realized gains (float reference of
 // hls/feedback_law): u = -(g_p p + g_v v) [N], where p, v are relative

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Integration followed by the 2.5 Hz high-pass (float reference of
 // hls/integrator).

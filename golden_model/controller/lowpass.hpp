@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Second-order Butterworth low-pass, bilinear transform prewarped at its cutoff
 // (float reference of hls/lowpass).

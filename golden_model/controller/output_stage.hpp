@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Output stage (float reference of hls/output_stage): force command -> current
 // command -> current limit -> bumpless window ramp -> DAC code.

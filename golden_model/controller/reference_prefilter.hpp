@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Low-pass on the excitation reference ahead of the period meter (float
 // reference of hls/reference_prefilter): two one-pole stages

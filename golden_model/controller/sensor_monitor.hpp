@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Accelerometer channel supervision (float reference of hls/sensor_monitor;
 // integer logic, so the float, HLS and RTL models agree exactly):

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Routh-Hurwitz stability guard on the closed-loop denominator of paper eq. 5
 // (physics notes 3), with a relative-stability margin: every root of D(s) must

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Self-tuner: learns the correction to the absorber's effective complex
 // stiffness that drives the table's vibration at fe to zero (float reference).

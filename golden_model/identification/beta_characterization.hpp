@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The beta(f) characterization of paper section 5.1 (Fig. 19, eq. 9), run on a
 // rig (simulated or not): at each fe in 45..55 Hz, step 0.5 Hz, with position

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Bounded 1-D minimization by Brent's method (golden section + parabolic
 // interpolation), with the semantics of MATLAB's fminbnd. Used for the damping

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Damping reverse fit (paper Figs. 5 and 13): find the absorber damping c so
 // that the model transmissibility of the absorber relative to its base,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Nelder–Mead simplex minimizer with the semantics of MATLAB's fminsearch
 // (Lagarias, Reeds, Wright & Wright 1998): the paper identifies its spring with

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Least-squares polynomial fit in powers of (x - x0), used for the beta(fe)
 // characterization (paper eq. 9). Centering at x0 (default 50 Hz, the tuning

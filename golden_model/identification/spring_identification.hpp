@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Spring identification (paper eq. 8, Fig. 12): an SDOF absorber of unknown
 // stiffness k and dynamic mass m is swept on a shaker once per known added mass

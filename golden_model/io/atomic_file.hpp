@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Output files that appear all at once or not at all: data goes to a
 // temporary file next to the target and is renamed over it on commit().

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Numeric CSV files: the exchange format between the golden models, the CLI,
 // the HLS/RTL testbenches and gnuplot. Format: optional '#' comment lines

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Errors raised by the tools on bad user input (files, configs, parameters).
 // The message always names where the problem is (file, line, field) so the

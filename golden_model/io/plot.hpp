@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // PNG plots of CSV columns through gnuplot (Debian: gnuplot-nox). Plots are a
 // convenience next to the CSV, which stays the primary output: every failure

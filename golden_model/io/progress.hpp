@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A one-line progress bar for long simulations:
 //   label [############..................]  42 %  ETA 3 s

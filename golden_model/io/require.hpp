@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Parameter checks shared by every validate(): a clear InputError naming the
 // key ("rig.m1 must be a positive finite number").

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Exact discretization of dx/dt = A x + B u over an interval of length h for an
 // input that is affine in time inside the interval, u(t0 + tau) = u0 + s*tau:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Stirling engine 2-DOF model (paper eq. 1, physics notes 2.1).
 //   m1 a1 = F - k1 x1 - c1 v1 + k2 x_rel + c2 v_rel - Fa

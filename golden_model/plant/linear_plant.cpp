@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "plant/linear_plant.hpp"
 
 #include <algorithm>

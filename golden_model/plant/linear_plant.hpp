@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Continuous-time linear plant dx/dt = A x + B u, y = C x + D u, with named
 // states, inputs and outputs so scenarios and tests select signals by name.

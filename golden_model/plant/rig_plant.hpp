@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Electromechanical test rig (paper eq. 7, Table 2, physics notes 2.2).
 //   m1 a1 = Ks is - k1 x1 - c1 v1 + k2 x_rel + c2 v_rel - Kf i

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A continuous plant driven across one control period Ts by two kinds of input:
 //  - held inputs (the DAC path: i_ref or the actuator force), zero-order hold,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Where the rig controller's eq. 9 polynomial comes from: the beta
 // characterization run on the (simulated) rig, as the paper did, cached per

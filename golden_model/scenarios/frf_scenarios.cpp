@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Frequency-domain scenarios: paper Figs. 2, 9 and 13.
 #include <cmath>
 #include <complex>

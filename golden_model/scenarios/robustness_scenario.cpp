@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `atmd scenario robustness`: the attenuation at fe on 81 perturbed rigs
 // (m2, k2, Kf +-10 %, c2 x0.7..1.3) at 45, 47.5, 50, 52.5 and 55 Hz, relative
 // and absolute measurement, with the self-tuner off and on.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A named experiment of the paper: it runs on the golden model, writes its data
 // (CSV) and a plot (PNG) into the output folder, and returns a summary, both as

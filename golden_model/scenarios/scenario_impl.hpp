@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Shared by the scenario implementations (not part of the public API).
 #include <cstdio>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Steady-state tables: the rig attenuation table (45-55 Hz, and a widened
 // window), the beta characterization, and the engine grid-code case.
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Time-domain scenarios: paper Figs. 14/15 (stepped excitation) and Fig. 20
 // (linear sweep, relative and absolute measurement).
 #include <algorithm>

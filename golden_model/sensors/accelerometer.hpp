@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Accelerometer at the FPGA boundary: acceleration (already through the analog
 // AC coupling, which is part of the plant's state) -> volts, plus white noise of

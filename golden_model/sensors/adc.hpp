@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Bipolar ADC at the FPGA boundary: volts -> signed code, rounding to nearest,
 // clipped at the rails with a flag (the controller sees only the code).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Bipolar DAC (NI 9263: 16 bit, +-10 V): signed code -> volts, and the
 // saturating volts -> code conversion the output stage uses.

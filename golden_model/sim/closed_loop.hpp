@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Closed-loop simulation at the 20 us control period: plant (exactly
 // discretized), sensors and ADCs, the controller under test, DAC and actuator.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Everything one closed-loop run needs: which plant, its parameters, the
 // sensors and converters at the FPGA boundary, the controller and the

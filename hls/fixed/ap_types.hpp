@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The one include for arbitrary-precision types in the HLS core. With ATMD_USE_VENDOR_AP_TYPES
 // defined it takes Xilinx's ap_fixed.h / ap_int.h, otherwise the bit-compatible stand-ins in

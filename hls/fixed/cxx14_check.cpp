@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Compile-only check that fixed_point.hpp is valid, warning-free C++14 (the dialect of the HLS
 // sources). Templates are only fully checked when instantiated, so this uses every operation,
 // mostly in constant expressions, which also rejects undefined behaviour at compile time.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Header-only stand-ins for Xilinx's ap_fixed<W, I, Q, O, N>, ap_ufixed, ap_int<W> and ap_uint<W>,
 // so the HLS core builds and runs bit-exactly on the host without the vendor library. Include it

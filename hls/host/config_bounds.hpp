@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Boundary cases of the configuration's range rules (hls/config_rules.hpp),
 // shared by the HLS and RTL tests: for every rule, the field set just

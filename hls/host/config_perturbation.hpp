@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Randomly perturbed core configurations for the engine's tests: slow-format
 // fields scaled by a factor in [-2, 3] or replaced by random bits, random

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Cycle-accurate model of rtl/atmd_fast_path.sv: the micro-op sequencer,
 // the limb multiply-accumulate pipeline, the data RAM, the window and ramp,

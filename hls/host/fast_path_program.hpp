@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The fast path as a program for one time-multiplexed multiply-accumulate
 // unit (rtl/atmd_fast_path.sv), and its generator. The program is the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The fixed-point core against the float reference on the same ADC inputs:
 // the plant runs in closed loop with the float controller, and the HLS core

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The HLS core behind the closed loop's ControllerPort: the fixed-point model
 // runs where the float controller ran, through the same ADC/DAC boundary.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Host side (C++20, not synthesized): the register image for the HLS core from
 // the float controller's configuration, every physical value folded into the

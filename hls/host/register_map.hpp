@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The core's AXI4-Lite register map, in one place: the control and status
 // registers and every configuration field of hls/core_config.hpp with its

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Test-vector files: per control period the core's inputs (ADC codes, reset,
 // configuration write), the HLS model's expected outputs and trace signals

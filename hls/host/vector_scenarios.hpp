@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Vector scenarios: the golden model's plant in closed loop with the float
 // controller produces realistic ADC codes; the HLS core sees the same codes

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Word-length study: the same core instantiated with narrower formats, run
 // against the float reference on the same inputs and in closed loop, to show

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Timing constraints of atmd_core for Vivado (out of context or in a design).
 # The core has one clock, clk_i; 40 MHz is the reference (a 50 kHz strobe is
 # every 800 clocks). Instantiated under another name, replace the port with

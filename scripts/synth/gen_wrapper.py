@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: Apache-2.0
 """Generates the synthesis wrapper around one or more RTL tops.
 
 The port lists come from a Yosys JSON dump (read_verilog; hierarchy; proc;

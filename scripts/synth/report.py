@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: Apache-2.0
 """Reads the outputs of scripts/synth.sh in build/synth/, prints the figures,
 writes results.json, and checks or updates scripts/synth/baseline.json.
 

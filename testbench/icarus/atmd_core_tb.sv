@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Icarus Verilog bench for atmd_core: a second, independent simulator on the
 // same vectors as the Verilator regression (testbench/sim_vectors.hpp writes
 // them from a vector set). Every output and trace port is compared every
