@@ -2,7 +2,7 @@
 #pragma once
 // The configuration's range checks as one table (C++14): config_valid()
 // (atmd_core.hpp) evaluates it, `atmd rtl-generate` writes the RTL checker
-// from it (rtl/generated/atmd_config_rules.svh, in atmd_config_check.sv), and
+// from it (rtl/generated/atmd_config_rules.svh, in atmd_config_store.sv), and
 // the tests put every field just outside, on and just inside each of its
 // bounds against both (tests/config_rules_test.cpp,
 // testbench/rtl_config_bounds_test.cpp). A rule compares a field's stored

@@ -20,6 +20,14 @@
 // SLVERR and change nothing: the set applied is the one written before the
 // COMMIT, whole.
 //
+// The shadow is RAM (four byte lanes of CfgWords x 8): this block's copy
+// answers reads, atmd_config_store's copy (the same writes, shadow_*_o)
+// feeds its check pass. After reset the reset configuration is written into
+// both (CfgWords clocks, no transfer taken), then init_done_o. A COMMIT or
+// RESTART | LOAD's write response waits for the core's check pass
+// (pass_done_i, about CfgWords clocks), so that when the master has its
+// response the command has been taken; no write is taken while a pass runs.
+//
 // 64-bit values (FE, PERIOD, GP, GV, BETA): reading the low word latches the
 // high word; reading that register's high word next returns the latched
 // half, so an update between the two reads cannot tear the value. A high
@@ -50,8 +58,15 @@ module atmd_axil_regs #(
   output logic [1:0]                rresp_o,
   output logic                      rvalid_o,
   input  logic                      rready_i,
-  // To the core
-  output logic [`ATMD_CFG_BITS-1:0] shadow_o,
+  // To the core: the shadow's writes (word, masked data, lanes) for the
+  // configuration store's copy
+  output logic                      shadow_we_o,
+  output logic [6:0]                shadow_word_o,
+  output logic [31:0]               shadow_wdata_o,
+  output logic [3:0]                shadow_wstrb_o,
+  output logic                      init_done_o,  // the reset configuration written: one clock
+  input  logic                      pass_busy_i,  // the core's check pass runs: no write taken
+  input  logic                      pass_done_i,  // it ended: a waiting CTRL response goes out
   output logic                      commit_o,   // CTRL pulses, one clock
   output logic                      restart_o,
   output logic                      load_o,
@@ -75,7 +90,6 @@ module atmd_axil_regs #(
 
   localparam logic [1:0] RespOkay = 2'b00, RespSlvErr = 2'b10;
 
-  logic [atmd_pkg::CfgBits-1:0] shadow_q;  // word k at bit 32 k
   logic               bvalid_q, rvalid_q;
   logic [1:0]         bresp_q, rresp_q;
   logic [31:0]        rdata_q;
@@ -115,7 +129,11 @@ module atmd_axil_regs #(
     .out_valid_o(ar_valid), .out_data_o({ar_word, ar_low}), .pop_i(do_read)
   );
 
-  assign do_write = aw_valid && w_valid && (!bvalid_q || bready_i);
+  logic init_q, bwait_q;  // the reset configuration being written; a CTRL response waiting
+  // Not while the reset configuration is written, nor in the clock its pass
+  // starts (init_done_o): that pass's result is the reset configuration.
+  assign do_write = aw_valid && w_valid && (!bvalid_q || bready_i) && !init_q && !init_done_o &&
+                    !bwait_q && !pass_busy_i;
   localparam int CfgIdxW = $clog2(atmd_pkg::CfgWords);
   // A configuration word's index (is_cfg checked: in range).
   function automatic logic [CfgIdxW-1:0] cfg_idx(input logic [11:2] word_addr);
@@ -123,37 +141,61 @@ module atmd_axil_regs #(
   endfunction
   logic [CfgIdxW-1:0] aw_cfg_idx;
   assign aw_cfg_idx = cfg_idx(aw_word);
-  assign do_read  = ar_valid && (!rvalid_q || rready_i);
+  assign do_read  = ar_valid && (!rvalid_q || rready_i) && !init_q;
 
-  // The shadow's write: per word and byte lane a decoded enable, so each bit
-  // is a flop with a clock enable fed from WDATA (a part-select at a
-  // variable offset of the 2 496-bit vector would synthesize as a shifter
-  // over all of it). The loop is inside the write's branch: a simulator
-  // runs it on a write only, not every clock.
-  logic shadow_we;
-  assign shadow_we = do_write && is_cfg(aw_word) && !shadow_lock_i;
+  // A configuration word's writable bits and its reset value (a constant
+  // table; static, as Icarus 11 needs for a loop in a function).
+  function logic [31:0] cfg_const_word(input logic [atmd_pkg::CfgBits-1:0] v,
+                                       input logic [CfgIdxW-1:0] k);
+    cfg_const_word = 32'd0;
+    for (int w = 0; w < atmd_pkg::CfgWords; w++) begin
+      if (k == CfgIdxW'(w)) cfg_const_word = v[32*w +: 32];
+    end
+  endfunction
+
+  // The shadow's writes: from AXI, or the reset configuration after reset.
+  logic               shadow_we, shadow_lock_refused;
+  logic [CfgIdxW-1:0] init_word_q, shadow_idx;
+  logic [31:0]        shadow_wdata;
+  logic [3:0]         shadow_wstrb;
+  assign shadow_lock_refused = is_cfg(aw_word) && shadow_lock_i;
+  assign shadow_we = init_q || (do_write && is_cfg(aw_word) && !shadow_lock_i);
+  assign shadow_idx = init_q ? init_word_q : aw_cfg_idx;
+  assign shadow_wdata = init_q ? cfg_const_word(atmd_pkg::CfgReset, init_word_q)
+                               : w_data & cfg_const_word(atmd_pkg::CfgMask, aw_cfg_idx);
+  assign shadow_wstrb = init_q ? 4'hf : w_strb;
+
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      shadow_q <= atmd_pkg::CfgReset;
-    end else if (shadow_we) begin
-      for (int j = 0; j < 4 * atmd_pkg::CfgWords; j++) begin
-        if (aw_cfg_idx == CfgIdxW'(j / 4) && w_strb[j%4]) begin
-          shadow_q[8*j +: 8] <= w_data[8*(j%4) +: 8] & atmd_pkg::CfgMask[8*j +: 8];
+      init_q <= 1'b1;
+      init_word_q <= '0;
+      init_done_o <= 1'b0;
+    end else begin
+      init_done_o <= 1'b0;
+      if (init_q) begin
+        init_word_q <= init_word_q + 1'b1;
+        if (init_word_q == CfgIdxW'(atmd_pkg::CfgWords - 1)) begin
+          init_q <= 1'b0;
+          init_done_o <= 1'b1;
         end
       end
     end
   end
 
-  // A shadow word: a one-hot select (index k in range: is_cfg checked).
-  // Static and reading shadow_q in place: Icarus 11 corrupts unrelated
-  // state when this loop runs in an automatic function (seen as X in the
-  // engine's results), and a copy of the 2 496-bit vector per call is waste.
-  function logic [31:0] shadow_word(input logic [CfgIdxW-1:0] k);
-    shadow_word = 32'd0;
-    for (int w = 0; w < atmd_pkg::CfgWords; w++) begin
-      shadow_word |= shadow_q[32*w +: 32] & {32{k == CfgIdxW'(w)}};
-    end
-  endfunction
+  // This block's copy, for reads: the word read holds (RAM read enable)
+  // while its response waits for RREADY.
+  logic               shadow_re, rsel_cfg_q;
+  logic [CfgIdxW-1:0] ar_cfg_idx;
+  logic [31:0]        shadow_rdata;
+  assign ar_cfg_idx = cfg_idx(ar_word);
+  assign shadow_re = do_read && is_cfg(ar_word);
+  for (genvar l = 0; l < 4; l++) begin : g_shadow_lane
+    atmd_ram_1r1w #(.Words(atmd_pkg::CfgWords), .Width(8)) u_lane (
+      .clk_i, .we_i(shadow_we && shadow_wstrb[l]), .waddr_i(shadow_idx),
+      .wdata_i(shadow_wdata[8*l +: 8]), .re_i(shadow_re), .raddr_i(ar_cfg_idx),
+      .rdata_o(shadow_rdata[8*l +: 8])
+    );
+  end
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
@@ -164,16 +206,21 @@ module atmd_axil_regs #(
       load_q <= 1'b0;
       written_q <= '0;
       wd_timeout_q <= atmd_pkg::WatchdogDefault;
+      bwait_q <= 1'b0;
     end else begin
       if (clear_written_i) written_q <= '0;
       commit_q <= 1'b0;
       restart_q <= 1'b0;
       load_q <= 1'b0;
       if (bvalid_q && bready_i) bvalid_q <= 1'b0;
+      if (bwait_q && pass_done_i) begin
+        bwait_q <= 1'b0;
+        bvalid_q <= 1'b1;
+      end
       if (do_write) begin
         bvalid_q <= 1'b1;
         bresp_q <= RespOkay;
-        if (is_cfg(aw_word) && shadow_lock_i) begin
+        if (shadow_lock_refused) begin
           bresp_q <= RespSlvErr;
         end else if (is_cfg(aw_word)) begin
           if (w_strb != 4'd0) written_q[aw_cfg_idx] <= 1'b1;
@@ -191,6 +238,11 @@ module atmd_axil_regs #(
             commit_q <= w_data[0];
             restart_q <= w_data[1];
             load_q <= w_data[2];
+            // COMMIT and LOAD answer when the core's check pass is done.
+            if (w_data[0] || w_data[2]) begin
+              bvalid_q <= 1'b0;
+              bwait_q <= 1'b1;
+            end
           end else begin
             bresp_q <= RespSlvErr;
           end
@@ -211,9 +263,6 @@ module atmd_axil_regs #(
   logic [31:0] snap_d;        // its high word
   logic        snap_hit;
 
-  logic [CfgIdxW-1:0] ar_cfg_idx;
-  assign ar_cfg_idx = cfg_idx(ar_word);
-
   logic [31:0] rd;
   logic        rd_ok;
   logic [11:0] ar_addr;
@@ -225,7 +274,7 @@ module atmd_axil_regs #(
     snap_take = 1'b1;
     snap_d = 32'd0;
     if (is_cfg(ar_word)) begin
-      rd = 32'd0;  // taken from shadow_word at the transfer
+      rd = 32'd0;  // the shadow RAM's word, selected at the output
       snap_take = 1'b0;
     end else begin
       case (ar_addr)
@@ -281,13 +330,13 @@ module atmd_axil_regs #(
       snap_valid_q <= 1'b0;
       snap_q <= 32'd0;
       snap_word_q <= '0;
+      rsel_cfg_q <= 1'b0;
     end else begin
       if (rvalid_q && rready_i) rvalid_q <= 1'b0;
       if (do_read) begin
         rvalid_q <= 1'b1;
-        // The word select here, in the transfer's branch: a simulator runs
-        // its loop on a read only.
-        rdata_q <= is_cfg(ar_word) ? shadow_word(ar_cfg_idx) : rd;
+        rdata_q <= rd;
+        rsel_cfg_q <= is_cfg(ar_word);
         rresp_q <= rd_ok ? RespOkay : RespSlvErr;
         // Any other read ends a snapshot: it belongs to the next read only.
         snap_valid_q <= snap_take;
@@ -301,9 +350,13 @@ module atmd_axil_regs #(
 
   assign bvalid_o  = bvalid_q;
   assign bresp_o   = bresp_q;
-  assign shadow_o  = shadow_q;
+  assign shadow_we_o    = shadow_we;
+  assign shadow_word_o  = 7'(shadow_idx);
+  assign shadow_wdata_o = shadow_wdata;
+  assign shadow_wstrb_o = shadow_wstrb;
   assign rvalid_o  = rvalid_q;
-  assign rdata_o   = rdata_q;
+  // A configuration word comes from the RAM's output register, the rest from rdata_q.
+  assign rdata_o   = rsel_cfg_q ? shadow_rdata : rdata_q;
   assign rresp_o   = rresp_q;
   assign commit_o  = commit_q;
   assign restart_o = restart_q;
@@ -326,7 +379,7 @@ module atmd_axil_regs #(
     f_prev_r_q <= rst_ni && rvalid_q && !rready_i;
     f_prev_bresp_q <= bresp_q;
     f_prev_rresp_q <= rresp_q;
-    f_prev_rdata_q <= rdata_q;
+    f_prev_rdata_q <= rdata_o;
   end
   always_comb begin
     if (f_past_q && rst_ni && f_prev_b_q) begin
@@ -335,7 +388,7 @@ module atmd_axil_regs #(
     end
     if (f_past_q && rst_ni && f_prev_r_q) begin
       assert (rvalid_q);
-      assert (rdata_q == f_prev_rdata_q);
+      assert (rdata_o == f_prev_rdata_q);
       assert (rresp_q == f_prev_rresp_q);
     end
     if (!rst_ni) begin

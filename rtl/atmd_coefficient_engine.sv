@@ -10,6 +10,11 @@
 // (hls: EngineRun::cycles, engine_clocks()).
 //
 //   rom[pc] -> operand A, B (constants | inputs: fe, configuration | 80 scratch, Q20.44)
+//   The configuration inputs come from the input banks: two copies (one per
+//   operand) of two banks of 24 64-bit fields in RAM, read a clock ahead at
+//   the next pc's operands. A configuration pass (atmd_config_store) writes
+//   the staged bank word by word; cfg_swap_i, with a start, makes it the
+//   bank in force.
 //   A * B + bias (atmd_wide_mul, signed, 128 b exact; 6 clocks, the engine
 //     stalled): the bias rounds half up at the bit each result keeps
 //   p1 = sat64(prod >>> 44)  (or p1 = the other operand, for a product by one)
@@ -28,7 +33,11 @@ module atmd_coefficient_engine (
   input  logic                      rst_ni,
   input  logic                      start_i,
   input  logic signed [39:0]        fe_i,       // Q8.32 Hz
-  input  logic [`ATMD_CFG_BITS-1:0] cfg_i,      // configuration in force
+  input  logic [`ATMD_CFG_BITS-1:0] cfg_i,      // configuration in force (its bits and theta0)
+  input  logic                      cfg_we_i,   // a configuration word for the staged bank
+  input  logic [6:0]                cfg_word_i,
+  input  logic [31:0]               cfg_wdata_i,
+  input  logic                      cfg_swap_i, // with start_i: the staged bank in force
   output logic                      busy_o,
   output logic        [15:0]        cycles_o,   // clocks the last run took
   // Results, in the formats of the fast path and the trace
@@ -80,13 +89,13 @@ module atmd_coefficient_engine (
   logic [63:0]          regs_q [Scratch];
 
   // Decode
-  logic [37:0] instr;
+  logic [37:0] instr, instr_q;  // the instruction at pc_q, fetched a clock ahead
   logic [3:0]  op;
   logic [2:0]  mode;
   logic        neg;
   logic [6:0]  dst, ia, ib;
   logic [8:0]  target;
-  assign instr  = engine_rom(pc_q);
+  assign instr  = instr_q;
   assign op     = instr[3:0];
   assign mode   = instr[6:4];
   assign neg    = instr[7];
@@ -96,14 +105,68 @@ module atmd_coefficient_engine (
   assign target = instr[37:29];
 
   function automatic logic signed [63:0] operand(input logic [6:0] k, input logic [63:0] scratch,
-                                                 input logic [`ATMD_CFG_BITS-1:0] cfg,
-                                                 input logic [39:0] fe);
-    logic [6:0] ki;
-    ki = k - FirstInput;
+                                                 input logic [63:0] cfg, input logic [39:0] fe);
     if (k < FirstInput) operand = engine_constant(k[3:0]);
-    else if (k < FirstScratch) operand = engine_input(ki[4:0], cfg, fe);
+    else if (k == FirstInput) operand = {{12{fe[39]}}, fe, 12'd0};  // Q8.32 -> Q20.44, exact
+    else if (k < FirstScratch) operand = cfg;
     else operand = scratch;
   endfunction
+
+  // ---------------------------------------------------------------------------
+  // Input banks: the configuration fields the program reads, in RAM
+  // ---------------------------------------------------------------------------
+  // The next pc (what pc_q becomes at this edge): the ROM and the banks are
+  // read a clock ahead, for the instruction it holds and its operands; while
+  // an instruction stalls the same word and fields are read again.
+  logic [8:0]  pc_n;
+  logic        take;
+  logic        bank_q, bank_rd;
+  logic [37:0] instr_n;
+  logic [4:0]  ia_n, ib_n;  // the next instruction's operands as bank slots
+  logic [6:0]  wslot;
+  logic [5:0]  raddr_a, raddr_b, waddr;
+  logic        in_we_lo, in_we_hi;
+  logic [31:0] a_lo, a_hi, b_lo, b_hi;
+  always_comb begin
+    if (start_i) pc_n = '0;
+    else if (running_q && !cut && !stall) pc_n = take ? target : pc_q + 9'd1;
+    else pc_n = pc_q;
+    instr_n = engine_rom(pc_n);  // the one ROM read: registered into instr_q
+    ia_n = 5'(instr_n[21:15] - (FirstInput + 7'd1));
+    ib_n = 5'(instr_n[28:22] - (FirstInput + 7'd1));
+    // A swap comes with a start: the first instruction already reads the new bank.
+    bank_rd = cfg_swap_i ? !bank_q : bank_q;
+    raddr_a = {bank_rd, ia_n};
+    raddr_b = {bank_rd, ib_n};
+    // Writes go to the staged bank.
+    wslot = engine_word_slot(cfg_word_i);
+    waddr = {!bank_q, wslot[4:0]};
+    in_we_lo = cfg_we_i && wslot[6] && !wslot[5];
+    in_we_hi = cfg_we_i && wslot[6] && wslot[5];
+  end
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) bank_q <= 1'b0;
+    else if (cfg_swap_i) bank_q <= !bank_q;
+  end
+  // The ROM's registered read: the instruction pc_q holds (pc_q is pc_n's register).
+  always_ff @(posedge clk_i) instr_q <= instr_n;
+  // One copy per operand (a product may take both from the configuration).
+  atmd_ram_1r1w #(.Words(64), .Width(32)) u_in_a_lo (
+    .clk_i, .we_i(in_we_lo), .waddr_i(waddr), .wdata_i(cfg_wdata_i), .re_i(1'b1),
+    .raddr_i(raddr_a), .rdata_o(a_lo)
+  );
+  atmd_ram_1r1w #(.Words(64), .Width(32)) u_in_a_hi (
+    .clk_i, .we_i(in_we_hi), .waddr_i(waddr), .wdata_i(cfg_wdata_i), .re_i(1'b1),
+    .raddr_i(raddr_a), .rdata_o(a_hi)
+  );
+  atmd_ram_1r1w #(.Words(64), .Width(32)) u_in_b_lo (
+    .clk_i, .we_i(in_we_lo), .waddr_i(waddr), .wdata_i(cfg_wdata_i), .re_i(1'b1),
+    .raddr_i(raddr_b), .rdata_o(b_lo)
+  );
+  atmd_ram_1r1w #(.Words(64), .Width(32)) u_in_b_hi (
+    .clk_i, .we_i(in_we_hi), .waddr_i(waddr), .wdata_i(cfg_wdata_i), .re_i(1'b1),
+    .raddr_i(raddr_b), .rdata_o(b_hi)
+  );
 
   logic signed [63:0] a, b;
   logic [6:0] ra, rb;
@@ -111,8 +174,8 @@ module atmd_coefficient_engine (
     ra = ia - FirstScratch;
     rb = ib - FirstScratch;
   end
-  assign a = operand(ia, regs_q[ra], cfg_i, fe_q);
-  assign b = operand(ib, regs_q[rb], cfg_i, fe_q);
+  assign a = operand(ia, regs_q[ra], {a_hi, a_lo}, fe_q);
+  assign b = operand(ib, regs_q[rb], {b_hi, b_lo}, fe_q);
 
   // Datapath
   logic signed [63:0]  p1, addend, recip_x, recip_y, recip_w, qcoef, qpole;
@@ -242,7 +305,6 @@ module atmd_coefficient_engine (
     endcase
   end
 
-  logic take;
   always_comb begin
     case (op)
       atmd_pkg::EngineOpBranchGt: take = a > b;
@@ -286,7 +348,7 @@ module atmd_coefficient_engine (
     end else if (running_q) begin
       wait_q <= 1'b0;
       acc_q <= acc_d;
-      pc_q <= take ? target : pc_q + 9'd1;
+      pc_q <= pc_n;
       cycle_q <= cycle_q + 16'd1;
       if (is_recip && recip_bad) bad_q <= 1'b1;
       if (op == atmd_pkg::EngineOpHalt) begin
@@ -359,6 +421,12 @@ module atmd_coefficient_engine (
   // would drop the one in flight), by the engine or its reciprocal, not both.
   `ATMD_ASSERT(EngineMulIssueIdle, (mul_start || rec_mul_start) |-> !u_mul.busy_o, clk_i, rst_ni)
   `ATMD_ASSERT(EngineMulOneUser, !(mul_start && rec_mul_start), clk_i, rst_ni)
+  // The banks: a swap only with a start (a run reads one bank throughout),
+  // and never in the clock of a staged write (it would land in the bank in force).
+  `ATMD_ASSERT(EngineSwapWithStart, cfg_swap_i |-> start_i, clk_i, rst_ni)
+  `ATMD_ASSERT(EngineNoWriteAtSwap, !(cfg_swap_i && cfg_we_i), clk_i, rst_ni)
+  // The bank read ahead is the pc's: the operands read are the instruction's.
+  `ATMD_ASSERT(EnginePcFollowsPrefetch, running_q |-> pc_q == $past(pc_n), clk_i, rst_ni)
 `ifdef ATMD_ASSERT_ON
   // A scratch word changes only when its instruction retires: never on a
   // stall (product or reciprocal in flight), a cut (budget spent), a

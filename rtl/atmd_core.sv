@@ -13,8 +13,13 @@
 //   atmd_coefficient_engine: started on a new estimate, a COMMIT or a
 //     RESTART; its set is swapped in whole kCoefficientLatency (12) periods
 //     later, at an update (as the HLS model's countdown).
-//   atmd_axil_regs: shadow configuration, CTRL, status and trace reads;
-//     atmd_config_check: a COMMIT applies the shadow only if it is valid.
+//   atmd_axil_regs: the shadow configuration (RAM), CTRL, status and trace
+//     reads; atmd_config_store: at a COMMIT or LOAD a pass over the shadow
+//     checks its rules and stages it (the engine's fields into its input
+//     banks, the rest into flops); a valid one is applied whole, at the
+//     next update (COMMIT) or at once (LOAD). After reset the reset
+//     configuration is written into the shadow and passed the same way
+//     before the engine's first run (about 160 clocks).
 //
 // Timing: at the strobe the ADC codes are taken, the coefficient set is
 // swapped and atmd_fast_path starts (its program runs on one multiplier).
@@ -106,8 +111,17 @@ module atmd_core #(
   // ---------------------------------------------------------------------------
   // Registers and commands
   // ---------------------------------------------------------------------------
-  logic [atmd_pkg::CfgBits-1:0] shadow, cfg_q;
+  logic [atmd_pkg::CfgBits-1:0] cfg;  // in force
+  logic signed [39:0] staged_fa;      // the last pass's fa_hz
   logic               commit, restart, load, shadow_valid;
+  logic               ctrl_restart_cmd, ctrl_load_cmd, load_start, load_now, load_wait_q;
+  logic               init_done, pass_start, pass_busy, pass_done, pass_ok, boot_wait_q, eng_boot;
+  logic               resolve, cfg_apply;
+  logic               shadow_we;
+  logic         [6:0] shadow_word;
+  logic        [31:0] shadow_wdata;
+  logic         [3:0] shadow_wstrb;
+  logic         [5:0] pass_reason;
   logic               ctrl_restart;   // CTRL's RESTART; restart also on a watchdog recovery
   logic               wd_recover;
   logic        [23:0] wd_timeout;
@@ -127,21 +141,44 @@ module atmd_core #(
     .bready_i(s_axil_bready_i), .araddr_i(s_axil_araddr_i), .arvalid_i(s_axil_arvalid_i),
     .arready_o(s_axil_arready_o), .rdata_o(s_axil_rdata_o), .rresp_o(s_axil_rresp_o),
     .rvalid_o(s_axil_rvalid_o), .rready_i(s_axil_rready_i),
-    .shadow_o(shadow), .commit_o(commit), .restart_o(ctrl_restart), .load_o(load),
+    .shadow_we_o(shadow_we), .shadow_word_o(shadow_word), .shadow_wdata_o(shadow_wdata),
+    .shadow_wstrb_o(shadow_wstrb), .init_done_o(init_done), .pass_busy_i(pass_busy),
+    .pass_done_i(pass_done),
+    .commit_o(commit), .restart_o(ctrl_restart_cmd), .load_o(ctrl_load_cmd),
     .shadow_lock_i(commit || commit_pending_q), .status_i(status_word), .fe_i(fe_o), .period_i(period_o), .gp_i(gp_o), .gv_i(gv_o),
     .beta_i(beta_o), .cycles_i(engine_cycles), .periods_i(periods_q), .overruns_i(overruns_q),
     .written_o(written), .clear_written_i(clear_written), .reason_i(reason_q),
     .wd_timeout_o(wd_timeout)
   );
 
+  // The configuration store: the check pass at a COMMIT, a RESTART | LOAD
+  // (whose restart waits for it) and after reset (the engine's first run
+  // waits for it). No pass starts while one runs: atmd_axil_regs takes no
+  // write during a pass or while a COMMIT's or LOAD's response waits for it.
+  assign load_start = ctrl_restart_cmd && ctrl_load_cmd;
+  assign ctrl_restart = ctrl_restart_cmd && !ctrl_load_cmd;
+  assign pass_start = commit || load_start || init_done;
+  assign load_now = load_wait_q && pass_done;
+  assign eng_boot = boot_wait_q && pass_done;
+  atmd_config_store u_config_store (
+    .clk_i, .rst_ni(rst_n), .shadow_we_i(shadow_we), .shadow_word_i(shadow_word),
+    .shadow_wdata_i(shadow_wdata), .shadow_wstrb_i(shadow_wstrb), .pass_start_i(pass_start),
+    .busy_o(pass_busy), .done_o(pass_done), .ok_o(pass_ok), .reason_o(pass_reason),
+    .apply_i(cfg_apply), .cfg_o(cfg), .staged_fa_o(staged_fa),
+    .eng_we_o(eng_cfg_we), .eng_word_o(eng_cfg_word), .eng_wdata_o(eng_cfg_wdata)
+  );
+  assign shadow_rules_ok = pass_ok;
+  assign rule_reason = pass_reason;
+
   // The shadow may be applied: every range rule holds and no two-word
   // field has only one word written since the last COMMIT or LOAD.
-  atmd_config_check u_config_check (.cfg_i(shadow), .valid_o(shadow_rules_ok), .reason_o(rule_reason));
   assign incomplete = |((written & atmd_pkg::CfgSplitLow) ^ ((written >> 1) & atmd_pkg::CfgSplitLow));
   assign shadow_valid = shadow_rules_ok && !incomplete;
   assign reason_now = shadow_valid ? 6'd0 : incomplete ? 6'd63 : rule_reason;
+  // A pending COMMIT is resolved at the first update after its pass.
+  assign resolve = update && commit_pending_q && !pass_busy;
   // The written-word record restarts when a COMMIT is resolved or a LOAD taken.
-  assign clear_written = (update && commit_pending_q) || (restart && load);
+  assign clear_written = resolve || (restart && load);
 
   // ---------------------------------------------------------------------------
   // Sample timing
@@ -173,7 +210,8 @@ module atmd_core #(
   logic [23:0] wd_count_q;
   logic [15:0] wd_dec_q;  // the step, |code at the trip| / 64, at least 1
   assign wd_recover = strobe_edge && wd_trip_q;
-  assign restart = ctrl_restart || wd_recover;
+  assign restart = ctrl_restart || wd_recover || load_now;
+  assign load = load_now;
   assign wd_step = wd_trip_q && wd_count_q[7:0] == 8'd0 && dac_o != 16'sd0;
 
   logic               busy_q;
@@ -190,8 +228,8 @@ module atmd_core #(
 
   atmd_sensor_monitor u_sensor_monitor (
     .clk_i, .rst_ni(rst_n), .clear_i(restart), .strobe_i(update), .table_i(acc_tab_q), .absorber_i(acc_abs_q),
-    .stuck_periods_i(cfg_q[atmd_pkg::CfgSensorStuckPeriodsLsb +: 16]),
-    .hold_periods_i(cfg_q[atmd_pkg::CfgSensorHoldPeriodsLsb +: 16]),
+    .stuck_periods_i(cfg[atmd_pkg::CfgSensorStuckPeriodsLsb +: 16]),
+    .hold_periods_i(cfg[atmd_pkg::CfgSensorHoldPeriodsLsb +: 16]),
     .clip_o(adc_clip), .stuck_o(sensor_stuck), .fault_o(sensor_fault)
   );
 
@@ -205,16 +243,16 @@ module atmd_core #(
 
   atmd_reference_prefilter u_reference_prefilter (
     .clk_i, .rst_ni(rst_n), .clear_i(restart), .strobe_i(update), .ref_i(ref_q),
-    .shift_i(cfg_q[atmd_pkg::CfgRefPrefilterShiftLsb +: 4]), .ref_o(ref_filtered)
+    .shift_i(cfg[atmd_pkg::CfgRefPrefilterShiftLsb +: 4]), .ref_o(ref_filtered)
   );
 
   atmd_period_meter u_period_meter (
     .clk_i, .rst_ni(rst_n), .clear_i(restart), .strobe_i(update), .ref_i(ref_filtered),
-    .hysteresis_i(cfg_q[atmd_pkg::CfgRefHysteresisLsb +: 24]),
-    .average_i(cfg_q[atmd_pkg::CfgPeriodAverageLsb +: 4]),
-    .timeout_i(cfg_q[atmd_pkg::CfgTimeoutSamplesLsb +: 32]),
-    .period_min_i(cfg_q[atmd_pkg::CfgPeriodMinLsb +: 48]), .period_max_i(cfg_q[atmd_pkg::CfgPeriodMaxLsb +: 48]),
-    .fs_i(cfg_q[atmd_pkg::CfgFsHzLsb +: 64]), .busy_o(meter_busy),
+    .hysteresis_i(cfg[atmd_pkg::CfgRefHysteresisLsb +: 24]),
+    .average_i(cfg[atmd_pkg::CfgPeriodAverageLsb +: 4]),
+    .timeout_i(cfg[atmd_pkg::CfgTimeoutSamplesLsb +: 32]),
+    .period_min_i(cfg[atmd_pkg::CfgPeriodMinLsb +: 48]), .period_max_i(cfg[atmd_pkg::CfgPeriodMaxLsb +: 48]),
+    .fs_i(cfg[atmd_pkg::CfgFsHzLsb +: 64]), .busy_o(meter_busy),
     .fe_o(meter_fe), .period_o(meter_period), .valid_o(meter_valid), .ref_lost_o(meter_lost),
     .updated_o(meter_updated), .math_error_o(meter_math)
   );
@@ -223,12 +261,17 @@ module atmd_core #(
   // Coefficient engine and the set in force
   // ---------------------------------------------------------------------------
   logic               eng_start, eng_busy, eng_clamped, eng_feasible, eng_math;
+  logic               eng_cfg_we;
+  logic         [6:0] eng_cfg_word;
+  logic        [31:0] eng_cfg_wdata;
   logic signed [39:0] eng_fe_in, eng_fe, eng_b0, eng_a1, eng_a2;
   logic signed [47:0] eng_pole, eng_gain, eng_gp, eng_gv;
   logic signed [63:0] eng_gamma, eng_alpha, eng_beta;
 
   atmd_coefficient_engine u_engine (
-    .clk_i, .rst_ni(rst_n), .start_i(eng_start), .fe_i(eng_fe_in), .cfg_i(cfg_q),
+    .clk_i, .rst_ni(rst_n), .start_i(eng_start), .fe_i(eng_fe_in), .cfg_i(cfg),
+    .cfg_we_i(eng_cfg_we), .cfg_word_i(eng_cfg_word), .cfg_wdata_i(eng_cfg_wdata),
+    .cfg_swap_i(cfg_apply),
     .busy_o(eng_busy), .cycles_o(engine_cycles),
     .fe_o(eng_fe), .b0_o(eng_b0), .a1_o(eng_a1), .a2_o(eng_a2), .pole_o(eng_pole),
     .gain_o(eng_gain), .gp_o(eng_gp), .gv_o(eng_gv), .gamma_o(eng_gamma), .alpha_o(eng_alpha),
@@ -262,14 +305,17 @@ module atmd_core #(
   // Requests: a new estimate, a valid COMMIT (latched after this period's
   // outputs, as the HLS core's config_write), a RESTART, and the boot.
   logic apply_commit, request, load_valid;
-  assign apply_commit = update && commit_pending_q && shadow_valid;
+  assign apply_commit = resolve && shadow_valid;
   assign request = update && (meter_updated || apply_commit);
   assign load_valid = load && shadow_valid;
-  assign eng_start = boot_q || restart || request;
+  assign eng_start = eng_boot || restart || request;
+  // The staged configuration in force (the engine swaps its input bank at
+  // the same edge, with its start).
+  assign cfg_apply = apply_commit || (restart && load_valid) || eng_boot;
 
   always_comb begin
-    if (boot_q) eng_fe_in = cfg_q[atmd_pkg::CfgFaHzLsb +: 40];
-    else if (restart) eng_fe_in = load_valid ? shadow[atmd_pkg::CfgFaHzLsb +: 40] : cfg_q[atmd_pkg::CfgFaHzLsb +: 40];
+    if (eng_boot) eng_fe_in = cfg[atmd_pkg::CfgFaHzLsb +: 40];
+    else if (restart) eng_fe_in = load_valid ? staged_fa : cfg[atmd_pkg::CfgFaHzLsb +: 40];
     else if (apply_commit) eng_fe_in = meter_valid ? meter_fe : act_fe_q;
     else eng_fe_in = meter_fe;
   end
@@ -294,13 +340,13 @@ module atmd_core #(
     .a1_i(accel_table_i), .a2_i(accel_absorber_i),
     .b0_i(act_b0_q), .a1c_i(act_a1_q), .a2c_i(act_a2_q), .pole_i(act_pole_q), .gain_i(act_gain_q),
     .gp_i(act_gp_q), .gv_i(act_gv_q), .fe_meas_i(meter_fe),
-    .feasible_i(act_feasible_q && cfg_q[atmd_pkg::CfgEnableLsb] && !sensor_fault),
-    .fe_valid_i(meter_valid), .relative_i(cfg_q[atmd_pkg::CfgRelativeLsb]),
-    .position_i(cfg_q[atmd_pkg::CfgPositionFeedbackLsb]),
-    .window_lo_i(cfg_q[atmd_pkg::CfgWindowLoLsb +: 40]), .window_hi_i(cfg_q[atmd_pkg::CfgWindowHiLsb +: 40]),
-    .window_edge_tol_i(cfg_q[atmd_pkg::CfgWindowEdgeTolLsb +: 40]),
-    .window_hysteresis_i(cfg_q[atmd_pkg::CfgWindowHysteresisLsb +: 40]),
-    .limit_i(cfg_q[atmd_pkg::CfgLimitLsb +: 48]), .ramp_step_i(cfg_q[atmd_pkg::CfgRampStepLsb +: 32]),
+    .feasible_i(act_feasible_q && cfg[atmd_pkg::CfgEnableLsb] && !sensor_fault),
+    .fe_valid_i(meter_valid), .relative_i(cfg[atmd_pkg::CfgRelativeLsb]),
+    .position_i(cfg[atmd_pkg::CfgPositionFeedbackLsb]),
+    .window_lo_i(cfg[atmd_pkg::CfgWindowLoLsb +: 40]), .window_hi_i(cfg[atmd_pkg::CfgWindowHiLsb +: 40]),
+    .window_edge_tol_i(cfg[atmd_pkg::CfgWindowEdgeTolLsb +: 40]),
+    .window_hysteresis_i(cfg[atmd_pkg::CfgWindowHysteresisLsb +: 40]),
+    .limit_i(cfg[atmd_pkg::CfgLimitLsb +: 48]), .ramp_step_i(cfg[atmd_pkg::CfgRampStepLsb +: 32]),
     .admit_fe_i(eng_fe), .admit_o(fp_admit), .busy_o(fp_busy), .done_o(fp_done),
     .dac_o(fp_dac), .limited_o(fp_limited), .dac_saturated_o(fp_dac_sat), .window_on_o(fp_on),
     .ramp_o(fp_ramp), .force_o(fp_force), .command_o(fp_command),
@@ -309,7 +355,7 @@ module atmd_core #(
   );
 
   logic rejected_d;
-  assign rejected_d = (update && commit_pending_q) ? !shadow_valid : rejected_q;
+  assign rejected_d = resolve ? !shadow_valid : rejected_q;
 
   // ---------------------------------------------------------------------------
   // State
@@ -329,8 +375,9 @@ module atmd_core #(
       acc_tab_q <= '0;
       acc_abs_q <= '0;
       ref_q <= '0;
-      cfg_q <= atmd_pkg::CfgReset;
       boot_q <= 1'b1;
+      boot_wait_q <= 1'b1;
+      load_wait_q <= 1'b0;
       commit_pending_q <= 1'b0;
       rejected_q <= 1'b0;
       reason_q <= '0;
@@ -341,6 +388,9 @@ module atmd_core #(
     end else begin
       boot_q <= 1'b0;
       update_q <= sample;
+      if (eng_boot) boot_wait_q <= 1'b0;
+      if (load_start) load_wait_q <= 1'b1;
+      if (load_now) load_wait_q <= 1'b0;
       strobe_q <= strobe_s;
       if (overrun) begin
         overrun_q <= 1'b1;
@@ -357,7 +407,7 @@ module atmd_core #(
         wd_seen_q <= 1'b1;
         wd_count_q <= '0;
       end
-      if (ctrl_restart) wd_seen_q <= 1'b0;
+      if (ctrl_restart || load_now) wd_seen_q <= 1'b0;  // a CTRL RESTART, with or without LOAD
       if (restart) begin
         wd_armed_q <= 1'b0;
         wd_trip_q <= 1'b0;
@@ -371,7 +421,6 @@ module atmd_core #(
         rejected_q <= load && !shadow_valid;
         reason_q <= load ? reason_now : 6'd0;
         ramp_nz_q <= 1'b0;
-        if (load_valid) cfg_q <= shadow;
       end else begin
         if (sample) begin
           busy_q <= 1'b1;
@@ -386,10 +435,11 @@ module atmd_core #(
         end
         if (update) begin
           periods_q <= periods_q + 32'd1;
-          commit_pending_q <= commit;  // a COMMIT in this very clock waits for the next
+          if (resolve) begin
+            commit_pending_q <= commit;  // a COMMIT in this very clock waits for the next
+            reason_q <= reason_now;
+          end
           rejected_q <= rejected_d;
-          if (commit_pending_q) reason_q <= reason_now;
-          if (apply_commit) cfg_q <= shadow;
           if (request) countdown_q <= CoefficientLatency;
           else if (countdown_q != 4'd0 && !late_q) countdown_q <= countdown_q - 4'd1;
         end
@@ -409,7 +459,7 @@ module atmd_core #(
       act_clamped_q <= 1'b0;
       act_math_q <= 1'b0;
     end else if (restart) begin
-      act_fe_q <= load_valid ? shadow[atmd_pkg::CfgFaHzLsb +: 40] : cfg_q[atmd_pkg::CfgFaHzLsb +: 40];
+      act_fe_q <= load_valid ? staged_fa : cfg[atmd_pkg::CfgFaHzLsb +: 40];
       {act_b0_q, act_a1_q, act_a2_q} <= '0;
       {act_pole_q, act_gain_q, act_gp_q, act_gv_q} <= '0;
       {act_gamma_q, act_alpha_q, act_beta_q} <= '0;
@@ -519,6 +569,7 @@ module atmd_core #(
   // Idle (busy_o low, AXI quiet): clocks change no state; benches skip them.
   // Besides these, only the watchdog's clock count changes on an idle clock.
   assign busy_o = busy_q || update_q || eng_busy || boot_q || fp_busy || meter_busy ||
+                  boot_wait_q || load_wait_q || pass_busy || pass_done ||
                   (wd_trip_q && dac_o != 16'sd0);
 
   // The watchdog's step, from the code held when it trips.
@@ -566,8 +617,9 @@ module atmd_core #(
                          act_clamped_q}) |-> $past(restart || (sample && !eng_busy)),
                clk_i, rst_n)
   // The configuration in force changes only at a valid COMMIT's update or a RESTART with LOAD.
-  `ATMD_ASSERT(CoreCfgChangesAtApply, !$stable(cfg_q) |-> $past(apply_commit || (restart && load_valid)),
-               clk_i, rst_n)
+  `ATMD_ASSERT(CoreCfgChangesAtApply, !$stable(cfg) |-> $past(cfg_apply), clk_i, rst_n)
+  // A COMMIT or LOAD applies the result of a finished pass over the shadow as it is.
+  `ATMD_ASSERT(CoreApplyAfterPass, cfg_apply |-> !pass_busy, clk_i, rst_n)
   // A sample starts the fast path only when it is idle (its program would restart mid-period).
   `ATMD_ASSERT(CoreFastPathStartIdle, sample |-> !fp_busy, clk_i, rst_n)
   // valid_o marks new outputs: a fast path's done or a watchdog step, nothing else.

@@ -200,7 +200,7 @@ module atmd_fast_path (
   end
 
   atmd_ram_1r1w #(.Words(64), .Width(16)) u_ram (
-    .clk_i, .we_i(we), .waddr_i(waddr), .wdata_i(wdata), .raddr_i(raddr), .rdata_o(rdata)
+    .clk_i, .we_i(we), .waddr_i(waddr), .wdata_i(wdata), .re_i(1'b1), .raddr_i(raddr), .rdata_o(rdata)
   );
 
   always_comb begin

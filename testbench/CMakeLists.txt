@@ -47,7 +47,8 @@ gtest_discover_tests(rtl_period_meter_test DISCOVERY_TIMEOUT 60 PROPERTIES LABEL
 add_executable(rtl_coefficient_engine_test rtl_coefficient_engine_test.cpp)
 target_link_libraries(rtl_coefficient_engine_test PRIVATE atmd_hls_host GTest::gtest_main)
 verilate(rtl_coefficient_engine_test
-         SOURCES ${ATMD_PKG_RTL} ${ATMD_RECIPROCAL_RTL} ${CMAKE_SOURCE_DIR}/rtl/atmd_coefficient_engine.sv
+         SOURCES ${ATMD_PKG_RTL} ${ATMD_RECIPROCAL_RTL} ${CMAKE_SOURCE_DIR}/rtl/atmd_ram_1r1w.sv
+                 ${CMAKE_SOURCE_DIR}/rtl/atmd_coefficient_engine.sv
          TOP_MODULE atmd_coefficient_engine PREFIX Vatmd_coefficient_engine
          VERILATOR_ARGS ${ATMD_VERILATOR_ARGS} ${ATMD_RTL_INCLUDE})
 gtest_discover_tests(rtl_coefficient_engine_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl TIMEOUT 900)
@@ -57,7 +58,7 @@ gtest_discover_tests(rtl_coefficient_engine_test DISCOVERY_TIMEOUT 60 PROPERTIES
 set(ATMD_CORE_RTL
     ${ATMD_PKG_RTL} ${ATMD_RECIPROCAL_RTL} ${CMAKE_SOURCE_DIR}/rtl/atmd_period_meter.sv
     ${ATMD_FAST_PATH_RTL}
-    ${CMAKE_SOURCE_DIR}/rtl/atmd_coefficient_engine.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_config_check.sv
+    ${CMAKE_SOURCE_DIR}/rtl/atmd_coefficient_engine.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_config_store.sv
     ${CMAKE_SOURCE_DIR}/rtl/atmd_axil_skid.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_axil_regs.sv
     ${CMAKE_SOURCE_DIR}/rtl/atmd_reference_prefilter.sv
     ${CMAKE_SOURCE_DIR}/rtl/atmd_sensor_monitor.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_reset_sync.sv

@@ -78,8 +78,10 @@ TEST(RtlAxil, NoHandshakeIsTakenInReset) {
   m.eval();
   EXPECT_FALSE(m.s_axil_awready_o || m.s_axil_wready_o || m.s_axil_arready_o)
       << "READY in the clock after reset";
+  // The responses come once the reset configuration is in the shadow RAM
+  // and passed (about 160 clocks), within 400.
   int b_count = 0, r_count = 0;
-  for (int k = 0; k < 20; ++k) {
+  for (int k = 0; k < 400; ++k) {
     m.eval();
     const bool aw = m.s_axil_awvalid_i && m.s_axil_awready_o;
     const bool w = m.s_axil_wvalid_i && m.s_axil_wready_o;

@@ -29,6 +29,8 @@ class EngineBench {
  public:
   EngineBench() : m_(std::make_unique<Vatmd_coefficient_engine>()) {
     m_->start_i = 0;
+    m_->cfg_we_i = 0;
+    m_->cfg_swap_i = 0;
     m_->clk_i = 0;
     m_->rst_ni = 1;
     m_->eval();
@@ -37,25 +39,41 @@ class EngineBench {
     m_->rst_ni = 1;
     m_->eval();
   }
+  // The configuration into the staged input bank (one word per clock, as
+  // the core's configuration pass writes it), and the vector in force for
+  // the bits and theta0 the engine reads outside its banks.
   void load(const F::freq_t& fe, const CoreConfig& cfg) {
     const std::vector<std::uint32_t> w = config_words(cfg);
+    for (size_t k = 0; k < w.size(); ++k) {
+      m_->cfg_we_i = 1;
+      m_->cfg_word_i = static_cast<std::uint8_t>(k);
+      m_->cfg_wdata_i = w[k];
+      atmd_tb::clock(*m_);
+    }
+    m_->cfg_we_i = 0;
     for (size_t k = 0; k < w.size(); ++k) m_->cfg_i[k] = w[k];
     m_->fe_i = bits(fe) & ((std::uint64_t(1) << 40) - 1);
   }
-  // Start, then clock until done; returns the clocks counted by the bench.
+  // A start; with swap the staged bank goes in force.
+  void start(bool swap) {
+    m_->start_i = 1;
+    m_->cfg_swap_i = swap;
+    atmd_tb::clock(*m_);
+    m_->start_i = 0;
+    m_->cfg_swap_i = 0;
+  }
+  // Load, start, then clock until done; returns the clocks counted by the
+  // bench. restart_after: a start with fe2 (same configuration, no swap)
+  // after that many clocks.
   int run(const F::freq_t& fe, const CoreConfig& cfg, int restart_after = -1,
           const F::freq_t* fe2 = nullptr) {
     load(fe, cfg);
-    m_->start_i = 1;
-    atmd_tb::clock(*m_);
-    m_->start_i = 0;
+    start(true);
     int n = 0;
     while (m_->busy_o && n < 10000) {
       if (n == restart_after) {
-        load(*fe2, cfg);
-        m_->start_i = 1;
-        atmd_tb::clock(*m_);
-        m_->start_i = 0;
+        m_->fe_i = bits(*fe2) & ((std::uint64_t(1) << 40) - 1);
+        start(false);
         n = 0;
         restart_after = -1;
         continue;

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// The RTL's configuration checker (atmd_config_check.sv, its rules generated
+// The RTL's configuration checker (atmd_config_store.sv, its rules generated
 // from hls/config_rules.hpp) through the core's AXI4-Lite port: every
 // boundary case of tests/config_rules_test.cpp written to the shadow and
 // COMMITted; STATUS.config_rejected after the next period must be the HLS

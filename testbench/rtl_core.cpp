@@ -126,11 +126,11 @@ int RtlCore::axi_write(std::uint32_t addr, std::uint32_t data, std::uint32_t str
     if (aw) m.s_axil_awvalid_i = 0;
     if (w) m.s_axil_wvalid_i = 0;
     m.eval();
-    if (++guard > 100) throw std::runtime_error("AXI write: no AWREADY/WREADY");
+    if (++guard > 1000) throw std::runtime_error("AXI write: no AWREADY/WREADY");
   }
   while (!m.s_axil_bvalid_o) {
     tick();
-    if (++guard > 100) throw std::runtime_error("AXI write: no BVALID");
+    if (++guard > 1000) throw std::runtime_error("AXI write: no BVALID");
   }
   const int resp = m.s_axil_bresp_o;
   tick();  // BREADY was high: the response is taken
@@ -148,14 +148,14 @@ std::uint32_t RtlCore::axi_read(std::uint32_t addr, int* resp) {
   int guard = 0;
   while (!m.s_axil_arready_o) {
     tick();
-    if (++guard > 100) throw std::runtime_error("AXI read: no ARREADY");
+    if (++guard > 1000) throw std::runtime_error("AXI read: no ARREADY");
   }
   tick();
   m.s_axil_arvalid_i = 0;
   m.eval();
   while (!m.s_axil_rvalid_o) {
     tick();
-    if (++guard > 100) throw std::runtime_error("AXI read: no RVALID");
+    if (++guard > 1000) throw std::runtime_error("AXI read: no RVALID");
   }
   const std::uint32_t d = m.s_axil_rdata_o;
   if (resp) *resp = m.s_axil_rresp_o;

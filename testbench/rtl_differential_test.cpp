@@ -4,7 +4,7 @@
 // full-scale codes, rails), random configuration writes (perturbed valid
 // ones and invalid ones: negative stiffness, inverted window, out-of-range
 // timeout, ...) and random restarts, many seeds; every output and trace
-// signal compared every period. Also exercises atmd_config_check against
+// signal compared every period. Also exercises atmd_config_store against
 // config_valid() on every write.
 #include <gtest/gtest.h>
 

@@ -228,6 +228,59 @@ const std::vector<std::pair<const char*, const char*> >& status_bits() {
   return b;
 }
 
+namespace {
+
+const char* op_name(int op) {
+  static const char* n[] = {"mul",       "recip",      "recip_signed", "quant", "branch_gt",
+                            "branch_le", "branch_cfg", "jump",         "halt"};
+  return op >= 0 && op <= 8 ? n[op] : "?";
+}
+
+// The config field behind each engine input, for the generated operand mux.
+struct EngineInputField {
+  int index;
+  const char* field;
+};
+const EngineInputField kEngineInputs[] = {{engine::kTheta0, "theta0"},
+                                          {engine::kThetaLat, "theta_lat"},
+                                          {engine::kWac, "wac_n"},
+                                          {engine::kK2, "k2_n"},
+                                          {engine::kM2, "m2_n"},
+                                          {engine::kFaInv2, "fa_inv2"},
+                                          {engine::kBeta0, "beta_poly0"},
+                                          {engine::kBeta1, "beta_poly1"},
+                                          {engine::kBeta2, "beta_poly2"},
+                                          {engine::kBeta3, "beta_poly3"},
+                                          {engine::kBetaCenter, "beta_center"},
+                                          {engine::kAmpDc, "amp_dc"},
+                                          {engine::kTau, "tau_n"},
+                                          {engine::kBemf, "bemf_n"},
+                                          {engine::kHpfX, "hpf_x"},
+                                          {engine::kLead, "lpf_lead_n"},
+                                          {engine::kLag, "lpf_lag_n"},
+                                          {engine::kKMin, "lpf_k_min"},
+                                          {engine::kKMax, "lpf_k_max"},
+                                          {engine::kM1, "m1_n"},
+                                          {engine::kC1, "c1_n"},
+                                          {engine::kK1, "k1_n"},
+                                          {engine::kC2, "c2_n"},
+                                          {engine::kSigma, "sigma_n"}};
+const char* kCfgBitFields[] = {"position_feedback", "relative", "vcm", "chain_compensation"};
+
+
+// The fields the RTL keeps in flops, in the configuration vector in force:
+// every field but the engine's inputs, which live in its input banks
+// (atmd_coefficient_engine), and theta0 besides, which the engine's gain
+// output is.
+bool core_reads_field(const std::string& name) {
+  if (name == "theta0") return true;
+  for (const EngineInputField& e : kEngineInputs)
+    if (name == e.field) return false;
+  return true;
+}
+
+}  // namespace
+
 std::string rtl_package_sv() {
   std::ostringstream o;
   o << "// SPDX-License-Identifier: Apache-2.0\n";
@@ -264,6 +317,16 @@ std::string rtl_package_sv() {
   }
   o << "\n  // Bits that exist, per word.\n  localparam logic [CfgBits-1:0] CfgMask = "
     << words_literal(mask) << ";\n";
+  std::vector<std::uint32_t> core(mask.size(), 0);
+  for (const ConfigField& f : config_fields()) {
+    if (!core_reads_field(f.name)) continue;
+    const size_t k = static_cast<size_t>(f.lsb / 32);
+    core[k] = mask[k];
+    if (f.width > 32) core[k + 1] = mask[k + 1];
+  }
+  o << "\n  // Bits kept in flops in the configuration in force (atmd_config_store):\n"
+    << "  // all but the engine's inputs, which its input banks hold.\n"
+    << "  localparam logic [CfgBits-1:0] CfgCoreMask = " << words_literal(core) << ";\n";
   // The low words of fields wider than 32 bits (their high word follows):
   // a COMMIT with only one of the two written since the last is refused.
   std::string split(static_cast<size_t>(config_word_count()), '0');
@@ -399,77 +462,84 @@ std::string regmap_markdown() {
   return o.str();
 }
 
-namespace {
-
-const char* op_name(int op) {
-  static const char* n[] = {"mul",       "recip",      "recip_signed", "quant", "branch_gt",
-                            "branch_le", "branch_cfg", "jump",         "halt"};
-  return op >= 0 && op <= 8 ? n[op] : "?";
-}
-
-// The config field behind each engine input, for the generated operand mux.
-struct EngineInputField {
-  int index;
-  const char* field;
-};
-const EngineInputField kEngineInputs[] = {{engine::kTheta0, "theta0"},
-                                          {engine::kThetaLat, "theta_lat"},
-                                          {engine::kWac, "wac_n"},
-                                          {engine::kK2, "k2_n"},
-                                          {engine::kM2, "m2_n"},
-                                          {engine::kFaInv2, "fa_inv2"},
-                                          {engine::kBeta0, "beta_poly0"},
-                                          {engine::kBeta1, "beta_poly1"},
-                                          {engine::kBeta2, "beta_poly2"},
-                                          {engine::kBeta3, "beta_poly3"},
-                                          {engine::kBetaCenter, "beta_center"},
-                                          {engine::kAmpDc, "amp_dc"},
-                                          {engine::kTau, "tau_n"},
-                                          {engine::kBemf, "bemf_n"},
-                                          {engine::kHpfX, "hpf_x"},
-                                          {engine::kLead, "lpf_lead_n"},
-                                          {engine::kLag, "lpf_lag_n"},
-                                          {engine::kKMin, "lpf_k_min"},
-                                          {engine::kKMax, "lpf_k_max"},
-                                          {engine::kM1, "m1_n"},
-                                          {engine::kC1, "c1_n"},
-                                          {engine::kK1, "k1_n"},
-                                          {engine::kC2, "c2_n"},
-                                          {engine::kSigma, "sigma_n"}};
-const char* kCfgBitFields[] = {"position_feedback", "relative", "vcm", "chain_compensation"};
-
-}  // namespace
 
 std::string config_rules_svh() {
   std::ostringstream o;
   o << "// SPDX-License-Identifier: Apache-2.0\n";
   o << "// Generated by `atmd rtl-generate` from hls/config_rules.hpp; do not edit.\n"
-    << "// Included by atmd_config_check.sv: one term per range rule, each field's stored\n"
-    << "// bits widened to 65-bit signed (signed formats sign-extended, unsigned zero-extended).\n";
-  auto field = [](int f) {
+    << "// Included by atmd_config_store.sv: the check pass reads the shadow one word\n"
+    << "// per clock; at a field's last word it has the field's stored bits (widened\n"
+    << "// to 65-bit signed: signed formats sign-extended, unsigned zero-extended)\n"
+    << "// and compares them with the field's lower rule (a constant, or the field\n"
+    << "// just before it in the map) and its upper rule (a constant). The reason is\n"
+    << "// 1 + the lowest failing rule index, as config_first_failure().\n";
+  // Each field: at most one lower rule (> or >=, a constant or the previous
+  // field) and one upper rule (< or <=, a constant); the table is checked
+  // against that here, so a new rule the pass cannot evaluate fails the
+  // generator rather than the RTL.
+  const std::vector<ConfigField>& fields = config_fields();
+  auto field_index = [&](int f) {
     const std::string name = cfgcheck::kFieldNames[f];
-    for (const ConfigField& x : config_fields())
-      if (name == x.name) {
-        std::ostringstream e;
-        e << "$signed(65'(" << (x.is_signed ? "$signed(" : "") << "cfg_i[" << x.lsb
-          << " +: " << x.width << "]" << (x.is_signed ? ")" : "") << "))";
-        return e.str();
-      }
+    for (size_t k = 0; k < fields.size(); ++k)
+      if (name == fields[k].name) return static_cast<int>(k);
     throw std::logic_error("config rule on an unknown field " + name);
   };
-  static const char* const ops[] = {" > ", " >= ", " < ", " <= "};
-  o << "localparam int ConfigRuleCount = " << cfgcheck::kRuleCount << ";\n"
-    << "logic [ConfigRuleCount-1:0] rule_ok;\n";
+  struct Bound {
+    bool en = false, inclusive = false, prev = false;
+    int rule = 0;
+    std::int64_t bound = 0;
+  };
+  std::vector<Bound> lo(fields.size()), hi(fields.size());
   for (int k = 0; k < cfgcheck::kRuleCount; ++k) {
     const cfgcheck::Rule& r = cfgcheck::kRules[k];
-    o << "assign rule_ok[" << k << "] = " << field(r.field) << ops[r.op];
-    if (r.other >= 0)
-      o << field(r.other);
-    else
-      o << "65'sd" << r.bound;
-    o << ";  // " << cfgcheck::kFieldNames[r.field] << ops[r.op]
-      << (r.other >= 0 ? cfgcheck::kFieldNames[r.other] : std::to_string(r.bound).c_str()) << "\n";
+    const int fi = field_index(r.field);
+    const bool lower = r.op == cfgcheck::kGt || r.op == cfgcheck::kGe;
+    Bound& b = lower ? lo[static_cast<size_t>(fi)] : hi[static_cast<size_t>(fi)];
+    if (b.en)
+      throw std::logic_error(std::string("two ") + (lower ? "lower" : "upper") +
+                             " rules on one field: " + cfgcheck::kFieldNames[r.field]);
+    if (r.other >= 0 && (!lower || field_index(r.other) != fi - 1))
+      throw std::logic_error(std::string("rule ") + cfgcheck::kFieldNames[r.field] +
+                             ": a field compares only with the one just before it, from below");
+    b.en = true;
+    b.inclusive = r.op == cfgcheck::kGe || r.op == cfgcheck::kLe;
+    b.prev = r.other >= 0;
+    b.rule = k;
+    b.bound = r.other >= 0 ? 0 : r.bound;
   }
+  // The reason is 6 bits, 63 meaning a half-written field.
+  if (cfgcheck::kRuleCount > 62) throw std::logic_error("more rules than the 6-bit reason codes");
+  o << "// cfg_word_check(w), from bit 0: last (w ends a field), wide (its field has\n"
+    << "// two words), sgn, width - 1 (6 b); lower: en, inclusive (>=), prev, rule\n"
+    << "// (6 b), bound (64 b); upper: en, inclusive (<=), rule (6 b), bound (64 b).\n"
+    << "localparam int ChkLast = 0, ChkWide = 1, ChkSigned = 2, ChkWidthLsb = 3;\n"
+    << "localparam int ChkLoEn = 9, ChkLoIncl = 10, ChkLoPrev = 11, ChkLoRuleLsb = 12,"
+       " ChkLoBoundLsb = 18;\n"
+    << "localparam int ChkHiEn = 82, ChkHiIncl = 83, ChkHiRuleLsb = 84, ChkHiBoundLsb = 90;\n"
+    << "localparam int ChkBits = 154;\n"
+    << "function automatic logic [ChkBits-1:0] cfg_word_check(input logic [6:0] w);\n"
+    << "  case (w)\n";
+  static const char* const ops[] = {" > ", " >= ", " < ", " <= "};
+  for (size_t k = 0; k < fields.size(); ++k) {
+    const ConfigField& f = fields[k];
+    const int last = f.lsb / 32 + (f.width > 32 ? 1 : 0);
+    const Bound& l = lo[k];
+    const Bound& h = hi[k];
+    o << "    7'd" << last << ": cfg_word_check = {64'h"
+      << hex(static_cast<std::uint64_t>(h.bound), 16) << ", 6'd" << h.rule << ", 1'b"
+      << h.inclusive << ", 1'b" << h.en << ", 64'h" << hex(static_cast<std::uint64_t>(l.bound), 16)
+      << ", 6'd" << l.rule << ", 1'b" << l.prev << ", 1'b" << l.inclusive << ", 1'b" << l.en
+      << ", 6'd" << f.width - 1 << ", 1'b" << f.is_signed << ", 1'b" << (f.width > 32)
+      << ", 1'b1};  // " << f.name;
+    for (int r = 0; r < cfgcheck::kRuleCount; ++r) {
+      const cfgcheck::Rule& x = cfgcheck::kRules[r];
+      if (field_index(x.field) != static_cast<int>(k)) continue;
+      o << ", " << r << ":" << ops[x.op]
+        << (x.other >= 0 ? cfgcheck::kFieldNames[x.other] : std::to_string(x.bound).c_str());
+    }
+    o << "\n";
+  }
+  o << "    default: cfg_word_check = '0;\n  endcase\nendfunction\n";
   return o.str();
 }
 
@@ -510,15 +580,29 @@ std::string coefficient_rom_sv() {
       << hex(static_cast<std::uint64_t>(atmd_raw(engine_constant<S>(k))), 16) << ";\n";
   o << "    default: engine_constant = 64'h0;\n  endcase\nendfunction\n\n";
   o << "// Inputs " << engine::kFe << ".." << engine::kInputEnd - 1
-    << ": the frequency (Q8.32, widened exactly) and configuration fields.\n"
-    << "function automatic logic [63:0] engine_input(input logic [4:0] k,\n"
-    << "                                             input logic [atmd_pkg::CfgBits-1:0] cfg,\n"
-    << "                                             input logic [39:0] fe);\n  case (k)\n"
-    << "    5'd0: engine_input = {{12{fe[39]}}, fe, 12'd0};\n";
-  for (const EngineInputField& e : kEngineInputs)
-    o << "    5'd" << e.index - engine::kFe << ": engine_input = cfg[atmd_pkg::Cfg"
-      << camel(e.field) << "Lsb +: 64];\n";
-  o << "    default: engine_input = 64'h0;\n  endcase\nendfunction\n\n";
+    << ": the frequency (" << engine::kFe << ", Q8.32 widened exactly) and the\n"
+    << "// configuration fields, in the engine's input banks at slot = index - "
+    << engine::kFe + 1 << ".\n"
+    << "// engine_word_slot(w): where configuration word w goes, {in a bank, high\n"
+    << "// half, slot[4:0]}; 0 for words the engine does not read.\n"
+    << "function automatic logic [6:0] engine_word_slot(input logic [6:0] w);\n  case (w)\n";
+  int slot = 0;
+  for (const EngineInputField& e : kEngineInputs) {
+    if (e.index != engine::kFe + 1 + slot)
+      throw std::logic_error("engine inputs: not in index order from kFe + 1");
+    const ConfigField* cf = nullptr;
+    for (const ConfigField& x : config_fields())
+      if (std::string(x.name) == e.field) cf = &x;
+    if (!cf || cf->width != 64)
+      throw std::logic_error(std::string("engine input ") + e.field + ": not a 64-bit field");
+    for (int half = 0; half < 2; ++half)
+      o << "    7'd" << cf->lsb / 32 + half << ": engine_word_slot = {1'b1, 1'b" << half << ", 5'd"
+        << slot << "};  // " << e.field << (half ? " high" : " low") << "\n";
+    ++slot;
+  }
+  if (slot != engine::kInputEnd - engine::kFe - 1)
+    throw std::logic_error("engine inputs: a configuration input without its field");
+  o << "    default: engine_word_slot = 7'd0;\n  endcase\nendfunction\n\n";
   o << "function automatic logic engine_cfg_bit(input logic [1:0] k,\n"
     << "                                       input logic [atmd_pkg::CfgBits-1:0] cfg);\n"
     << "  case (k)\n";

@@ -510,37 +510,61 @@ function automatic logic [63:0] engine_constant(input logic [3:0] k);
   endcase
 endfunction
 
-// Inputs 16..40: the frequency (Q8.32, widened exactly) and configuration fields.
-function automatic logic [63:0] engine_input(input logic [4:0] k,
-                                             input logic [atmd_pkg::CfgBits-1:0] cfg,
-                                             input logic [39:0] fe);
-  case (k)
-    5'd0: engine_input = {{12{fe[39]}}, fe, 12'd0};
-    5'd1: engine_input = cfg[atmd_pkg::CfgTheta0Lsb +: 64];
-    5'd2: engine_input = cfg[atmd_pkg::CfgThetaLatLsb +: 64];
-    5'd3: engine_input = cfg[atmd_pkg::CfgWacNLsb +: 64];
-    5'd4: engine_input = cfg[atmd_pkg::CfgK2NLsb +: 64];
-    5'd5: engine_input = cfg[atmd_pkg::CfgM2NLsb +: 64];
-    5'd6: engine_input = cfg[atmd_pkg::CfgFaInv2Lsb +: 64];
-    5'd7: engine_input = cfg[atmd_pkg::CfgBetaPoly0Lsb +: 64];
-    5'd8: engine_input = cfg[atmd_pkg::CfgBetaPoly1Lsb +: 64];
-    5'd9: engine_input = cfg[atmd_pkg::CfgBetaPoly2Lsb +: 64];
-    5'd10: engine_input = cfg[atmd_pkg::CfgBetaPoly3Lsb +: 64];
-    5'd11: engine_input = cfg[atmd_pkg::CfgBetaCenterLsb +: 64];
-    5'd12: engine_input = cfg[atmd_pkg::CfgAmpDcLsb +: 64];
-    5'd13: engine_input = cfg[atmd_pkg::CfgTauNLsb +: 64];
-    5'd14: engine_input = cfg[atmd_pkg::CfgBemfNLsb +: 64];
-    5'd15: engine_input = cfg[atmd_pkg::CfgHpfXLsb +: 64];
-    5'd16: engine_input = cfg[atmd_pkg::CfgLpfLeadNLsb +: 64];
-    5'd17: engine_input = cfg[atmd_pkg::CfgLpfLagNLsb +: 64];
-    5'd18: engine_input = cfg[atmd_pkg::CfgLpfKMinLsb +: 64];
-    5'd19: engine_input = cfg[atmd_pkg::CfgLpfKMaxLsb +: 64];
-    5'd20: engine_input = cfg[atmd_pkg::CfgM1NLsb +: 64];
-    5'd21: engine_input = cfg[atmd_pkg::CfgC1NLsb +: 64];
-    5'd22: engine_input = cfg[atmd_pkg::CfgK1NLsb +: 64];
-    5'd23: engine_input = cfg[atmd_pkg::CfgC2NLsb +: 64];
-    5'd24: engine_input = cfg[atmd_pkg::CfgSigmaNLsb +: 64];
-    default: engine_input = 64'h0;
+// Inputs 16..40: the frequency (16, Q8.32 widened exactly) and the
+// configuration fields, in the engine's input banks at slot = index - 17.
+// engine_word_slot(w): where configuration word w goes, {in a bank, high
+// half, slot[4:0]}; 0 for words the engine does not read.
+function automatic logic [6:0] engine_word_slot(input logic [6:0] w);
+  case (w)
+    7'd5: engine_word_slot = {1'b1, 1'b0, 5'd0};  // theta0 low
+    7'd6: engine_word_slot = {1'b1, 1'b1, 5'd0};  // theta0 high
+    7'd9: engine_word_slot = {1'b1, 1'b0, 5'd1};  // theta_lat low
+    7'd10: engine_word_slot = {1'b1, 1'b1, 5'd1};  // theta_lat high
+    7'd11: engine_word_slot = {1'b1, 1'b0, 5'd2};  // wac_n low
+    7'd12: engine_word_slot = {1'b1, 1'b1, 5'd2};  // wac_n high
+    7'd22: engine_word_slot = {1'b1, 1'b0, 5'd3};  // k2_n low
+    7'd23: engine_word_slot = {1'b1, 1'b1, 5'd3};  // k2_n high
+    7'd24: engine_word_slot = {1'b1, 1'b0, 5'd4};  // m2_n low
+    7'd25: engine_word_slot = {1'b1, 1'b1, 5'd4};  // m2_n high
+    7'd26: engine_word_slot = {1'b1, 1'b0, 5'd5};  // fa_inv2 low
+    7'd27: engine_word_slot = {1'b1, 1'b1, 5'd5};  // fa_inv2 high
+    7'd28: engine_word_slot = {1'b1, 1'b0, 5'd6};  // beta_poly0 low
+    7'd29: engine_word_slot = {1'b1, 1'b1, 5'd6};  // beta_poly0 high
+    7'd30: engine_word_slot = {1'b1, 1'b0, 5'd7};  // beta_poly1 low
+    7'd31: engine_word_slot = {1'b1, 1'b1, 5'd7};  // beta_poly1 high
+    7'd32: engine_word_slot = {1'b1, 1'b0, 5'd8};  // beta_poly2 low
+    7'd33: engine_word_slot = {1'b1, 1'b1, 5'd8};  // beta_poly2 high
+    7'd34: engine_word_slot = {1'b1, 1'b0, 5'd9};  // beta_poly3 low
+    7'd35: engine_word_slot = {1'b1, 1'b1, 5'd9};  // beta_poly3 high
+    7'd36: engine_word_slot = {1'b1, 1'b0, 5'd10};  // beta_center low
+    7'd37: engine_word_slot = {1'b1, 1'b1, 5'd10};  // beta_center high
+    7'd38: engine_word_slot = {1'b1, 1'b0, 5'd11};  // amp_dc low
+    7'd39: engine_word_slot = {1'b1, 1'b1, 5'd11};  // amp_dc high
+    7'd40: engine_word_slot = {1'b1, 1'b0, 5'd12};  // tau_n low
+    7'd41: engine_word_slot = {1'b1, 1'b1, 5'd12};  // tau_n high
+    7'd42: engine_word_slot = {1'b1, 1'b0, 5'd13};  // bemf_n low
+    7'd43: engine_word_slot = {1'b1, 1'b1, 5'd13};  // bemf_n high
+    7'd44: engine_word_slot = {1'b1, 1'b0, 5'd14};  // hpf_x low
+    7'd45: engine_word_slot = {1'b1, 1'b1, 5'd14};  // hpf_x high
+    7'd46: engine_word_slot = {1'b1, 1'b0, 5'd15};  // lpf_lead_n low
+    7'd47: engine_word_slot = {1'b1, 1'b1, 5'd15};  // lpf_lead_n high
+    7'd48: engine_word_slot = {1'b1, 1'b0, 5'd16};  // lpf_lag_n low
+    7'd49: engine_word_slot = {1'b1, 1'b1, 5'd16};  // lpf_lag_n high
+    7'd50: engine_word_slot = {1'b1, 1'b0, 5'd17};  // lpf_k_min low
+    7'd51: engine_word_slot = {1'b1, 1'b1, 5'd17};  // lpf_k_min high
+    7'd52: engine_word_slot = {1'b1, 1'b0, 5'd18};  // lpf_k_max low
+    7'd53: engine_word_slot = {1'b1, 1'b1, 5'd18};  // lpf_k_max high
+    7'd63: engine_word_slot = {1'b1, 1'b0, 5'd19};  // m1_n low
+    7'd64: engine_word_slot = {1'b1, 1'b1, 5'd19};  // m1_n high
+    7'd65: engine_word_slot = {1'b1, 1'b0, 5'd20};  // c1_n low
+    7'd66: engine_word_slot = {1'b1, 1'b1, 5'd20};  // c1_n high
+    7'd67: engine_word_slot = {1'b1, 1'b0, 5'd21};  // k1_n low
+    7'd68: engine_word_slot = {1'b1, 1'b1, 5'd21};  // k1_n high
+    7'd69: engine_word_slot = {1'b1, 1'b0, 5'd22};  // c2_n low
+    7'd70: engine_word_slot = {1'b1, 1'b1, 5'd22};  // c2_n high
+    7'd71: engine_word_slot = {1'b1, 1'b0, 5'd23};  // sigma_n low
+    7'd72: engine_word_slot = {1'b1, 1'b1, 5'd23};  // sigma_n high
+    default: engine_word_slot = 7'd0;
   endcase
 endfunction
 

@@ -161,6 +161,89 @@ package atmd_pkg;
     32'h00000001  // word 0
   };
 
+  // Bits kept in flops in the configuration in force (atmd_config_store):
+  // all but the engine's inputs, which its input banks hold.
+  localparam logic [CfgBits-1:0] CfgCoreMask = {
+    32'h0000ffff,  // word 77
+    32'h0000ffff,  // word 76
+    32'h0000000f,  // word 75
+    32'h0000ffff,  // word 74
+    32'hffffffff,  // word 73
+    32'h00000000,  // word 72
+    32'h00000000,  // word 71
+    32'h00000000,  // word 70
+    32'h00000000,  // word 69
+    32'h00000000,  // word 68
+    32'h00000000,  // word 67
+    32'h00000000,  // word 66
+    32'h00000000,  // word 65
+    32'h00000000,  // word 64
+    32'h00000000,  // word 63
+    32'hffffffff,  // word 62
+    32'h000000ff,  // word 61
+    32'hffffffff,  // word 60
+    32'h000000ff,  // word 59
+    32'hffffffff,  // word 58
+    32'h000000ff,  // word 57
+    32'hffffffff,  // word 56
+    32'h000000ff,  // word 55
+    32'hffffffff,  // word 54
+    32'h00000000,  // word 53
+    32'h00000000,  // word 52
+    32'h00000000,  // word 51
+    32'h00000000,  // word 50
+    32'h00000000,  // word 49
+    32'h00000000,  // word 48
+    32'h00000000,  // word 47
+    32'h00000000,  // word 46
+    32'h00000000,  // word 45
+    32'h00000000,  // word 44
+    32'h00000000,  // word 43
+    32'h00000000,  // word 42
+    32'h00000000,  // word 41
+    32'h00000000,  // word 40
+    32'h00000000,  // word 39
+    32'h00000000,  // word 38
+    32'h00000000,  // word 37
+    32'h00000000,  // word 36
+    32'h00000000,  // word 35
+    32'h00000000,  // word 34
+    32'h00000000,  // word 33
+    32'h00000000,  // word 32
+    32'h00000000,  // word 31
+    32'h00000000,  // word 30
+    32'h00000000,  // word 29
+    32'h00000000,  // word 28
+    32'h00000000,  // word 27
+    32'h00000000,  // word 26
+    32'h00000000,  // word 25
+    32'h00000000,  // word 24
+    32'h00000000,  // word 23
+    32'h00000000,  // word 22
+    32'h000000ff,  // word 21
+    32'hffffffff,  // word 20
+    32'h0000ffff,  // word 19
+    32'hffffffff,  // word 18
+    32'h0000ffff,  // word 17
+    32'hffffffff,  // word 16
+    32'hffffffff,  // word 15
+    32'h000000ff,  // word 14
+    32'h00ffffff,  // word 13
+    32'h00000000,  // word 12
+    32'h00000000,  // word 11
+    32'h00000000,  // word 10
+    32'h00000000,  // word 9
+    32'hffffffff,  // word 8
+    32'hffffffff,  // word 7
+    32'hffffffff,  // word 6
+    32'hffffffff,  // word 5
+    32'h00000001,  // word 4
+    32'h00000001,  // word 3
+    32'h00000001,  // word 2
+    32'h00000001,  // word 1
+    32'h00000001  // word 0
+  };
+
   // Low words of the fields that span two words.
   localparam logic [CfgWords-1:0] CfgSplitLow = 78'b000010101010101001010101010101010101010101010101010101010101010000101010100000;
 
