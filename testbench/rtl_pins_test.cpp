@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 // The core's pins as a board meets them: the state after reset, the reset
 // synchronizer, a level strobe, a strobe while busy, RESTART's effect on the
-// DAC, every CTRL combination, a COMMIT cancelled by RESTART, and the
+// DAC, every CTRL combination, a COMMIT cancelled by RESTART, the
+// configuration pass (the reset configuration in the shadow, the engine's
+// first set from it, a COMMIT answered after its pass), and the
 // synchronized-strobe build.
 #include <gtest/gtest.h>
 
@@ -11,6 +13,7 @@
 
 #include "Vatmd_core_sync.h"
 #include "atmd_core.hpp"
+#include "coefficient_engine.hpp"
 #include "host/pack_config.hpp"
 #include "host/register_map.hpp"
 #include "rtl_core.hpp"
@@ -90,6 +93,77 @@ TEST(RtlPins, AfterResetTheOutputIsOffUntilSoftwareEnablesIt) {
     nonzero += row.v[atmd_hls::kActive] != 0;
   }
   EXPECT_GT(nonzero, 0);
+}
+
+// After reset the core writes the reset configuration into its shadow RAM
+// itself (no LOAD): every word reads back as the packed reset configuration.
+TEST(RtlPins, AfterResetTheShadowHoldsTheResetConfiguration) {
+  RtlCore core(RtlCore::Pacing::Fast);
+  reset_only(core);
+  const auto words = atmd_hls::config_words(atmd_hls::reset_config());
+  for (size_t k = 0; k < words.size(); ++k)
+    EXPECT_EQ(core.axi_read(atmd_hls::kRegConfigBase + 4u * static_cast<std::uint32_t>(k)),
+              words[k])
+        << "word " << k;
+}
+
+// The engine's first run after reset reads the reset configuration from its
+// input banks, filled by the reset's configuration pass: the set that lands
+// is the HLS engine's for that configuration at its fa.
+TEST(RtlPins, TheFirstSetAfterResetIsComputedFromThePassedResetConfiguration) {
+  RtlCore core(RtlCore::Pacing::Fast);
+  reset_only(core);
+  atmd_hls::VectorRow row{};
+  for (int n = 0; n < atmd_hls::kCoefficientLatency + 2; ++n) core.step(0, 0, 0, row);
+  const atmd_hls::CoreConfig& cfg = atmd_hls::reset_config();
+  atmd_hls::EngineRun run{};
+  const auto set = atmd_hls::run_coefficient_engine<atmd_hls::DefaultFormats>(cfg.fa_hz, cfg, &run);
+  EXPECT_EQ(row.v[atmd_hls::kGp], atmd_raw(set.gains.g_p));
+  EXPECT_EQ(row.v[atmd_hls::kGv], atmd_raw(set.gains.g_v));
+  EXPECT_EQ(row.v[atmd_hls::kGamma], atmd_raw(set.gains.gamma_n));
+  EXPECT_EQ(row.v[atmd_hls::kBeta], atmd_raw(set.gains.beta_n));
+  EXPECT_NE(row.v[atmd_hls::kGp], 0) << "a set landed";
+}
+
+// Clocks from a CTRL write's handshake to its response.
+int ctrl_response_clocks(RtlCore& core, std::uint32_t value) {
+  Vatmd_core& m = core.model();
+  m.s_axil_awaddr_i = kRegCtrl;
+  m.s_axil_wdata_i = value;
+  m.s_axil_wstrb_i = 0xF;
+  m.s_axil_awvalid_i = m.s_axil_wvalid_i = 1;
+  m.s_axil_bready_i = 1;
+  m.eval();
+  for (int guard = 0; !(m.s_axil_awready_o && m.s_axil_wready_o) && guard < 1000; ++guard)
+    core.tick();
+  core.tick();
+  m.s_axil_awvalid_i = m.s_axil_wvalid_i = 0;
+  m.eval();
+  int n = 0;
+  while (!m.s_axil_bvalid_o && n < 1000) {
+    core.tick();
+    ++n;
+  }
+  core.tick();
+  return n;
+}
+
+// A COMMIT and a RESTART | LOAD answer once their configuration pass (one
+// shadow word per clock) is done, so a master holding the response knows the
+// command taken; a plain RESTART has no pass and answers at once.
+TEST(RtlPins, ACommitIsAnsweredAfterItsConfigurationPass) {
+  RtlCore core(RtlCore::Pacing::Fast);
+  core.power_on(rig_config());
+  const int words = atmd_hls::config_word_count();
+  const int commit = ctrl_response_clocks(core, atmd_hls::kCtrlCommit);
+  EXPECT_GE(commit, words);
+  EXPECT_LE(commit, words + 8);
+  const int load = ctrl_response_clocks(core, atmd_hls::kCtrlRestart | atmd_hls::kCtrlLoad);
+  EXPECT_GE(load, words);
+  EXPECT_LE(load, words + 8);
+  EXPECT_LE(ctrl_response_clocks(core, atmd_hls::kCtrlRestart), 2);
+  std::printf("CTRL response: COMMIT %d, RESTART | LOAD %d clocks (%d configuration words)\n",
+              commit, load, words);
 }
 
 TEST(RtlPins, ResetIsReleasedSynchronouslyTwoClocksLater) {

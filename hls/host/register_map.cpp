@@ -267,7 +267,6 @@ const EngineInputField kEngineInputs[] = {{engine::kTheta0, "theta0"},
                                           {engine::kSigma, "sigma_n"}};
 const char* kCfgBitFields[] = {"position_feedback", "relative", "vcm", "chain_compensation"};
 
-
 // The fields the RTL keeps in flops, in the configuration vector in force:
 // every field but the engine's inputs, which live in its input banks
 // (atmd_coefficient_engine), and theta0 besides, which the engine's gain
@@ -462,7 +461,6 @@ std::string regmap_markdown() {
   return o.str();
 }
 
-
 std::string config_rules_svh() {
   std::ostringstream o;
   o << "// SPDX-License-Identifier: Apache-2.0\n";
@@ -526,11 +524,11 @@ std::string config_rules_svh() {
     const Bound& l = lo[k];
     const Bound& h = hi[k];
     o << "    7'd" << last << ": cfg_word_check = {64'h"
-      << hex(static_cast<std::uint64_t>(h.bound), 16) << ", 6'd" << h.rule << ", 1'b"
-      << h.inclusive << ", 1'b" << h.en << ", 64'h" << hex(static_cast<std::uint64_t>(l.bound), 16)
-      << ", 6'd" << l.rule << ", 1'b" << l.prev << ", 1'b" << l.inclusive << ", 1'b" << l.en
-      << ", 6'd" << f.width - 1 << ", 1'b" << f.is_signed << ", 1'b" << (f.width > 32)
-      << ", 1'b1};  // " << f.name;
+      << hex(static_cast<std::uint64_t>(h.bound), 16) << ", 6'd" << h.rule << ", 1'b" << h.inclusive
+      << ", 1'b" << h.en << ", 64'h" << hex(static_cast<std::uint64_t>(l.bound), 16) << ", 6'd"
+      << l.rule << ", 1'b" << l.prev << ", 1'b" << l.inclusive << ", 1'b" << l.en << ", 6'd"
+      << f.width - 1 << ", 1'b" << f.is_signed << ", 1'b" << (f.width > 32) << ", 1'b1};  // "
+      << f.name;
     for (int r = 0; r < cfgcheck::kRuleCount; ++r) {
       const cfgcheck::Rule& x = cfgcheck::kRules[r];
       if (field_index(x.field) != static_cast<int>(k)) continue;
@@ -579,10 +577,10 @@ std::string coefficient_rom_sv() {
     o << "    4'd" << k << ": engine_constant = 64'h"
       << hex(static_cast<std::uint64_t>(atmd_raw(engine_constant<S>(k))), 16) << ";\n";
   o << "    default: engine_constant = 64'h0;\n  endcase\nendfunction\n\n";
-  o << "// Inputs " << engine::kFe << ".." << engine::kInputEnd - 1
-    << ": the frequency (" << engine::kFe << ", Q8.32 widened exactly) and the\n"
-    << "// configuration fields, in the engine's input banks at slot = index - "
-    << engine::kFe + 1 << ".\n"
+  o << "// Inputs " << engine::kFe << ".." << engine::kInputEnd - 1 << ": the frequency ("
+    << engine::kFe << ", Q8.32 widened exactly) and the\n"
+    << "// configuration fields, in the engine's input banks at slot = index - " << engine::kFe + 1
+    << ".\n"
     << "// engine_word_slot(w): where configuration word w goes, {in a bank, high\n"
     << "// half, slot[4:0]}; 0 for words the engine does not read.\n"
     << "function automatic logic [6:0] engine_word_slot(input logic [6:0] w);\n  case (w)\n";
