@@ -10,6 +10,10 @@
 // (hls: EngineRun::cycles, engine_clocks()).
 //
 //   rom[pc] -> operand A, B (constants | inputs: fe, configuration | 80 scratch, Q20.44)
+//   The scratch is RAM too: two copies (one per operand) of 80 x 64, read a
+//   clock ahead at the next pc's operands like the input banks, a word
+//   written in that clock forwarded. The results (scratch 0..15) are also
+//   kept, in their output formats, in registers written with their words.
 //   The configuration inputs come from the input banks: two copies (one per
 //   operand) of two banks of 24 64-bit fields in RAM, read a clock ahead at
 //   the next pc's operands. A configuration pass (atmd_config_store) writes
@@ -86,7 +90,6 @@ module atmd_coefficient_engine (
   logic signed [39:0]   fe_q;
   logic                 bad_q;
   logic                 wait_q;  // a product or reciprocal in flight: started, not done
-  logic [63:0]          regs_q [Scratch];
 
   // Decode
   logic [37:0] instr, instr_q;  // the instruction at pc_q, fetched a clock ahead
@@ -168,19 +171,41 @@ module atmd_coefficient_engine (
     .raddr_i(raddr_b), .rdata_o(b_hi)
   );
 
-  logic signed [63:0] a, b;
-  logic [6:0] ra, rb;
-  always_comb begin
-    ra = ia - FirstScratch;
-    rb = ib - FirstScratch;
+  // ---------------------------------------------------------------------------
+  // Scratch: 80 words in RAM, one copy per operand, read ahead as the banks
+  // ---------------------------------------------------------------------------
+  // A word is written when its instruction retires (scr_we); the next
+  // instruction's operands are read in that same clock, so a read of the
+  // word being written takes the written value instead (the RAM would give
+  // the old one).
+  logic        scr_we, fwd_a_q, fwd_b_q;
+  logic [6:0]  scr_waddr, ra_n, rb_n;
+  logic [63:0] wdata, fwd_q, scr_a, scr_b;
+  assign ra_n = instr_n[21:15] - FirstScratch;
+  assign rb_n = instr_n[28:22] - FirstScratch;
+  assign scr_waddr = dst - FirstScratch;
+  atmd_ram_1r1w #(.Words(Scratch), .Width(64)) u_scratch_a (
+    .clk_i, .we_i(scr_we), .waddr_i(scr_waddr), .wdata_i(wdata), .re_i(1'b1),
+    .raddr_i(ra_n), .rdata_o(scr_a)
+  );
+  atmd_ram_1r1w #(.Words(Scratch), .Width(64)) u_scratch_b (
+    .clk_i, .we_i(scr_we), .waddr_i(scr_waddr), .wdata_i(wdata), .re_i(1'b1),
+    .raddr_i(rb_n), .rdata_o(scr_b)
+  );
+  always_ff @(posedge clk_i) begin
+    fwd_a_q <= scr_we && scr_waddr == ra_n;
+    fwd_b_q <= scr_we && scr_waddr == rb_n;
+    fwd_q <= wdata;
   end
-  assign a = operand(ia, regs_q[ra], {a_hi, a_lo}, fe_q);
-  assign b = operand(ib, regs_q[rb], {b_hi, b_lo}, fe_q);
+
+  logic signed [63:0] a, b;
+  assign a = operand(ia, fwd_a_q ? fwd_q : scr_a, {a_hi, a_lo}, fe_q);
+  assign b = operand(ib, fwd_b_q ? fwd_q : scr_b, {b_hi, b_lo}, fe_q);
 
   // Datapath
   logic signed [63:0]  p1, addend, recip_x, recip_y, recip_w, qcoef, qpole;
   logic signed [71:0]  base, res, acc_d;
-  logic signed [63:0]  store, wdata;
+  logic signed [63:0]  store;
   logic                write, sub, by_one, is_product;
   logic                recip_bad, recip_neg;
 
@@ -358,12 +383,9 @@ module atmd_coefficient_engine (
     end
   end
 
-  // Scratch registers, not reset: the program writes each before reading it
+  // Scratch words are not reset: the program writes each before reading it
   // (tests/hls_coefficient_engine_test.cpp checks this on every run).
-  always_ff @(posedge clk_i) begin
-    if (running_q && !start_i && !cut && !stall && write && op != atmd_pkg::EngineOpHalt)
-      regs_q[dst - FirstScratch] <= wdata;
-  end
+  assign scr_we = running_q && !start_i && !cut && !stall && write && op != atmd_pkg::EngineOpHalt;
 
   // Results: scratch 0..15 hold them (hls: engine::kOut*).
   // The bits below each rounding's half are not needed (lint waived).
@@ -387,18 +409,42 @@ module atmd_coefficient_engine (
   assign busy_o       = running_q;
   assign cycles_o     = cycles_q;
   assign fe_o         = fe_q;
-  assign b0_o         = to_q2_38(regs_q[atmd_pkg::EngineOutB0]);
-  assign a1_o         = to_q2_38(regs_q[atmd_pkg::EngineOutA1]);
-  assign a2_o         = to_q2_38(regs_q[atmd_pkg::EngineOutA2]);
-  assign pole_o       = to_q1_47(regs_q[atmd_pkg::EngineOutPole]);
+  // The results, converted as their words are written (a result's last
+  // write is the run's; like the scratch, they hold until overwritten).
+  logic signed [39:0] b0_q, a1_q, a2_q;
+  logic signed [47:0] pole_q, gp_q, gv_q;
+  logic signed [63:0] gamma_q, alpha_q, beta_q;
+  logic               clamped_q, feasible_q;
+  always_ff @(posedge clk_i) begin
+    if (scr_we) begin
+      unique case (scr_waddr)
+        7'(atmd_pkg::EngineOutB0): b0_q <= to_q2_38(wdata);
+        7'(atmd_pkg::EngineOutA1): a1_q <= to_q2_38(wdata);
+        7'(atmd_pkg::EngineOutA2): a2_q <= to_q2_38(wdata);
+        7'(atmd_pkg::EngineOutPole): pole_q <= to_q1_47(wdata);
+        7'(atmd_pkg::EngineOutGamma): gamma_q <= wdata;
+        7'(atmd_pkg::EngineOutAlpha): alpha_q <= wdata;
+        7'(atmd_pkg::EngineOutBeta): beta_q <= wdata;
+        7'(atmd_pkg::EngineOutClamped): clamped_q <= $signed(wdata) > 64'sd0;
+        7'(atmd_pkg::EngineOutFeasible): feasible_q <= $signed(wdata) > 64'sd0;
+        7'(atmd_pkg::EngineOutGp): gp_q <= to_q8_40(wdata);
+        7'(atmd_pkg::EngineOutGv): gv_q <= to_q8_40(wdata);
+        default: ;
+      endcase
+    end
+  end
+  assign b0_o         = b0_q;
+  assign a1_o         = a1_q;
+  assign a2_o         = a2_q;
+  assign pole_o       = pole_q;
   assign gain_o       = to_q1_47(cfg_i[atmd_pkg::CfgTheta0Lsb +: 64]);
-  assign gamma_o      = regs_q[atmd_pkg::EngineOutGamma];
-  assign alpha_o      = regs_q[atmd_pkg::EngineOutAlpha];
-  assign beta_o       = regs_q[atmd_pkg::EngineOutBeta];
-  assign clamped_o    = $signed(regs_q[atmd_pkg::EngineOutClamped]) > 64'sd0;
-  assign feasible_o   = $signed(regs_q[atmd_pkg::EngineOutFeasible]) > 64'sd0;
-  assign gp_o         = to_q8_40(regs_q[atmd_pkg::EngineOutGp]);
-  assign gv_o         = to_q8_40(regs_q[atmd_pkg::EngineOutGv]);
+  assign gamma_o      = gamma_q;
+  assign alpha_o      = alpha_q;
+  assign beta_o       = beta_q;
+  assign clamped_o    = clamped_q;
+  assign feasible_o   = feasible_q;
+  assign gp_o         = gp_q;
+  assign gv_o         = gv_q;
   assign math_error_o = bad_q;
 
   // ---------------------------------------------------------------------------
@@ -428,23 +474,21 @@ module atmd_coefficient_engine (
   // The bank read ahead is the pc's: the operands read are the instruction's.
   `ATMD_ASSERT(EnginePcFollowsPrefetch, running_q |-> pc_q == $past(pc_n), clk_i, rst_ni)
 `ifdef ATMD_ASSERT_ON
-  // A scratch word changes only when its instruction retires: never on a
-  // stall (product or reciprocal in flight), a cut (budget spent), a
-  // restart or idle.
-  logic        asrt_held_q;
-  logic [6:0]  asrt_widx_q;
-  logic [63:0] asrt_wold_q, asrt_wnow;
-  always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) asrt_held_q <= 1'b0;
-    else asrt_held_q <= !running_q || start_i || stall || cut;
-  end
+  // A reference model of the scratch, written as the RAM is: every scratch
+  // operand an instruction uses (read a clock ahead, forwarded or not) is
+  // the word the program last wrote there.
+  logic [63:0] asrt_mem_q [Scratch];
+  logic [63:0] asrt_a, asrt_b;
   always_ff @(posedge clk_i) begin
-    asrt_widx_q <= dst - FirstScratch;
-    asrt_wold_q <= regs_q[dst - FirstScratch];
+    if (scr_we) asrt_mem_q[scr_waddr] <= wdata;
   end
-  assign asrt_wnow = regs_q[asrt_widx_q];  // (Verilator 5.006: no array select in a property)
-  `ATMD_ASSERT(EngineNoWriteWhenHeld,
-               (asrt_held_q && asrt_widx_q < 7'(Scratch)) |-> asrt_wnow == asrt_wold_q, clk_i, rst_ni)
+  assign asrt_a = asrt_mem_q[ia - FirstScratch];  // (Verilator 5.006: no array select in a property)
+  assign asrt_b = asrt_mem_q[ib - FirstScratch];
+  `ATMD_ASSERT(EngineScratchReadA, (running_q && ia >= FirstScratch) |-> a == asrt_a, clk_i, rst_ni)
+  `ATMD_ASSERT(EngineScratchReadB, (running_q && ib >= FirstScratch) |-> b == asrt_b, clk_i, rst_ni)
+  // A scratch word is written only when its instruction retires: never on a
+  // stall (product or reciprocal in flight), a cut (budget spent), a restart or idle.
+  `ATMD_ASSERT(EngineWriteOnRetire, scr_we |-> (running_q && !start_i && !cut && !stall), clk_i, rst_ni)
 `endif
 
 endmodule
