@@ -46,6 +46,7 @@ find_package(CLI11 CONFIG REQUIRED)
 
 add_subdirectory(golden_model)
 add_subdirectory(hls)
+add_subdirectory(host)
 add_subdirectory(app)
 if(ATMD_FUZZ)
   add_subdirectory(fuzz)

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // atmd rtl-generate: the RTL's generated sources and the README's register
 // table from their one source each (hls/coefficient_program.hpp,
-// hls/host/register_map.cpp). tests/rtl_sources_test.cpp requires the
+// host/register_map.cpp). tests/rtl_sources_test.cpp requires the
 // committed files to equal what this writes.
 #include <cstdio>
 #include <filesystem>

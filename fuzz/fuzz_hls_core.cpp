@@ -3,7 +3,7 @@
 // built from the fuzzer's bytes: segments of sine references and
 // accelerations (so the period meter locks and the control turns on),
 // random and railed ADC codes, flat or stuck inputs, resets, and configuration
-// writes, valid ones packed by hls/host/pack_config.hpp from randomized
+// writes, valid ones packed by host/pack_config.hpp from randomized
 // physical values and invalid ones with one register broken. Every period:
 //   - the DAC code stays within the configured current limit (and the 16-bit range),
 //   - the command stays within the limit, the ramp in [0, 1] and moves by at

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// libFuzzer target: the vector-file reader (hls/host/vector_format.hpp).
+// libFuzzer target: the vector-file reader (host/vector_format.hpp).
 // Every input is either accepted or refused with an InputError naming the
 // file; an accepted set is a fixed point of write-then-read, and replays
 // through the HLS model without an exception (mismatches are expected: the

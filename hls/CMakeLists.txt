@@ -17,14 +17,3 @@ target_link_libraries(atmd_hls PRIVATE atmd_warnings)
 # Loop labels name loops for HLS directives; unused by plain g++.
 # HLS pragmas are directives for the HLS tool; plain g++ ignores them.
 target_compile_options(atmd_hls PUBLIC -Wno-unused-label -Wno-unknown-pragmas)
-
-# Host side (C++20): register packing from the float configuration, and the
-# core behind the closed loop's controller port.
-add_library(atmd_hls_host STATIC host/pack_config.cpp
-                          host/float_compare.cpp host/word_length_study.cpp
-                          host/vector_format.cpp host/vector_scenarios.cpp
-                          host/register_map.cpp
-                          host/fast_path_program.cpp host/fast_path_machine.cpp
-                          host/config_bounds.cpp)
-target_include_directories(atmd_hls_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(atmd_hls_host PUBLIC atmd_hls atmd_golden PRIVATE atmd_warnings)

@@ -6,7 +6,7 @@
 // 24-bit code / 2^23); integrator outputs v' = v w0, x' = x w0^2 in the same
 // FS units (w0 = 2 pi 50 rad/s keeps them ~1 around 50 Hz); the command in DAC
 // full-scale units (code / 2^15). The host folds every physical constant into
-// these units when it writes the registers (hls/host/pack_config.cpp).
+// these units when it writes the registers (host/pack_config.cpp).
 //
 // Rounding: AP_RND (round half up: add half an LSB, truncate) wherever a wider
 // exact result is narrowed; overflow: AP_SAT everywhere a value can overflow,

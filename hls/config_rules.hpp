@@ -50,7 +50,7 @@ enum Field {
   kFieldCount
 };
 
-// The names of CoreConfig and the register map (hls/host/register_map.cpp).
+// The names of CoreConfig and the register map (host/register_map.cpp).
 const char* const kFieldNames[kFieldCount] = {"k2_n",
                                               "m2_n",
                                               "fa_hz",

@@ -2,7 +2,7 @@
 #pragma once
 // The core's configuration registers, in the core's own units (see
 // atmd_formats.hpp). The host computes them from physical values
-// (hls/host/pack_config.cpp); each field's comment gives that mapping, with
+// (host/pack_config.cpp); each field's comment gives that mapping, with
 //   w0 = 2 pi 50 rad/s,  A_fs = accel ADC full scale [m/s^2],
 //   F_fs = force at DAC full scale [N],  Cx = A_fs / (w0^2 F_fs).
 // A configuration is applied whole: the core copies it at a period boundary

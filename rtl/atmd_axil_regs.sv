@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // AXI4-Lite slave with the core's register map (rtl/generated/atmd_pkg.sv,
-// generated from hls/host/register_map.cpp): the shadow configuration, the
+// generated from host/register_map.cpp): the shadow configuration, the
 // CTRL command bits and the read-only status and trace registers.
 //
 // Each channel (AW, W, AR) enters through a skid buffer (atmd_axil_skid):

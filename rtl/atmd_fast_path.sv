@@ -3,8 +3,8 @@
 // hls/atmd_core.hpp: per channel lowpass -> integrator -> integrator, the
 // feedback law, the control window and the output stage, time-multiplexed
 // on one multiplier (atmd_mac) by a micro-op program in block RAM
-// (generated from hls/host/fast_path_program.cpp; the cycle-accurate model
-// hls/host/fast_path_machine.cpp is this module register for register).
+// (generated from host/fast_path_program.cpp; the cycle-accurate model
+// host/fast_path_machine.cpp is this module register for register).
 //
 //   start_i: a1_i, a2_i latched, x + 2 x1 + x2 formed per channel (26 b),
 //     relative/position/limit latched (a configuration write during the
@@ -79,7 +79,7 @@ module atmd_fast_path (
 
   `include "atmd_fast_path_uop.svh"
 
-  // Operand sources (hls/host/fast_path_program.hpp: ASrc, BSrc, Cap).
+  // Operand sources (host/fast_path_program.hpp: ASrc, BSrc, Cap).
   localparam logic [2:0] ARam = 3'd0, AOut = 3'd1, ASum0 = 3'd2, ASum1 = 3'd3, ARamp = 3'd4;
   localparam logic [3:0] BB0 = 4'd1, BA1 = 4'd2, BA2 = 4'd3, BPole = 4'd4, BGain = 4'd5,
                          BGp = 4'd6, BGv = 4'd7, BOne = 4'd8, BRel = 4'd9, BClamp = 4'd10;

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // The fast path's arithmetic pipeline: one 16 x 31 multiplier and a column
-// accumulator, bit-exact to the model in hls/host/fast_path_machine.cpp
+// accumulator, bit-exact to the model in host/fast_path_machine.cpp
 // (stages 3 to 6 there, stage 3 in two clocks). Products of 15-bit A limbs and 30-bit B limb
 // pairs arrive in ascending column order (weight 2^(15 c)); every adder is
 // the accumulator's width, so no carry chain is longer than 56 bits.
@@ -13,7 +13,7 @@
 //     fin:  fin_q <= acc_d
 //   v = {fin_q, slot[k-1..0]} (101 b), r_q = v >>> fs                stage 5
 //   out_o = sat(r_q, 48 or 56 b) (x 4 with lsh2), sign-extended to 64  stage 6
-// The program (hls/host/fast_path_program.cpp) guarantees that the
+// The program (host/fast_path_program.cpp) guarantees that the
 // accumulator never overflows (the model asserts it) and k <= 3.
 `default_nettype none
 
@@ -21,7 +21,7 @@ module atmd_mac (
   input  logic               clk_i,
   input  logic               rst_ni,
   // Stage 3: operands (b_i already negated for a subtracted product, zero
-  // without one: |b_i| < 2^30, hls/host/fast_path_machine.cpp checks it)
+  // without one: |b_i| < 2^30, host/fast_path_machine.cpp checks it)
   // and the micro-op's accumulate fields
   input  logic signed [15:0] a_i,
   input  logic signed [30:0] b_i,

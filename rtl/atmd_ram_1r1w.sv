@@ -4,7 +4,7 @@
 // form Yosys and the vendor tools infer as block RAM (iCE40 EBR, Xilinx
 // RAMB18 or distributed RAM). A read in the clock of a write to the same
 // address returns the old word; the fast path's program never does that
-// (hls/host/fast_path_program.cpp checks it), nor do the configuration's
+// (host/fast_path_program.cpp checks it), nor do the configuration's
 // users (atmd_axil_regs, atmd_config_store, atmd_coefficient_engine).
 `default_nettype none
 `include "atmd_assert.svh"

@@ -2,7 +2,7 @@
 #pragma once
 // The Verilated atmd_core driven as a host drives the real core: 40 MHz
 // clock, a strobe per control period, configuration over AXI4-Lite (shadow
-// words from hls/host/register_map.hpp, then COMMIT, or RESTART with LOAD),
+// words from host/register_map.hpp, then COMMIT, or RESTART with LOAD),
 // and every output and trace port read into a vector row after valid_o.
 //
 // Two pacings: `real` runs every period for its 800 clocks (a strobe every

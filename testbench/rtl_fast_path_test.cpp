@@ -164,7 +164,7 @@ namespace {
 // Random raw coefficients, limits and codes (every saturation: low-pass
 // output, integrators, differences, feedback sum, command, the current limit,
 // the DAC beyond full scale), restarts, the window decision anywhere: the
-// RTL against the cycle-accurate model (hls/host/fast_path_machine.cpp),
+// RTL against the cycle-accurate model (host/fast_path_machine.cpp),
 // which tests/fast_path_program_test.cpp holds to the structured HLS fast
 // path on the same kind of stimulus. Every output at every done_o, and
 // done_o in the same clock.

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// The fast path's micro-op program (hls/host/fast_path_program.cpp), run by
+// The fast path's micro-op program (host/fast_path_program.cpp), run by
 // the cycle-accurate model of the RTL machine (fast_path_machine.cpp),
 // against the structured HLS fast path it was written from (lowpass,
 // integrate, feedback_law, control_window, output_stage): every output and

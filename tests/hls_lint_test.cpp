@@ -2,9 +2,9 @@
 // The synthesizable sources obey the HLS coding rules (issue: HLS core): no
 // floating point, no heap, no exceptions, no recursion, no unbounded loops,
 // no standard containers; the C++14 compile of them is the atmd_hls target
-// itself (CXX_STANDARD 14, see hls/CMakeLists.txt). Host-side code
-// (hls/host/) and the fixed-point type's test-only conversions are excluded:
-// fixed_point.hpp confines double to construction and to_double().
+// itself (CXX_STANDARD 14, see hls/CMakeLists.txt). Host-side code lives in
+// host/, outside this walk; the fixed-point type's test-only conversions are
+// excluded: fixed_point.hpp confines double to construction and to_double().
 #include <gtest/gtest.h>
 
 #include <filesystem>

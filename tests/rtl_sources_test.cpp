@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // The committed generated sources equal what their one source generates:
 // the engine's ROM (hls/coefficient_program.hpp) and the register map
-// (hls/host/register_map.cpp) in rtl/generated/, and the README's register
+// (host/register_map.cpp) in rtl/generated/, and the README's register
 // table. Run `atmd rtl-generate` after changing either source.
 #include <gtest/gtest.h>
 
