@@ -175,8 +175,7 @@ int main(int argc, char** argv) {
       return run_rtl(common, rtl_action, rtl_which, rtl_periods, rtl_seed, rtl_real, rtl_fst,
                      rtl_sweep);
 #else
-      throw InputError(
-          "rtl: this atmd was built without the Verilator benches (ATMD_BUILD_RTL_BENCHES)");
+      throw InputError("rtl: this atmd was built without the Verilated core (ATMD_WITH_RTL=OFF)");
 #endif
     }
     if (vec->parsed()) return run_vectors(common, vec_action, vec_args, vec_seed, vec_periods);

@@ -18,9 +18,10 @@ ctest --preset release -j"$(nproc)"
 stage "release build and tests"
 
 # Sanitizers (UBSan fatal): the golden model, HLS model and tools built once more,
-# without the Verilator benches and fixed_point_test (over 10 min to compile instrumented;
-# the HLS tests and the fuzzers exercise the fixed-point type), and run without the
-# long acceptance runs (the "asan-unit" presets in CMakePresets.json say why).
+# without the Verilator benches, atmd's Verilated core (ATMD_WITH_RTL=OFF) and
+# fixed_point_test (over 10 min to compile instrumented; the HLS tests and the fuzzers
+# exercise the fixed-point type), and run without the long acceptance runs (the
+# "asan-unit" presets in CMakePresets.json say why).
 cmake --preset asan-unit
 cmake --build --preset asan-unit -j"$(nproc)"
 ctest --preset asan-unit -j"$(nproc)"

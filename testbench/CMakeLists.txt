@@ -1,15 +1,15 @@
 # SPDX-License-Identifier: Apache-2.0
-# Verilator benches: each RTL block against the HLS model, bit for bit.
-find_package(verilator REQUIRED HINTS $ENV{VERILATOR_ROOT} /usr/share/verilator)
+# Verilator benches: each RTL block against the HLS model, bit for bit, and
+# the whole core (rtl_sim/) against it. Verilator and the RTL source lists:
+# cmake/RtlSources.cmake.
+
+# The block benches Verilate their own block; rtl_sim/ lends them its
+# harness (verilator_harness.hpp) only.
+set(ATMD_HARNESS_INCLUDE ${CMAKE_SOURCE_DIR}/rtl_sim)
 
 add_executable(rtl_blocks_test rtl_blocks_test.cpp)
 target_link_libraries(rtl_blocks_test PRIVATE atmd_hls_host GTest::gtest_main)
-target_include_directories(rtl_blocks_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-# --assert -DATMD_ASSERT_ON: the RTL's invariants (rtl/atmd_assert.svh) are
-# checked in every bench; a failing one aborts the process (a failed test).
-set(ATMD_VERILATOR_ARGS -Wall -Wno-fatal --x-assign unique --x-initial unique
-    -I${CMAKE_SOURCE_DIR}/rtl --assert -DATMD_ASSERT_ON)
-set(ATMD_RECIPROCAL_RTL ${CMAKE_SOURCE_DIR}/rtl/atmd_wide_mul.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_reciprocal.sv)
+target_include_directories(rtl_blocks_test PRIVATE ${ATMD_HARNESS_INCLUDE})
 # The reciprocal has no multiplier of its own (its parent lends one): its
 # bench's top gives it one, as the period meter and the engine do.
 verilate(rtl_blocks_test SOURCES ${ATMD_RECIPROCAL_RTL} ${CMAKE_CURRENT_SOURCE_DIR}/atmd_reciprocal_bench.sv
@@ -26,12 +26,7 @@ gtest_discover_tests(rtl_blocks_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl)
 
 add_executable(rtl_fast_path_test rtl_fast_path_test.cpp)
 target_link_libraries(rtl_fast_path_test PRIVATE atmd_hls_host GTest::gtest_main)
-set(ATMD_RTL_INCLUDE -I${CMAKE_SOURCE_DIR}/rtl/generated ${CMAKE_SOURCE_DIR}/rtl/lint_waivers.vlt)
-# The generated package goes first: the modules after it name its constants.
-set(ATMD_PKG_RTL ${CMAKE_SOURCE_DIR}/rtl/generated/atmd_pkg.sv)
-set(ATMD_FAST_PATH_RTL
-    ${CMAKE_SOURCE_DIR}/rtl/atmd_ram_1r1w.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_mac.sv
-    ${CMAKE_SOURCE_DIR}/rtl/atmd_control_window.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_fast_path.sv)
+target_include_directories(rtl_fast_path_test PRIVATE ${ATMD_HARNESS_INCLUDE})
 verilate(rtl_fast_path_test SOURCES ${ATMD_FAST_PATH_RTL}
          TOP_MODULE atmd_fast_path PREFIX Vatmd_fast_path
          VERILATOR_ARGS ${ATMD_VERILATOR_ARGS} ${ATMD_RTL_INCLUDE})
@@ -39,6 +34,7 @@ gtest_discover_tests(rtl_fast_path_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS r
 
 add_executable(rtl_period_meter_test rtl_period_meter_test.cpp)
 target_link_libraries(rtl_period_meter_test PRIVATE atmd_hls_host GTest::gtest_main)
+target_include_directories(rtl_period_meter_test PRIVATE ${ATMD_HARNESS_INCLUDE})
 verilate(rtl_period_meter_test
          SOURCES ${ATMD_RECIPROCAL_RTL} ${CMAKE_SOURCE_DIR}/rtl/atmd_period_meter.sv
          TOP_MODULE atmd_period_meter PREFIX Vatmd_period_meter VERILATOR_ARGS ${ATMD_VERILATOR_ARGS})
@@ -46,6 +42,7 @@ gtest_discover_tests(rtl_period_meter_test DISCOVERY_TIMEOUT 60 PROPERTIES LABEL
 
 add_executable(rtl_coefficient_engine_test rtl_coefficient_engine_test.cpp)
 target_link_libraries(rtl_coefficient_engine_test PRIVATE atmd_hls_host GTest::gtest_main)
+target_include_directories(rtl_coefficient_engine_test PRIVATE ${ATMD_HARNESS_INCLUDE})
 verilate(rtl_coefficient_engine_test
          SOURCES ${ATMD_PKG_RTL} ${ATMD_RECIPROCAL_RTL} ${CMAKE_SOURCE_DIR}/rtl/atmd_ram_1r1w.sv
                  ${CMAKE_SOURCE_DIR}/rtl/atmd_coefficient_engine.sv
@@ -53,27 +50,7 @@ verilate(rtl_coefficient_engine_test
          VERILATOR_ARGS ${ATMD_VERILATOR_ARGS} ${ATMD_RTL_INCLUDE})
 gtest_discover_tests(rtl_coefficient_engine_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl TIMEOUT 900)
 
-# The whole core, Verilated once into a library shared by the regression
-# test, the atmd-rtl tool (regression, RTL in the loop, benchmark).
-set(ATMD_CORE_RTL
-    ${ATMD_PKG_RTL} ${ATMD_RECIPROCAL_RTL} ${CMAKE_SOURCE_DIR}/rtl/atmd_period_meter.sv
-    ${ATMD_FAST_PATH_RTL}
-    ${CMAKE_SOURCE_DIR}/rtl/atmd_coefficient_engine.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_config_store.sv
-    ${CMAKE_SOURCE_DIR}/rtl/atmd_axil_skid.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_axil_regs.sv
-    ${CMAKE_SOURCE_DIR}/rtl/atmd_reference_prefilter.sv
-    ${CMAKE_SOURCE_DIR}/rtl/atmd_sensor_monitor.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_reset_sync.sv
-    ${CMAKE_SOURCE_DIR}/rtl/atmd_core.sv)
-option(ATMD_RTL_COVERAGE "Verilate the core with line and toggle coverage (scripts/rtl_coverage.sh)" OFF)
-set(ATMD_CORE_COVERAGE)
-if(ATMD_RTL_COVERAGE)
-  set(ATMD_CORE_COVERAGE --coverage-line --coverage-toggle)
-endif()
-add_library(atmd_rtl_core STATIC rtl_core.cpp rtl_regression.cpp sim_vectors.cpp)
-target_link_libraries(atmd_rtl_core PUBLIC atmd_hls_host)
-target_include_directories(atmd_rtl_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-verilate(atmd_rtl_core SOURCES ${ATMD_CORE_RTL} TOP_MODULE atmd_core PREFIX Vatmd_core TRACE_FST
-         VERILATOR_ARGS ${ATMD_VERILATOR_ARGS} ${ATMD_RTL_INCLUDE} -O3 ${ATMD_CORE_COVERAGE})
-
+# The whole core: atmd_rtl_core (rtl_sim/).
 add_executable(rtl_core_vectors_test rtl_core_vectors_test.cpp)
 target_link_libraries(rtl_core_vectors_test PRIVATE atmd_rtl_core GTest::gtest_main)
 target_compile_definitions(rtl_core_vectors_test PRIVATE ATMD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -82,17 +59,6 @@ gtest_discover_tests(rtl_core_vectors_test DISCOVERY_TIMEOUT 60 PROPERTIES LABEL
 add_executable(rtl_config_bounds_test rtl_config_bounds_test.cpp)
 target_link_libraries(rtl_config_bounds_test PRIVATE atmd_rtl_core atmd_golden GTest::gtest_main)
 gtest_discover_tests(rtl_config_bounds_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl TIMEOUT 900)
-
-# The atmd CLI's RTL commands (regress, loop, bench, and the RTL part of the
-# demo) link the Verilated core; a build without the benches has none.
-add_library(atmd_rtl_commands STATIC ${CMAKE_SOURCE_DIR}/app/rtl/rtl_commands.cpp)
-target_link_libraries(atmd_rtl_commands PUBLIC atmd_rtl_core atmd_golden PRIVATE atmd_warnings)
-target_include_directories(atmd_rtl_commands PRIVATE ${CMAKE_SOURCE_DIR}/app)
-# verilated_types.h has an unused parameter; not ours to fix.
-target_compile_options(atmd_rtl_commands PRIVATE -Wno-unused-parameter)
-target_link_libraries(atmd PRIVATE atmd_rtl_commands)
-target_compile_definitions(atmd PRIVATE ATMD_WITH_RTL)
-target_compile_definitions(atmd_rtl_commands PRIVATE ATMD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 add_executable(rtl_axil_test rtl_axil_test.cpp)
 target_link_libraries(rtl_axil_test PRIVATE atmd_rtl_core atmd_golden GTest::gtest_main)
@@ -112,9 +78,10 @@ add_executable(rtl_fault_loop_test rtl_fault_loop_test.cpp)
 target_link_libraries(rtl_fault_loop_test PRIVATE atmd_rtl_core atmd_golden GTest::gtest_main)
 gtest_discover_tests(rtl_fault_loop_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl TIMEOUT 1800)
 
-# Icarus Verilog, the second simulator, on 51 000 periods of the same vectors.
+# Icarus Verilog, the second simulator, on 51 000 periods of the same vectors
+# (through atmd rtl icarus, so only when atmd has its rtl commands).
 find_program(IVERILOG iverilog)
-if(IVERILOG)
+if(IVERILOG AND ATMD_WITH_RTL)
   add_test(NAME RtlIcarus.SameVectorsPass
            COMMAND atmd rtl icarus --scenarios smoke,smoke-events,frequency-steps --periods 17000
                    --out ${CMAKE_CURRENT_BINARY_DIR}/icarus --no-progress)
@@ -140,8 +107,8 @@ if(YOSYS)
 endif()
 
 # The soak (scripts/soak.sh), not in CI: its own model, traced and -O3.
-add_executable(atmd-soak EXCLUDE_FROM_ALL soak_main.cpp rtl_core.cpp)
+add_executable(atmd-soak EXCLUDE_FROM_ALL soak_main.cpp ${CMAKE_SOURCE_DIR}/rtl_sim/rtl_core.cpp)
 target_link_libraries(atmd-soak PRIVATE atmd_hls_host atmd_golden Threads::Threads)
-target_include_directories(atmd-soak PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(atmd-soak PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${ATMD_HARNESS_INCLUDE})
 verilate(atmd-soak SOURCES ${ATMD_CORE_RTL} TOP_MODULE atmd_core PREFIX Vatmd_core TRACE_FST
          VERILATOR_ARGS ${ATMD_VERILATOR_ARGS} ${ATMD_RTL_INCLUDE} -O3)

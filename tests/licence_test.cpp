@@ -26,8 +26,8 @@ TEST(Licence, EverySourceFileHasAnSpdxIdentifier) {
   const fs::path root(ATMD_SOURCE_DIR);
   ASSERT_TRUE(fs::exists(root / "LICENSE"));
   int checked = 0;
-  for (const char* dir : {"app", "golden_model", "hls", "host", "rtl", "testbench", "tests",
-                          "scripts", "fuzz", "cmake"}) {
+  for (const char* dir : {"app", "golden_model", "hls", "host", "rtl", "rtl_sim", "testbench",
+                          "tests", "scripts", "fuzz", "cmake"}) {
     if (!fs::exists(root / dir)) continue;
     for (const auto& e : fs::recursive_directory_iterator(root / dir)) {
       if (!e.is_regular_file() || !is_source(e.path())) continue;

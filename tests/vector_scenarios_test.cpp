@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // The CI regression's scenarios reach what they are in the list for
-// (testbench/rtl_regression.cpp): the window's entry and full ramp, the
+// (rtl_sim/rtl_regression.cpp): the window's entry and full ramp, the
 // current limit, and the DAC code beyond full scale, in the HLS model's
 // expected columns that the RTL is compared against.
 #include "host/vector_scenarios.hpp"

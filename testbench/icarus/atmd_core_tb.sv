@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // Icarus Verilog bench for atmd_core: a second, independent simulator on the
-// same vectors as the Verilator regression (testbench/sim_vectors.hpp writes
+// same vectors as the Verilator regression (rtl_sim/sim_vectors.hpp writes
 // them from a vector set). Every output and trace port is compared every
 // period; the first mismatch stops the run with its period and signal.
 //   iverilog -g2012 -I rtl/generated -o tb rtl/generated/atmd_pkg.sv rtl/*.sv testbench/icarus/atmd_core_tb.sv

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
-// Shared by the Verilator benches: raw-bit conversions between the HLS
-// model's fixed-point values and a Verilated model's ports, and the clock and
-// reset sequences every block uses.
+// Shared by RtlCore and the block benches (testbench/): raw-bit conversions
+// between the HLS model's fixed-point values and a Verilated model's ports,
+// and the clock and reset sequences every block uses.
 #include <cstdint>
 
 #include "fixed/ap_types.hpp"

@@ -54,7 +54,7 @@ class RtlCore {
   // Bus responses the protocol checker has seen (it runs on every clock).
   [[nodiscard]] long axi_transfers() const { return checker_.transfers(); }
   Vatmd_core& model() { return *m_; }
-  // Background bus traffic (testbench/axil_agent.hpp) on every clock, set
+  // Background bus traffic (rtl_sim/axil_agent.hpp) on every clock, set
   // aside (drained, then paused) while the harness makes its own transfers;
   // nullptr detaches. The harness's shadow writes make the agent forget the
   // shadow.
