@@ -13,6 +13,8 @@ endif()
 option(ATMD_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ATMD_BUILD_TESTS "Build the unit tests" ON)
 option(ATMD_BUILD_RTL_BENCHES "Build the Verilator benches (testbench/) with the tests" ON)
+option(ATMD_WITH_RTL "The atmd CLI includes the Verilated core and its rtl commands" ON)
+option(ATMD_RTL_COVERAGE "Verilate the core with line and toggle coverage (scripts/rtl_coverage.sh)" OFF)
 option(ATMD_FIXED_POINT_TEST "Build tests/fixed_point_test.cpp (the longest compile by far)" ON)
 option(ATMD_FUZZ "Build the libFuzzer targets in fuzz/ (clang; see scripts/fuzz.sh)" OFF)
 
@@ -46,6 +48,13 @@ find_package(CLI11 CONFIG REQUIRED)
 
 add_subdirectory(golden_model)
 add_subdirectory(hls)
+add_subdirectory(host)
+# The Verilated core (rtl_sim/) serves atmd's rtl commands and the benches,
+# whichever of them this build has.
+if(ATMD_WITH_RTL OR (ATMD_BUILD_TESTS AND ATMD_BUILD_RTL_BENCHES))
+  include(cmake/RtlSources.cmake)
+  add_subdirectory(rtl_sim)
+endif()
 add_subdirectory(app)
 if(ATMD_FUZZ)
   add_subdirectory(fuzz)

@@ -2,7 +2,7 @@
 #pragma once
 // The Verilated atmd_core driven as a host drives the real core: 40 MHz
 // clock, a strobe per control period, configuration over AXI4-Lite (shadow
-// words from hls/host/register_map.hpp, then COMMIT, or RESTART with LOAD),
+// words from host/register_map.hpp, then COMMIT, or RESTART with LOAD),
 // and every output and trace port read into a vector row after valid_o.
 //
 // Two pacings: `real` runs every period for its 800 clocks (a strobe every
@@ -54,7 +54,7 @@ class RtlCore {
   // Bus responses the protocol checker has seen (it runs on every clock).
   [[nodiscard]] long axi_transfers() const { return checker_.transfers(); }
   Vatmd_core& model() { return *m_; }
-  // Background bus traffic (testbench/axil_agent.hpp) on every clock, set
+  // Background bus traffic (rtl_sim/axil_agent.hpp) on every clock, set
   // aside (drained, then paused) while the harness makes its own transfers;
   // nullptr detaches. The harness's shadow writes make the agent forget the
   // shadow.
