@@ -11,11 +11,13 @@ set(ATMD_RTL_INCLUDE -I${CMAKE_SOURCE_DIR}/rtl/generated ${CMAKE_SOURCE_DIR}/rtl
 # The generated package goes first: the modules after it name its constants.
 set(ATMD_PKG_RTL ${CMAKE_SOURCE_DIR}/rtl/generated/atmd_pkg.sv)
 set(ATMD_RECIPROCAL_RTL ${CMAKE_SOURCE_DIR}/rtl/atmd_wide_mul.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_reciprocal.sv)
+# The slow path's shared multiplier and reciprocal (period meter, coefficient engine).
+set(ATMD_WIDE_UNIT_RTL ${ATMD_RECIPROCAL_RTL} ${CMAKE_SOURCE_DIR}/rtl/atmd_wide_unit.sv)
 set(ATMD_FAST_PATH_RTL
     ${CMAKE_SOURCE_DIR}/rtl/atmd_ram_1r1w.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_mac.sv
     ${CMAKE_SOURCE_DIR}/rtl/atmd_control_window.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_fast_path.sv)
 set(ATMD_CORE_RTL
-    ${ATMD_PKG_RTL} ${ATMD_RECIPROCAL_RTL} ${CMAKE_SOURCE_DIR}/rtl/atmd_period_meter.sv
+    ${ATMD_PKG_RTL} ${ATMD_WIDE_UNIT_RTL} ${CMAKE_SOURCE_DIR}/rtl/atmd_period_meter.sv
     ${ATMD_FAST_PATH_RTL}
     ${CMAKE_SOURCE_DIR}/rtl/atmd_coefficient_engine.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_config_store.sv
     ${CMAKE_SOURCE_DIR}/rtl/atmd_axil_skid.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_axil_regs.sv

@@ -19,13 +19,13 @@
 //   the next pc's operands. A configuration pass (atmd_config_store) writes
 //   the staged bank word by word; cfg_swap_i, with a start, makes it the
 //   bank in force.
-//   A * B + bias (atmd_wide_mul, signed, 128 b exact; 6 clocks, the engine
-//     stalled): the bias rounds half up at the bit each result keeps
+//   A * B + bias (atmd_wide_unit's multiplier, signed, 128 b exact; 6 clocks,
+//     the engine stalled): the bias rounds half up at the bit each result keeps
 //   p1 = sat64(prod >>> 44)  (or p1 = the other operand, for a product by one)
 //   base +- x (72 b, one adder): write p = neg ? sat(-p1) : p1 | acc op |
 //     store sat(acc +- p)
-//   1/A (atmd_reciprocal over RecipClocks clocks, the engine stalled; 64 b
-//   Q20.44), quantize A * B to Q2.38 or Q1.47,
+//   1/A (atmd_wide_unit's reciprocal over RecipClocks clocks, the engine
+//   stalled; 64 b Q20.44), quantize A * B to Q2.38 or Q1.47,
 //   compare A, B or a configuration bit -> pc
 // start_i (re)starts a run with fe_i; the results hold until the next start.
 `default_nettype none
@@ -42,6 +42,21 @@ module atmd_coefficient_engine (
   input  logic [6:0]                cfg_word_i,
   input  logic [31:0]               cfg_wdata_i,
   input  logic                      cfg_swap_i, // with start_i: the staged bank in force
+  // The shared multiplier and reciprocal (atmd_wide_unit). hold_i: lent to
+  // the period meter; the engine stands still (its clock count too), and
+  // it is lent only between operations (op_wait_o low).
+  input  logic                      hold_i,
+  output logic                      op_wait_o,  // an operation started, not yet done
+  output logic                      unit_start_o,
+  output logic                      unit_recip_o,
+  output logic signed [63:0]        unit_a_o,
+  output logic signed [63:0]        unit_b_o,
+  output logic signed [63:0]        unit_bias_o,
+  output logic        [5:0]         unit_f_o,   // Q20.44: 44
+  input  logic                      unit_done_i,
+  input  logic              [127:0] unit_p_i,
+  input  logic signed [63:0]        unit_y_i,
+  input  logic                      unit_bad_i,
   output logic                      busy_o,
   output logic        [15:0]        cycles_o,   // clocks the last run took
   // Results, in the formats of the fast path and the trace
@@ -132,7 +147,7 @@ module atmd_coefficient_engine (
   logic [31:0] a_lo, a_hi, b_lo, b_hi;
   always_comb begin
     if (start_i) pc_n = '0;
-    else if (running_q && !cut && !stall) pc_n = take ? target : pc_q + 9'd1;
+    else if (running_q && !cut && !stall && !hold_i) pc_n = take ? target : pc_q + 9'd1;
     else pc_n = pc_q;
     instr_n = engine_rom(pc_n);  // the one ROM read: registered into instr_q
     ia_n = 5'(instr_n[21:15] - (FirstInput + 7'd1));
@@ -222,47 +237,39 @@ module atmd_coefficient_engine (
   assign is_product = (op == atmd_pkg::EngineOpMul && !by_one) || op == atmd_pkg::EngineOpQuant;
 
   // Reciprocals and products: started at the instruction's first clock, the
-  // engine stalled until their done (wait_q: started, not yet done).
-  logic is_recip, rec_start, rec_done, mul_start, stall, cut;
+  // engine stalled until their done (wait_q: started, not yet done). The
+  // unit's done belongs to the operation started last, which while the
+  // engine waits is its own (the unit is lent only between operations).
+  logic is_recip, rec_start, rec_done, mul_start, mul_done, stall, cut;
   logic [15:0] cost;
+  /* verilator lint_off UNUSEDSIGNAL */
+  logic [127:0] mul_p;  // the bits below the lowest rounding (bit 41) are not needed
+  /* verilator lint_on UNUSEDSIGNAL */
   assign is_recip = op == atmd_pkg::EngineOpRecip || op == atmd_pkg::EngineOpRecipSigned;
-  assign rec_start = running_q && is_recip && !wait_q && !start_i && !cut;
-  assign mul_start = running_q && is_product && !wait_q && !start_i && !cut;
+  assign rec_start = running_q && is_recip && !wait_q && !start_i && !cut && !hold_i;
+  assign mul_start = running_q && is_product && !wait_q && !start_i && !cut && !hold_i;
+  assign rec_done = unit_done_i && wait_q;
+  assign mul_done = unit_done_i && wait_q;
+  assign recip_y = unit_y_i;
+  assign recip_bad = unit_bad_i;
+  assign mul_p = unit_p_i;
   assign stall = (is_recip && !rec_done) || (is_product && !mul_done);
-  // The reciprocal's Newton products run on the engine's multiplier: the
-  // engine waits while it runs, so the two never want it at once.
-  logic         rec_mul_start;
-  logic [63:0]  rec_mul_a, rec_mul_b;
-  logic [127:0] mul_p;
-  logic         mul_done;
-  /* verilator lint_off PINCONNECTEMPTY */
-  atmd_reciprocal u_reciprocal (
-    .clk_i, .rst_ni, .clear_i(start_i), .start_i(rec_start), .x_i(recip_x), .f_i(6'd44),
-    .busy_o(), .done_o(rec_done), .y_o(recip_y), .bad_o(recip_bad),
-    .mul_start_o(rec_mul_start), .mul_a_o(rec_mul_a), .mul_b_o(rec_mul_b),
-    .mul_done_i(mul_done), .mul_p_i(mul_p)
-  );
-  /* verilator lint_on PINCONNECTEMPTY */
 
   // The product A * B + bias, exact (|A B| <= 2^126). The bias rounds half up
   // where the result is taken: 2^43 for Q20.44 (bits 44 up), 2^49 for the
   // low-pass coefficient's Q2.38 (bits 50 up), 2^40 for the pole's first
-  // rounding to Q8.40 (bits 41 up). While a reciprocal runs, its products
-  // (unbiased, operands below 2^63) take the multiplier.
-  logic [63:0]  mul_bias, mul_a, mul_b;
+  // rounding to Q8.40 (bits 41 up). A reciprocal (of recip_x, Q20.44) runs
+  // its own products, unbiased.
   always_comb begin
-    if (is_recip) mul_bias = '0;
-    else if (op == atmd_pkg::EngineOpQuant) mul_bias = (mode == 3'd0) ? 64'd1 << 49 : 64'd1 << 40;
-    else mul_bias = 64'd1 << 43;
-    mul_a = is_recip ? rec_mul_a : a;
-    mul_b = is_recip ? rec_mul_b : b;
+    if (op == atmd_pkg::EngineOpQuant) unit_bias_o = (mode == 3'd0) ? 64'sd1 <<< 49 : 64'sd1 <<< 40;
+    else unit_bias_o = 64'sd1 <<< 43;
+    unit_a_o = is_recip ? recip_x : a;
+    unit_b_o = b;
   end
-  /* verilator lint_off PINCONNECTEMPTY */
-  atmd_wide_mul #(.W(64), .Signed(1'b1)) u_mul (
-    .clk_i, .rst_ni, .clear_i(start_i), .start_i(mul_start || rec_mul_start), .a_i(mul_a),
-    .b_i(mul_b), .bias_i(mul_bias), .busy_o(), .done_o(mul_done), .p_o(mul_p)
-  );
-  /* verilator lint_on PINCONNECTEMPTY */
+  assign unit_start_o = mul_start || rec_start;
+  assign unit_recip_o = is_recip;
+  assign unit_f_o = 6'd44;
+  assign op_wait_o = wait_q;
 
   // The rounded products (bits below each rounding are not needed).
   /* verilator lint_off UNUSEDSIGNAL */
@@ -363,6 +370,8 @@ module atmd_coefficient_engine (
       acc_q <= '0;
       fe_q <= fe_i;
       bad_q <= 1'b0;
+    end else if (hold_i) begin
+      // lent to the meter: everything stands still
     end else if (running_q && cut) begin
       running_q <= 1'b0;
       cycles_q <= cycle_q;
@@ -385,7 +394,8 @@ module atmd_coefficient_engine (
 
   // Scratch words are not reset: the program writes each before reading it
   // (tests/hls_coefficient_engine_test.cpp checks this on every run).
-  assign scr_we = running_q && !start_i && !cut && !stall && write && op != atmd_pkg::EngineOpHalt;
+  assign scr_we = running_q && !start_i && !hold_i && !cut && !stall && write &&
+                  op != atmd_pkg::EngineOpHalt;
 
   // Results: scratch 0..15 hold them (hls: engine::kOut*).
   // The bits below each rounding's half are not needed (lint waived).
@@ -461,12 +471,11 @@ module atmd_coefficient_engine (
   // The MaxCycles budget (CoefficientLatency periods of 750 clocks) is what lets a set land in time.
   `ATMD_ASSERT(EngineCyclesInBudget, cycle_q <= 16'(MaxCycles) && cycles_q <= 16'(MaxCycles),
                clk_i, rst_ni)
-  // One reciprocal at a time: a start on a busy unit would abandon the one in flight.
-  `ATMD_ASSERT(EngineRecipStartIdle, rec_start |-> !u_reciprocal.busy_o, clk_i, rst_ni)
-  // The shared multiplier: a product issued only when it is idle (a restart
-  // would drop the one in flight), by the engine or its reciprocal, not both.
-  `ATMD_ASSERT(EngineMulIssueIdle, (mul_start || rec_mul_start) |-> !u_mul.busy_o, clk_i, rst_ni)
-  `ATMD_ASSERT(EngineMulOneUser, !(mul_start && rec_mul_start), clk_i, rst_ni)
+  // The shared unit: an operation started only when none is in flight, and
+  // never while it is lent; the engine is lent only between operations.
+  `ATMD_ASSERT(EngineUnitStartIdle, unit_start_o |-> !wait_q, clk_i, rst_ni)
+  `ATMD_ASSERT(EngineUnitNotWhileHeld, unit_start_o |-> !hold_i, clk_i, rst_ni)
+  `ATMD_ASSERT(EngineHeldBetweenOps, hold_i |-> (!wait_q || start_i), clk_i, rst_ni)
   // The banks: a swap only with a start (a run reads one bank throughout),
   // and never in the clock of a staged write (it would land in the bank in force).
   `ATMD_ASSERT(EngineSwapWithStart, cfg_swap_i |-> start_i, clk_i, rst_ni)
@@ -488,7 +497,8 @@ module atmd_coefficient_engine (
   `ATMD_ASSERT(EngineScratchReadB, (running_q && ib >= FirstScratch) |-> b == asrt_b, clk_i, rst_ni)
   // A scratch word is written only when its instruction retires: never on a
   // stall (product or reciprocal in flight), a cut (budget spent), a restart or idle.
-  `ATMD_ASSERT(EngineWriteOnRetire, scr_we |-> (running_q && !start_i && !cut && !stall), clk_i, rst_ni)
+  `ATMD_ASSERT(EngineWriteOnRetire, scr_we |-> (running_q && !start_i && !hold_i && !cut && !stall),
+               clk_i, rst_ni)
 `endif
 
 endmodule

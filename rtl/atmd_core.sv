@@ -25,11 +25,14 @@
 // swapped and atmd_fast_path starts (its program runs on one multiplier).
 // The sensor monitor, the meter's sample step and the window decision
 // follow a clock later (the update); a crossing's divisions then run on the
-// meter's own sequential multiplier (about 125 clocks). Every register-to-
+// slow path's multiplier and reciprocal (atmd_wide_unit), which the engine
+// lends the meter at its next operation boundary (about 120 clocks, after at
+// most 48 of the engine's; the engine held). Every register-to-
 // register path is one clock: no multicycle path. valid_o rises 171 clocks
 // after the clock edge that samples strobe_i (the fast path's 170 and the
 // output register). Strobes must be at least 750 clocks apart (the engine's
-// 9000-clock budget over twelve periods); 800 at 40 MHz and 50 kHz.
+// 9000-clock budget over twelve periods, its holds for the meter included);
+// 800 at 40 MHz and 50 kHz.
 `default_nettype none
 `include "atmd_regmap_defines.svh"
 `include "atmd_assert.svh"
@@ -246,6 +249,17 @@ module atmd_core #(
     .shift_i(cfg[atmd_pkg::CfgRefPrefilterShiftLsb +: 4]), .ref_o(ref_filtered)
   );
 
+  // The shared unit's ports (atmd_wide_unit, below)
+  logic               mtr_req, mtr_grant, mtr_start, mtr_recip;
+  logic signed [63:0] mtr_a, mtr_b, mtr_bias;
+  logic         [5:0] mtr_f;
+  logic               eng_unit_start, eng_unit_recip, eng_op_wait;
+  logic signed [63:0] eng_unit_a, eng_unit_b, eng_unit_bias;
+  logic         [5:0] eng_unit_f;
+  logic               unit_done, unit_bad, unit_clear;
+  logic       [127:0] unit_p;
+  logic signed [63:0] unit_y;
+
   atmd_period_meter u_period_meter (
     .clk_i, .rst_ni(rst_n), .clear_i(restart), .strobe_i(update), .ref_i(ref_filtered),
     .hysteresis_i(cfg[atmd_pkg::CfgRefHysteresisLsb +: 24]),
@@ -254,7 +268,11 @@ module atmd_core #(
     .period_min_i(cfg[atmd_pkg::CfgPeriodMinLsb +: 48]), .period_max_i(cfg[atmd_pkg::CfgPeriodMaxLsb +: 48]),
     .fs_i(cfg[atmd_pkg::CfgFsHzLsb +: 64]), .busy_o(meter_busy),
     .fe_o(meter_fe), .period_o(meter_period), .valid_o(meter_valid), .ref_lost_o(meter_lost),
-    .updated_o(meter_updated), .math_error_o(meter_math)
+    .updated_o(meter_updated), .math_error_o(meter_math),
+    .unit_req_o(mtr_req), .unit_grant_i(mtr_grant), .unit_start_o(mtr_start),
+    .unit_recip_o(mtr_recip), .unit_a_o(mtr_a), .unit_b_o(mtr_b), .unit_bias_o(mtr_bias),
+    .unit_f_o(mtr_f), .unit_done_i(unit_done), .unit_p_i(unit_p), .unit_y_i(unit_y),
+    .unit_bad_i(unit_bad)
   );
 
   // ---------------------------------------------------------------------------
@@ -271,13 +289,39 @@ module atmd_core #(
   atmd_coefficient_engine u_engine (
     .clk_i, .rst_ni(rst_n), .start_i(eng_start), .fe_i(eng_fe_in), .cfg_i(cfg),
     .cfg_we_i(eng_cfg_we), .cfg_word_i(eng_cfg_word), .cfg_wdata_i(eng_cfg_wdata),
-    .cfg_swap_i(cfg_apply),
+    .cfg_swap_i(cfg_apply), .hold_i(mtr_grant), .op_wait_o(eng_op_wait),
+    .unit_start_o(eng_unit_start), .unit_recip_o(eng_unit_recip), .unit_a_o(eng_unit_a),
+    .unit_b_o(eng_unit_b), .unit_bias_o(eng_unit_bias), .unit_f_o(eng_unit_f),
+    .unit_done_i(unit_done), .unit_p_i(unit_p), .unit_y_i(unit_y), .unit_bad_i(unit_bad),
     .busy_o(eng_busy), .cycles_o(engine_cycles),
     .fe_o(eng_fe), .b0_o(eng_b0), .a1_o(eng_a1), .a2_o(eng_a2), .pole_o(eng_pole),
     .gain_o(eng_gain), .gp_o(eng_gp), .gv_o(eng_gv), .gamma_o(eng_gamma), .alpha_o(eng_alpha),
     .beta_o(eng_beta), .clamped_o(eng_clamped), .feasible_o(eng_feasible),
     .math_error_o(eng_math)
   );
+
+  // ---------------------------------------------------------------------------
+  // The slow path's multiplier and reciprocal, shared
+  // ---------------------------------------------------------------------------
+  // The meter borrows it for a crossing's arithmetic (about 125 clocks), from
+  // the engine's next operation boundary (at most a reciprocal, 48 clocks, in
+  // flight) until it is done; the engine is held meanwhile, its clock count
+  // with it, so its run and its cycles_o are the HLS model's. Its wall time
+  // grows by the meter's: at most 6 crossings (2 samples apart) x 125 clocks
+  // in a set's twelve periods, within the 9000-clock budget beside the
+  // program's 8 231.
+  assign mtr_grant = mtr_req && !eng_op_wait;
+  // A restart abandons either user's operation; an engine start its own.
+  assign unit_clear = restart || (eng_start && !mtr_grant);
+  /* verilator lint_off PINCONNECTEMPTY */
+  atmd_wide_unit u_wide_unit (
+    .clk_i, .rst_ni(rst_n), .clear_i(unit_clear), .start_i(mtr_grant ? mtr_start : eng_unit_start),
+    .recip_i(mtr_grant ? mtr_recip : eng_unit_recip), .a_i(mtr_grant ? mtr_a : eng_unit_a),
+    .b_i(mtr_grant ? mtr_b : eng_unit_b), .bias_i(mtr_grant ? mtr_bias : eng_unit_bias),
+    .f_i(mtr_grant ? mtr_f : eng_unit_f), .busy_o(), .done_o(unit_done), .p_o(unit_p),
+    .y_o(unit_y), .bad_o(unit_bad)
+  );
+  /* verilator lint_on PINCONNECTEMPTY */
 
   // The set in force: loaded from the engine at a swap (a sample).
   logic signed [39:0] act_fe_q, act_b0_q, act_a1_q, act_a2_q;

@@ -1,16 +1,17 @@
 // SPDX-License-Identifier: Apache-2.0
 // Period measurement of the excitation reference, bit-exact to
 // hls/period_meter.hpp. A sample's step (strobe_i) is a few compares; a
-// crossing's arithmetic then runs over the following clocks on one
-// atmd_reciprocal and one atmd_wide_mul (which the reciprocal borrows for its
-// Newton products), and its results (the outputs) are
-// in place well before the next strobe: the core acts on them one period
-// late, as the HLS core does (period_meter_estimate before period_meter).
+// crossing's arithmetic then runs over the following clocks on the slow
+// path's shared multiplier and reciprocal (atmd_wide_unit, the unit_* port:
+// requested by unit_req_o, used once unit_grant_i), and its results (the
+// outputs) are in place well before the next strobe: the core acts on them
+// one period late, as the HLS core does (period_meter_estimate before
+// period_meter).
 //
 //   strobe_i: ref_i (Q1.23) --hysteresis arm--> rising crossing prev < 0 <= ref
 //   on a crossing, over about Clocks (~125) clocks:
 //     d = ref - prev (Q26.38) -> reciprocal -> inv
-//     offset = sat48(round(-ref * inv, 32 b))            Q16.32 in (-1, 0]
+//     offset = sat48(round(inv * -ref, 32 b))            Q16.32 in (-1, 0]
 //     period = since + offset - offset_last              Q16.32 samples
 //     ring of the last N periods (N = 1..8), sum (Q20.32, exact)
 //     mean = sat48(round(sum * round(2^44 / N), 32 b))   Q16.32
@@ -38,7 +39,23 @@ module atmd_period_meter (
   output logic               valid_o,
   output logic               ref_lost_o,
   output logic               updated_o,       // a new estimate since the last strobe
-  output logic               math_error_o
+  output logic               math_error_o,
+  // The shared unit (atmd_wide_unit): requested from a crossing to the end
+  // of its arithmetic, operations started only while granted.
+  output logic               unit_req_o,
+  input  logic               unit_grant_i,
+  output logic               unit_start_o,
+  output logic               unit_recip_o,
+  output logic signed [63:0] unit_a_o,
+  output logic signed [63:0] unit_b_o,
+  output logic signed [63:0] unit_bias_o,
+  output logic        [5:0]  unit_f_o,
+  input  logic               unit_done_i,
+  /* verilator lint_off UNUSEDSIGNAL */
+  input  logic       [127:0] unit_p_i,  // bits below the lowest rounding (29) not needed
+  /* verilator lint_on UNUSEDSIGNAL */
+  input  logic signed [63:0] unit_y_i,
+  input  logic               unit_bad_i
 );
 
   localparam logic [3:0] Idle = 4'd0, RecipD = 4'd1, WaitD = 4'd2, MulOffset = 4'd3,
@@ -68,116 +85,83 @@ module atmd_period_meter (
   logic               bad_q;          // the crossing's reciprocal saturated
   logic signed [47:0] offset_q;
   logic signed [51:0] sum_q;
-  logic               neg_q;          // sign of the product in flight
   // The configuration the crossing's arithmetic uses, as at its strobe (a
   // COMMIT applied at that strobe must not reach the arithmetic after it)
   logic signed [47:0] period_min_q, period_max_q;
   logic signed [63:0] fs_q;
 
   // ---------------------------------------------------------------------------
-  // The shared reciprocal and product
+  // The crossing's operations on the shared unit
   // ---------------------------------------------------------------------------
-  logic               rec_start, rec_done, rec_bad;
-  logic signed [63:0] rec_x, rec_y;
-  logic        [5:0]  rec_f;
-  // The reciprocal's Newton products run on the meter's multiplier: the
-  // crossing's steps are sequential, so the two never want it at once.
-  logic         rec_mul_start, rec_active;
-  logic [63:0]  rec_mul_a, rec_mul_b;
-  /* verilator lint_off PINCONNECTEMPTY */
-  atmd_reciprocal u_reciprocal (
-    .clk_i, .rst_ni, .clear_i, .start_i(rec_start), .x_i(rec_x), .f_i(rec_f), .busy_o(rec_active),
-    .done_o(rec_done), .y_o(rec_y), .bad_o(rec_bad),
-    .mul_start_o(rec_mul_start), .mul_a_o(rec_mul_a), .mul_b_o(rec_mul_b),
-    .mul_done_i(mul_done), .mul_p_i(mul_p)
-  );
-  /* verilator lint_on PINCONNECTEMPTY */
-  assign rec_start = state_q == RecipD || state_q == RecipP;
-  // The mean Q16.32 -> Q20.44, exact
-  assign rec_x = (state_q == RecipD) ? d_q : {{4{period_avg_q[47]}}, period_avg_q, 12'd0};
-  assign rec_f = (state_q == RecipD) ? 6'd38 : 6'd44;
-
-  logic         mul_start, mul_done;
-  logic [63:0]  mul_a, mul_b, own_a, own_b;
-  logic [127:0] mul_p;
-  logic [3:0]   n_avg;
-  logic [63:0]  inv_n;
-  assign mul_a = rec_active ? rec_mul_a : own_a;
-  assign mul_b = rec_active ? rec_mul_b : own_b;
-  /* verilator lint_off PINCONNECTEMPTY */
-  atmd_wide_mul #(.W(64)) u_mul (
-    .clk_i, .rst_ni, .clear_i, .start_i(mul_start || rec_mul_start), .a_i(mul_a), .b_i(mul_b),
-    .bias_i('0), .busy_o(), .done_o(mul_done), .p_o(mul_p)
-  );
-  /* verilator lint_on PINCONNECTEMPTY */
-
-  // Signed products as magnitudes (exact; 2^63 fits 64 unsigned bits).
-  function automatic logic [63:0] mag64(input logic signed [63:0] x);
-    mag64 = x[63] ? -x : x;
-  endfunction
-
-  logic signed [63:0] sum_w;
-  assign sum_w = {{12{sum_q[51]}}, sum_q};
-  assign mul_start = state_q == MulOffset || state_q == MulMean || state_q == MulFe;
+  // Each product is signed and carries its rounding as a bias: 2^(d-1) makes
+  // p >>> d the product rounded half up at bit d.
+  //   offset: inv * -ref + 2^28, >>> 29   (inv < 2^63, 0 <= ref < 2^23)
+  //   mean:   sum * round(2^44 / N) + 2^43, >>> 44   (|sum| < 2^51)
+  //   fe:     fs * inv_p + 2^55, >>> 56   (|fs| < 2^63, inv_p < 2^63)
+  logic       op_state, grant_start;
+  logic [3:0] n_avg;
+  logic [63:0] inv_n;
+  assign op_state = state_q == RecipD || state_q == RecipP || state_q == MulOffset ||
+                    state_q == MulMean || state_q == MulFe;
+  assign grant_start = op_state && unit_grant_i;
+  assign unit_req_o = state_q != Idle;
+  assign unit_start_o = grant_start;
+  assign unit_recip_o = state_q == RecipD || state_q == RecipP;
+  assign unit_f_o = (state_q == RecipD) ? 6'd38 : 6'd44;
   always_comb begin
-    case (state_q)
-      MulOffset: begin  // ref >= 0 at a crossing, inv > 0 (max when saturated)
-        own_a = rec_y;
-        own_b = {{40{1'b0}}, r_q};
+    unique case (state_q)
+      RecipD: begin
+        unit_a_o = d_q;
+        unit_b_o = '0;
+        unit_bias_o = '0;
+      end
+      RecipP: begin  // the mean Q16.32 -> Q20.44, exact
+        unit_a_o = {{4{period_avg_q[47]}}, period_avg_q, 12'd0};
+        unit_b_o = '0;
+        unit_bias_o = '0;
+      end
+      MulOffset: begin
+        unit_a_o = unit_y_i;
+        unit_b_o = -{{40{1'b0}}, r_q};
+        unit_bias_o = 64'sd1 <<< 28;
       end
       MulMean: begin
-        own_a = mag64(sum_w);
-        own_b = inv_n;
+        unit_a_o = {{12{sum_q[51]}}, sum_q};
+        unit_b_o = inv_n;
+        unit_bias_o = 64'sd1 <<< 43;
       end
-      default: begin  // MulFe: inv_p >= 0
-        own_a = mag64(fs_q);
-        own_b = rec_y;
+      default: begin  // MulFe (and idle: no start)
+        unit_a_o = fs_q;
+        unit_b_o = unit_y_i;
+        unit_bias_o = 64'sd1 <<< 55;
       end
     endcase
   end
 
   // ---------------------------------------------------------------------------
-  // Roundings of the exact products
+  // Roundings of the exact products, saturated: a check that the bits above
+  // the result agree (no 128-bit comparator)
   // ---------------------------------------------------------------------------
-  // Each at the width its product can reach (p = mul_p, the magnitude; s
-  // its sign): floor(s p / 2^k) is p >> k, or -(p >> k) less one when a bit
-  // below k is set, and rounding half up at bit d is
-  // (floor(s p / 2^(d-1)) + 1) >>> 1. No 129-bit negation, adder or
-  // comparator; the same bits as rounding the signed product.
-  //   offset: -p, p = inv ref < 2^86 (inv < 2^63, 0 <= ref < 2^23)
-  //   mean:   s = sign(sum), p = |sum| round(2^44 / N) < 2^96
-  //   fe:     s = sign(fs), p = |fs| inv < 2^126
   /* verilator lint_off UNUSEDSIGNAL */
-  logic signed [60:0] off_f, off_t;   // floor(-p / 2^28), plus one
-  logic signed [54:0] mean_f, mean_t; // floor(s p / 2^43)
-  logic signed [73:0] fe_f, fe_t;     // floor(s p / 2^55)
+  logic signed [98:0]  off_r;   // p >>> 29
+  logic signed [83:0]  mean_r;  // p >>> 44
+  logic signed [71:0]  fe_r;    // p >>> 56
   /* verilator lint_on UNUSEDSIGNAL */
-  logic signed [59:0]  offset_r;
-  logic signed [53:0]  mean_r;
-  logic signed [72:0]  fe_r;
   logic signed [47:0]  offset, mean;
   logic signed [39:0]  fe;
   logic signed [49:0]  period_exact;
   logic signed [47:0]  period;
   logic signed [51:0]  sum;
   always_comb begin
-    off_f = -$signed({1'b0, mul_p[87:28]}) - 61'(|mul_p[27:0]);
-    off_t = off_f + 61'sd1;
-    offset_r = off_t[60:1];
-    if (&offset_r[59:47] || !(|offset_r[59:47])) offset = offset_r[47:0];
-    else offset = {offset_r[59], {47{!offset_r[59]}}};
-    mean_f = neg_q ? -$signed({1'b0, mul_p[96:43]}) - 55'(|mul_p[42:0])
-                   : $signed({1'b0, mul_p[96:43]});
-    mean_t = mean_f + 55'sd1;
-    mean_r = mean_t[54:1];
-    if (&mean_r[53:47] || !(|mean_r[53:47])) mean = mean_r[47:0];
-    else mean = {mean_r[53], {47{!mean_r[53]}}};
-    fe_f = neg_q ? -$signed({1'b0, mul_p[127:55]}) - 74'(|mul_p[54:0])
-                 : $signed({1'b0, mul_p[127:55]});
-    fe_t = fe_f + 74'sd1;
-    fe_r = fe_t[73:1];
-    if (&fe_r[72:39] || !(|fe_r[72:39])) fe = fe_r[39:0];
-    else fe = {fe_r[72], {39{!fe_r[72]}}};
+    off_r = $signed(unit_p_i[127:29]);
+    if (&off_r[98:47] || !(|off_r[98:47])) offset = off_r[47:0];
+    else offset = {off_r[98], {47{!off_r[98]}}};
+    mean_r = $signed(unit_p_i[127:44]);
+    if (&mean_r[83:47] || !(|mean_r[83:47])) mean = mean_r[47:0];
+    else mean = {mean_r[83], {47{!mean_r[83]}}};
+    fe_r = $signed(unit_p_i[127:56]);
+    if (&fe_r[71:39] || !(|fe_r[71:39])) fe = fe_r[39:0];
+    else fe = {fe_r[71], {39{!fe_r[71]}}};
     period_exact = {2'b00, since_x_q, 32'd0} + {{2{offset_q[47]}}, offset_q} -
                    {{2{offset_last_q[47]}}, offset_last_q};
     if (period_exact > ((50'sd1 <<< 47) - 50'sd1)) period = 48'sh7fff_ffff_ffff;
@@ -277,9 +261,9 @@ module atmd_period_meter (
       end
     end else begin
       case (state_q)
-        WaitD: if (rec_done) state_q <= MulOffset;
-        MulOffset: state_q <= WaitOffset;
-        WaitOffset: if (mul_done) state_q <= Period;
+        WaitD: if (unit_done_i) state_q <= MulOffset;
+        MulOffset: if (unit_grant_i) state_q <= WaitOffset;
+        WaitOffset: if (unit_done_i) state_q <= Period;
         Period: begin
           offset_last_q <= offset_q;
           math_error_q <= math_error_q || bad_q;
@@ -296,24 +280,24 @@ module atmd_period_meter (
           end
         end
         Sum: state_q <= MulMean;
-        MulMean: state_q <= WaitMean;
-        WaitMean: if (mul_done) state_q <= RecipP;
-        RecipP: state_q <= WaitP;
-        WaitP: if (rec_done) state_q <= MulFe;
-        MulFe: state_q <= WaitFe;
+        MulMean: if (unit_grant_i) state_q <= WaitMean;
+        WaitMean: if (unit_done_i) state_q <= RecipP;
+        RecipP: if (unit_grant_i) state_q <= WaitP;
+        WaitP: if (unit_done_i) state_q <= MulFe;
+        MulFe: if (unit_grant_i) state_q <= WaitFe;
         WaitFe: begin
-          if (mul_done) begin
+          if (unit_done_i) begin
             fe_q <= fe;
             valid_q <= 1'b1;
             updated_q <= 1'b1;
-            math_error_q <= math_error_q || rec_bad;
+            math_error_q <= math_error_q || unit_bad_i;
             state_q <= Idle;
           end
         end
-        RecipD: state_q <= WaitD;
+        RecipD: if (unit_grant_i) state_q <= WaitD;
         default: state_q <= Idle;
       endcase
-      if (state_q == WaitMean && mul_done) period_avg_q <= mean;
+      if (state_q == WaitMean && unit_done_i) period_avg_q <= mean;
     end
   end
 
@@ -330,12 +314,9 @@ module atmd_period_meter (
       period_max_q <= period_max_i;
       fs_q <= fs_i;
     end
-    if (state_q == WaitD && rec_done) bad_q <= rec_bad;
-    if (state_q == WaitOffset && mul_done) offset_q <= offset;
+    if (state_q == WaitD && unit_done_i) bad_q <= unit_bad_i;
+    if (state_q == WaitOffset && unit_done_i) offset_q <= offset;
     if (state_q == Sum) sum_q <= sum;
-    if (state_q == MulOffset) neg_q <= 1'b0;
-    if (state_q == MulMean) neg_q <= sum_q[51];
-    if (state_q == MulFe) neg_q <= fs_q[63];
   end
 
   assign busy_o = state_q != Idle;
@@ -354,11 +335,9 @@ module atmd_period_meter (
   `ATMD_ASSERT(MeterStrobeWhenIdle, (strobe_i && !clear_i) |-> !busy_o, clk_i, rst_ni)
   // The state register holds one of the thirteen states.
   `ATMD_ASSERT(MeterStateLegal, state_q <= WaitFe, clk_i, rst_ni)
-  // The shared product is issued only on an idle multiplier (a restart would
-  // drop the product in flight, and the wide multiplier allows one), by one
-  // user at a time (the meter's own steps or the reciprocal's).
-  `ATMD_ASSERT(MeterMulIssueIdle, (mul_start || rec_mul_start) |-> !u_mul.busy_o, clk_i, rst_ni)
-  `ATMD_ASSERT(MeterMulOneUser, !(mul_start && rec_mul_start), clk_i, rst_ni)
+  // The shared unit: an operation only while granted, the grant only while requested.
+  `ATMD_ASSERT(MeterUnitOnlyGranted, unit_start_o |-> unit_grant_i, clk_i, rst_ni)
+  `ATMD_ASSERT(MeterGrantOnlyRequested, unit_grant_i |-> unit_req_o, clk_i, rst_ni)
   // The crossing's averaging length is the clamped 1..8 (the ring and 2^44 / N table).
   `ATMD_ASSERT(MeterAverageInRange, (state_q != Idle) |-> (n_q >= 4'd1 && n_q <= 4'd8),
                clk_i, rst_ni)

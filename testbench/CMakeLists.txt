@@ -36,17 +36,20 @@ add_executable(rtl_period_meter_test rtl_period_meter_test.cpp)
 target_link_libraries(rtl_period_meter_test PRIVATE atmd_hls_host GTest::gtest_main)
 target_include_directories(rtl_period_meter_test PRIVATE ${ATMD_HARNESS_INCLUDE})
 verilate(rtl_period_meter_test
-         SOURCES ${ATMD_RECIPROCAL_RTL} ${CMAKE_SOURCE_DIR}/rtl/atmd_period_meter.sv
-         TOP_MODULE atmd_period_meter PREFIX Vatmd_period_meter VERILATOR_ARGS ${ATMD_VERILATOR_ARGS})
+         SOURCES ${ATMD_WIDE_UNIT_RTL} ${CMAKE_SOURCE_DIR}/rtl/atmd_period_meter.sv
+                 ${CMAKE_CURRENT_SOURCE_DIR}/atmd_period_meter_bench.sv
+         TOP_MODULE atmd_period_meter_bench PREFIX Vatmd_period_meter
+         VERILATOR_ARGS ${ATMD_VERILATOR_ARGS})
 gtest_discover_tests(rtl_period_meter_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl TIMEOUT 900)
 
 add_executable(rtl_coefficient_engine_test rtl_coefficient_engine_test.cpp)
 target_link_libraries(rtl_coefficient_engine_test PRIVATE atmd_hls_host GTest::gtest_main)
 target_include_directories(rtl_coefficient_engine_test PRIVATE ${ATMD_HARNESS_INCLUDE})
 verilate(rtl_coefficient_engine_test
-         SOURCES ${ATMD_PKG_RTL} ${ATMD_RECIPROCAL_RTL} ${CMAKE_SOURCE_DIR}/rtl/atmd_ram_1r1w.sv
+         SOURCES ${ATMD_PKG_RTL} ${ATMD_WIDE_UNIT_RTL} ${CMAKE_SOURCE_DIR}/rtl/atmd_ram_1r1w.sv
                  ${CMAKE_SOURCE_DIR}/rtl/atmd_coefficient_engine.sv
-         TOP_MODULE atmd_coefficient_engine PREFIX Vatmd_coefficient_engine
+                 ${CMAKE_CURRENT_SOURCE_DIR}/atmd_coefficient_engine_bench.sv
+         TOP_MODULE atmd_coefficient_engine_bench PREFIX Vatmd_coefficient_engine
          VERILATOR_ARGS ${ATMD_VERILATOR_ARGS} ${ATMD_RTL_INCLUDE})
 gtest_discover_tests(rtl_coefficient_engine_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl TIMEOUT 900)
 

@@ -3,7 +3,8 @@
 // every result field and the clock count, bit for bit, for the rig and engine
 // configurations over frequency and for perturbed configurations that reach
 // every branch (clamped and infeasible guards, saturating reciprocals). Also
-// a restart in mid-run: the last start wins.
+// a restart in mid-run: the last start wins; and runs with the shared unit
+// lent to the meter's stand-in in bursts: the same bits and clock count.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -31,6 +32,7 @@ class EngineBench {
     m_->start_i = 0;
     m_->cfg_we_i = 0;
     m_->cfg_swap_i = 0;
+    m_->lend_i = 0;
     m_->clk_i = 0;
     m_->rst_ni = 1;
     m_->eval();
@@ -62,14 +64,16 @@ class EngineBench {
     m_->start_i = 0;
     m_->cfg_swap_i = 0;
   }
-  // Load, start, then clock until done; returns the clocks counted by the
-  // bench. restart_after: a start with fe2 (same configuration, no swap)
-  // after that many clocks.
+  // Load, start, then clock until done; returns the clocks the engine ran
+  // (those it was not held). restart_after: a start with fe2 (same
+  // configuration, no swap) after that many clocks. lend: the unit lent in
+  // bursts of 1..150 clocks, one every ~300 clocks on average (a crossing's
+  // arithmetic is ~120).
   int run(const F::freq_t& fe, const CoreConfig& cfg, int restart_after = -1,
-          const F::freq_t* fe2 = nullptr) {
+          const F::freq_t* fe2 = nullptr, std::mt19937_64* lend = nullptr) {
     load(fe, cfg);
     start(true);
-    int n = 0;
+    int n = 0, burst = 0;
     while (m_->busy_o && n < 10000) {
       if (n == restart_after) {
         m_->fe_i = bits(*fe2) & ((std::uint64_t(1) << 40) - 1);
@@ -78,11 +82,21 @@ class EngineBench {
         restart_after = -1;
         continue;
       }
+      if (lend) {
+        if (burst == 0 && (*lend)() % 300 == 0) burst = 1 + static_cast<int>((*lend)() % 150);
+        m_->lend_i = burst > 0;
+        if (burst > 0) --burst;
+      }
+      m_->eval();
+      const bool held = m_->held_o;
       atmd_tb::clock(*m_);
-      ++n;
+      if (held) ++held_clocks;
+      else ++n;
     }
+    m_->lend_i = 0;
     return n;
   }
+  long held_clocks = 0;
   Vatmd_coefficient_engine& m() { return *m_; }
 
  private:
@@ -174,6 +188,27 @@ TEST(RtlCoefficientEngine, RestartInMidRunGivesTheLastRequest) {
   const F::freq_t f1(47.0), f2(52.5);
   const int clocks = b.run(f1, cfg, 500, &f2);
   expect_same(b, f2, cfg, clocks, "restart");
+}
+
+// The meter borrows the unit between the engine's operations and the engine
+// stands still meanwhile: with the unit lent in bursts (the stand-in's
+// products moving its done and result under the held engine), every result
+// and the clock count stay the HLS engine's.
+TEST(RtlCoefficientEngine, SameBitsAndClocksWithTheUnitLent) {
+  EngineBench b;
+  std::mt19937_64 lend(11), rng(13);
+  std::uniform_real_distribution<double> freq(1.0, 120.0);
+  const auto base = variants();
+  const int runs = 200;
+  for (int it = 0; it < runs; ++it) {
+    const CoreConfig cfg = it % 2 ? perturb_config(pack_config<F>(base[it % base.size()]), rng, 1)
+                                  : pack_config<F>(base[it % base.size()]);
+    const F::freq_t fe(it % 2 ? freq(rng) : 40.0 + 0.1 * it);
+    expect_same(b, fe, cfg, b.run(fe, cfg, -1, nullptr, &lend), "lent");
+  }
+  // ~27 bursts of ~75 clocks per run of ~8 000: the holds really happened.
+  EXPECT_GT(b.held_clocks, runs * 1000L);
+  std::printf("engine RTL vs HLS: %d runs with the unit lent %ld clocks\n", runs, b.held_clocks);
 }
 
 }  // namespace
