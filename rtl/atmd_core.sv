@@ -26,13 +26,13 @@
 // The sensor monitor, the meter's sample step and the window decision
 // follow a clock later (the update); a crossing's divisions then run on the
 // slow path's multiplier and reciprocal (atmd_wide_unit), which the engine
-// lends the meter at its next operation boundary (about 120 clocks, after at
-// most 48 of the engine's; the engine held). Every register-to-
-// register path is one clock: no multicycle path. valid_o rises 171 clocks
-// after the clock edge that samples strobe_i (the fast path's 170 and the
-// output register). Strobes must be at least 750 clocks apart (the engine's
-// 9000-clock budget over twelve periods, its holds for the meter included);
-// 800 at 40 MHz and 50 kHz.
+// lends the meter at its next operation boundary (two loans of at most 55
+// and 62 clocks, each after at most 48 of the engine's; the engine held).
+// Every register-to-register path is one clock: no multicycle path. valid_o
+// rises 171 clocks after the clock edge that samples strobe_i (the fast
+// path's 170 and the output register). Strobes must be at least 750 clocks
+// apart (the engine's 9000-clock budget over twelve periods, its holds for
+// the meter included); 800 at 40 MHz and 50 kHz.
 `default_nettype none
 `include "atmd_regmap_defines.svh"
 `include "atmd_assert.svh"
@@ -303,11 +303,12 @@ module atmd_core #(
   // ---------------------------------------------------------------------------
   // The slow path's multiplier and reciprocal, shared
   // ---------------------------------------------------------------------------
-  // The meter borrows it for a crossing's arithmetic (about 125 clocks), from
-  // the engine's next operation boundary (at most a reciprocal, 48 clocks, in
+  // The meter borrows it for a crossing's arithmetic (its offset, then its
+  // mean and frequency: at most 55 + 62 clocks), each time from the
+  // engine's next operation boundary (at most a reciprocal, 48 clocks, in
   // flight) until it is done; the engine is held meanwhile, its clock count
   // with it, so its run and its cycles_o are the HLS model's. Its wall time
-  // grows by the meter's: at most 6 crossings (2 samples apart) x 125 clocks
+  // grows by the meter's: at most 6 crossings (2 samples apart) x 117 clocks
   // in a set's twelve periods, within the 9000-clock budget beside the
   // program's 8 231.
   assign mtr_grant = mtr_req && !eng_op_wait;

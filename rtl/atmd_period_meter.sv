@@ -9,11 +9,13 @@
 // period_meter).
 //
 //   strobe_i: ref_i (Q1.23) --hysteresis arm--> rising crossing prev < 0 <= ref
-//   on a crossing, over about Clocks (~125) clocks:
+//   on a crossing, over at most ~230 clocks (the unit's two loans of 55 and
+//   62, the ring's sum, the waits for the engine's operations):
 //     d = ref - prev (Q26.38) -> reciprocal -> inv
 //     offset = sat48(round(inv * -ref, 32 b))            Q16.32 in (-1, 0]
 //     period = since + offset - offset_last              Q16.32 samples
-//     ring of the last N periods (N = 1..8), sum (Q20.32, exact)
+//     ring of the last N periods (N = 1..8, RAM), sum (Q20.32, exact; one
+//       entry per clock)
 //     mean = sat48(round(sum * round(2^44 / N), 32 b))   Q16.32
 //     fe = sat40(round(fs * reciprocal(mean), 32 b))     Q8.32 Hz
 // Strobes must be further apart than a crossing's arithmetic (busy_o); the
@@ -69,7 +71,7 @@ module atmd_period_meter (
   logic        [31:0] since_q;
   // Estimate state (written by the crossing's arithmetic)
   logic signed [47:0] offset_last_q;
-  logic signed [47:0] periods_q [8];
+  logic        [7:0]  written_q;      // ring entries written since the clear (the rest read 0)
   logic        [2:0]  head_q;
   logic        [3:0]  good_q;
   logic signed [39:0] fe_q;
@@ -85,6 +87,7 @@ module atmd_period_meter (
   logic               bad_q;          // the crossing's reciprocal saturated
   logic signed [47:0] offset_q;
   logic signed [51:0] sum_q;
+  logic        [3:0]  k_q;            // the sum's next entry
   // The configuration the crossing's arithmetic uses, as at its strobe (a
   // COMMIT applied at that strobe must not reach the arithmetic after it)
   logic signed [47:0] period_min_q, period_max_q;
@@ -104,7 +107,8 @@ module atmd_period_meter (
   assign op_state = state_q == RecipD || state_q == RecipP || state_q == MulOffset ||
                     state_q == MulMean || state_q == MulFe;
   assign grant_start = op_state && unit_grant_i;
-  assign unit_req_o = state_q != Idle;
+  // Not while the ring is summed: the engine goes on meanwhile.
+  assign unit_req_o = state_q != Idle && state_q != Period && state_q != Sum;
   assign unit_start_o = grant_start;
   assign unit_recip_o = state_q == RecipD || state_q == RecipP;
   assign unit_f_o = (state_q == RecipD) ? 6'd38 : 6'd44;
@@ -151,7 +155,6 @@ module atmd_period_meter (
   logic signed [39:0]  fe;
   logic signed [49:0]  period_exact;
   logic signed [47:0]  period;
-  logic signed [51:0]  sum;
   always_comb begin
     off_r = $signed(unit_p_i[127:29]);
     if (&off_r[98:47] || !(|off_r[98:47])) offset = off_r[47:0];
@@ -167,10 +170,6 @@ module atmd_period_meter (
     if (period_exact > ((50'sd1 <<< 47) - 50'sd1)) period = 48'sh7fff_ffff_ffff;
     else if (period_exact < -(50'sd1 <<< 47)) period = -48'sh7fff_ffff_ffff - 48'sd1;
     else period = period_exact[47:0];
-    sum = '0;
-    for (int k = 0; k < 8; k++) begin
-      if (4'(k) < n_q) sum = sum + {{4{periods_q[k][47]}}, periods_q[k]};
-    end
   end
 
   always_comb begin
@@ -206,6 +205,21 @@ module atmd_period_meter (
   assign in_range = period >= period_min_q && period <= period_max_q;
   assign good_next = !in_range ? 4'd0 : (good_q < n_q) ? good_q + 4'd1 : good_q;
 
+  // ---------------------------------------------------------------------------
+  // The ring of periods, in RAM: written at a crossing's Period step, read
+  // one entry per clock while summed (an entry not written since the clear
+  // reads 0, as the cleared ring of the HLS model)
+  // ---------------------------------------------------------------------------
+  logic               ring_we, ring_written_q;
+  logic signed [47:0] ring_rdata, entry;
+  assign ring_we = state_q == Period && count_q && in_range;
+  atmd_ram_1r1w #(.Words(8), .Width(48)) u_ring (
+    .clk_i, .we_i(ring_we), .waddr_i(head_q), .wdata_i(period), .re_i(1'b1), .raddr_i(k_q[2:0]),
+    .rdata_o(ring_rdata)
+  );
+  always_ff @(posedge clk_i) ring_written_q <= written_q[k_q[2:0]];
+  assign entry = ring_written_q ? ring_rdata : 48'sd0;
+
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       armed_q <= 1'b0;
@@ -214,7 +228,7 @@ module atmd_period_meter (
       prev_q <= '0;
       since_q <= '0;
       offset_last_q <= '0;
-      for (int k = 0; k < 8; k++) periods_q[k] <= '0;
+      written_q <= '0;
       head_q <= '0;
       good_q <= '0;
       fe_q <= '0;
@@ -231,7 +245,7 @@ module atmd_period_meter (
       prev_q <= '0;
       since_q <= '0;
       offset_last_q <= '0;
-      for (int k = 0; k < 8; k++) periods_q[k] <= '0;
+      written_q <= '0;
       head_q <= '0;
       good_q <= '0;
       fe_q <= '0;
@@ -270,16 +284,14 @@ module atmd_period_meter (
           state_q <= Idle;
           if (count_q) begin
             if (in_range) begin
-              for (int k = 0; k < 8; k++) begin
-                if (3'(k) == head_q) periods_q[k] <= period;
-              end
+              written_q[head_q] <= 1'b1;
               head_q <= ({1'b0, head_q} + 4'd1 >= n_q) ? 3'd0 : head_q + 3'd1;
             end
             good_q <= good_next;
             if (good_next == n_q) state_q <= Sum;
           end
         end
-        Sum: state_q <= MulMean;
+        Sum: if (k_q == n_q) state_q <= MulMean;
         MulMean: if (unit_grant_i) state_q <= WaitMean;
         WaitMean: if (unit_done_i) state_q <= RecipP;
         RecipP: if (unit_grant_i) state_q <= WaitP;
@@ -316,7 +328,14 @@ module atmd_period_meter (
     end
     if (state_q == WaitD && unit_done_i) bad_q <= unit_bad_i;
     if (state_q == WaitOffset && unit_done_i) offset_q <= offset;
-    if (state_q == Sum) sum_q <= sum;
+    if (state_q == Period) begin
+      sum_q <= '0;
+      k_q <= '0;
+    end
+    if (state_q == Sum) begin
+      k_q <= k_q + 4'd1;
+      if (k_q != 4'd0) sum_q <= sum_q + {{4{entry[47]}}, entry};
+    end
   end
 
   assign busy_o = state_q != Idle;

@@ -146,10 +146,15 @@ read_verilog -sv $xfiles
 synth_xilinx -top $xtop -flatten -noiopad
 tee -q -o $dir/xilinx_stat.txt stat
 tee -q -o $dir/xilinx_stat.json stat -json
+write_json $dir/xilinx.json
 EOF
     echo "synth: Xilinx 7-series (synth_xilinx) of $tset ..."
     yosys -q -l "$dir/xilinx.log" "$dir/xilinx.ys" >/dev/null 2>&1 ||
       { echo "synth.sh: synth_xilinx failed (see $dir/xilinx.log)" >&2; return 1; }
+    # Logic levels of the longest register-to-register path (scripts/synth/levels.py).
+    $py "$root/scripts/synth/levels.py" "$dir/xilinx.json" "$xtop" --json "$dir/xilinx_levels.json" \
+      > "$dir/xilinx_levels.txt" ||
+      { echo "synth.sh: levels.py failed (see $dir/xilinx_levels.txt)" >&2; return 1; }
   fi
 
   if [ $do_ice40 = 1 ]; then

@@ -108,6 +108,9 @@ def collect(d, tops):
         # Flattened into the top (several tops: into the pass-through wrapper).
         xtop = tops[0] if len(tops) == 1 else "atmd_synth_wrapper"
         res["xilinx"] = xilinx_counts(cells_of(stat, {xtop}))
+        lv = os.path.join(d, "xilinx_levels.json")
+        if os.path.exists(lv):
+            res["xilinx"]["levels"] = load(lv)
     if os.path.exists(os.path.join(d, "ice40_stat.json")):
         stat = load(os.path.join(d, "ice40_stat.json"))
         res["ice40"] = {
@@ -130,6 +133,11 @@ def print_results(r):
         print("Xilinx 7-series, Yosys synth_xilinx, out of context (no IO buffers):")
         print(f"  LUT {x['LUT']}  FF {x['FF']}  DSP48E1 {x['DSP48']}  BRAM (RAMB36 eq.) {x['BRAM']:g}"
               f"  | CARRY4 {x['CARRY4']}  LUTRAM {x['LUTRAM']}  SRL {x['SRL']}")
+        if "levels" in x:
+            lv = x["levels"]
+            mix = ", ".join(f"{v} {k}" for k, v in lv["by_type"].items())
+            print(f"  longest register-to-register path: {lv['levels']} logic levels ({mix}),"
+                  f" {lv['from_net']} -> {lv['to_net']}")
     if "ice40" in r:
         i, p = r["ice40"]["core"], r["ice40"]["pnr"]
         w, wb = r["ice40"]["wrapper"], r["ice40"]["wrapper_bits"]
@@ -165,6 +173,8 @@ def checked_counts(r):
     for k in ("LUT", "FF", "DSP48", "BRAM", "CARRY4", "LUTRAM", "SRL"):
         if "xilinx" in r:
             out[f"xilinx.{k}"] = r["xilinx"][k]
+    if "xilinx" in r and "levels" in r["xilinx"]:
+        out["xilinx.logic_levels"] = r["xilinx"]["levels"]["levels"]
     if "ice40" in r:
         for k in ("LUT4", "FF", "SB_MAC16", "BRAM", "SPRAM", "SB_CARRY"):
             out[f"ice40.{k}"] = r["ice40"]["core"][k]
