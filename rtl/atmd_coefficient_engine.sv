@@ -10,6 +10,8 @@
 // (hls: EngineRun::cycles, engine_clocks()).
 //
 //   rom[pc] -> operand A, B (constants | inputs: fe, configuration | 80 scratch, Q20.44)
+//   The ROM is read at the next pc: its operand fields as logic (they
+//   address the operand RAMs in that clock), the rest from block RAM.
 //   The scratch is RAM too: two copies (one per operand) of 80 x 64, read a
 //   clock ahead at the next pc's operands like the input banks, a word
 //   written in that clock forwarded. The results (scratch 0..15) are also
@@ -107,13 +109,15 @@ module atmd_coefficient_engine (
   logic                 wait_q;  // a product or reciprocal in flight: started, not done
 
   // Decode
-  logic [37:0] instr, instr_q;  // the instruction at pc_q, fetched a clock ahead
+  logic [37:0] instr;           // the instruction at pc_q, fetched a clock ahead
+  logic [23:0] control_q;       // its {target, dst, neg, mode, op} (block RAM)
+  logic [13:0] operands_q;      // its {b, a}
   logic [3:0]  op;
   logic [2:0]  mode;
   logic        neg;
   logic [6:0]  dst, ia, ib;
   logic [8:0]  target;
-  assign instr  = instr_q;
+  assign instr  = {control_q[23:15], operands_q, control_q[14:0]};
   assign op     = instr[3:0];
   assign mode   = instr[6:4];
   assign neg    = instr[7];
@@ -139,7 +143,7 @@ module atmd_coefficient_engine (
   logic [8:0]  pc_n;
   logic        take;
   logic        bank_q, bank_rd;
-  logic [37:0] instr_n;
+  logic [13:0] operands_n;  // the next instruction's {b, a}
   logic [4:0]  ia_n, ib_n;  // the next instruction's operands as bank slots
   logic [6:0]  wslot;
   logic [5:0]  raddr_a, raddr_b, waddr;
@@ -149,9 +153,9 @@ module atmd_coefficient_engine (
     if (start_i) pc_n = '0;
     else if (running_q && !cut && !stall && !hold_i) pc_n = take ? target : pc_q + 9'd1;
     else pc_n = pc_q;
-    instr_n = engine_rom(pc_n);  // the one ROM read: registered into instr_q
-    ia_n = 5'(instr_n[21:15] - (FirstInput + 7'd1));
-    ib_n = 5'(instr_n[28:22] - (FirstInput + 7'd1));
+    operands_n = engine_rom_operands(pc_n);
+    ia_n = 5'(operands_n[6:0] - (FirstInput + 7'd1));
+    ib_n = 5'(operands_n[13:7] - (FirstInput + 7'd1));
     // A swap comes with a start: the first instruction already reads the new bank.
     bank_rd = cfg_swap_i ? !bank_q : bank_q;
     raddr_a = {bank_rd, ia_n};
@@ -166,8 +170,11 @@ module atmd_coefficient_engine (
     if (!rst_ni) bank_q <= 1'b0;
     else if (cfg_swap_i) bank_q <= !bank_q;
   end
-  // The ROM's registered read: the instruction pc_q holds (pc_q is pc_n's register).
-  always_ff @(posedge clk_i) instr_q <= instr_n;
+  // The ROM's registered reads: the instruction pc_q holds (pc_q is pc_n's register).
+  always_ff @(posedge clk_i) begin
+    control_q <= engine_rom_control[pc_n];
+    operands_q <= operands_n;
+  end
   // One copy per operand (a product may take both from the configuration).
   atmd_ram_1r1w #(.Words(64), .Width(32)) u_in_a_lo (
     .clk_i, .we_i(in_we_lo), .waddr_i(waddr), .wdata_i(cfg_wdata_i), .re_i(1'b1),
@@ -196,8 +203,8 @@ module atmd_coefficient_engine (
   logic        scr_we, fwd_a_q, fwd_b_q;
   logic [6:0]  scr_waddr, ra_n, rb_n;
   logic [63:0] wdata, fwd_q, scr_a, scr_b;
-  assign ra_n = instr_n[21:15] - FirstScratch;
-  assign rb_n = instr_n[28:22] - FirstScratch;
+  assign ra_n = operands_n[6:0] - FirstScratch;
+  assign rb_n = operands_n[13:7] - FirstScratch;
   assign scr_waddr = dst - FirstScratch;
   atmd_ram_1r1w #(.Words(Scratch), .Width(64)) u_scratch_a (
     .clk_i, .we_i(scr_we), .waddr_i(scr_waddr), .wdata_i(wdata), .re_i(1'b1),

@@ -30,9 +30,12 @@
 // and 62 clocks, each after at most 48 of the engine's; the engine held).
 // Every register-to-register path is one clock: no multicycle path. valid_o
 // rises 171 clocks after the clock edge that samples strobe_i (the fast
-// path's 170 and the output register). Strobes must be at least 750 clocks
-// apart (the engine's 9000-clock budget over twelve periods, its holds for
-// the meter included); 800 at 40 MHz and 50 kHz.
+// path's 170 and the output register). Strobe spacing: a set lands twelve
+// periods after its request if the engine's run (at most its 9 000-clock
+// budget; the longest measured 8 402) and the meter's loans in those
+// periods (at most 6 crossings x 117 clocks) fit in them: 809 clocks in the
+// worst case; at 800 (40 MHz, 50 kHz) any run up to 8 897 clocks. A set
+// still running at its swap is not taken and is flagged (math_error).
 `default_nettype none
 `include "atmd_regmap_defines.svh"
 `include "atmd_assert.svh"
@@ -309,8 +312,7 @@ module atmd_core #(
   // flight) until it is done; the engine is held meanwhile, its clock count
   // with it, so its run and its cycles_o are the HLS model's. Its wall time
   // grows by the meter's: at most 6 crossings (2 samples apart) x 117 clocks
-  // in a set's twelve periods, within the 9000-clock budget beside the
-  // program's 8 231.
+  // in a set's twelve periods (the strobe spacing this needs: above).
   assign mtr_grant = mtr_req && !eng_op_wait;
   // A restart abandons either user's operation; an engine start its own.
   assign unit_clear = restart || (eng_start && !mtr_grant);

@@ -2,7 +2,9 @@
 // The control-period strobe from the system clock: one clock-wide pulse
 // every ClockHz / SampleHz clocks (800 at the cRIO's 40 MHz and 50 kHz), for
 // a system without an ADC data-ready to strobe atmd_core with. The ratio
-// must be an integer of at least 750 (the coefficient engine's budget).
+// must be an integer of at least 750 (the coefficient engine's own budget;
+// with the period meter's loans of the shared multiplier, 809 in the worst
+// case: atmd_core).
 `default_nettype none
 
 module atmd_strobe #(
