@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "host/vector_scenarios.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "host/hls_controller_port.hpp"
@@ -25,8 +27,22 @@ struct Plan {
   std::vector<atmd::ControllerConfig> configs;  // [0] is the initial one
   std::vector<Event> events;
   bool random_inputs = false;  // open loop: uniformly random ADC codes
+  // Open loop: the codes of period k from a function (the plant is not run).
+  std::function<void(long k, std::mt19937_64& rng, atmd::ControllerInputs& in)> synthetic;
   double seconds = 1.0;
 };
+
+// An ADC code from a value in FS, off the rails (the monitor would see a clip).
+std::int32_t adc_code(double fs) {
+  const double rail = (1 << 23) - 2;
+  return static_cast<std::int32_t>(std::lround(std::clamp(fs * (1 << 23), -rail, rail)));
+}
+
+// A reference sine of `amplitude` FS at f_hz, sampled at period k.
+std::int32_t reference_code(long k, double f_hz, double Ts, double amplitude = 0.3) {
+  return adc_code(amplitude *
+                  std::sin(2.0 * std::numbers::pi * f_hz * static_cast<double>(k) * Ts));
+}
 
 atmd::LoopSetup rig() {
   atmd::LoopSetup s;
@@ -126,6 +142,104 @@ Plan plan_for(const std::string& name) {
     p.configs = {s.controller, b};
     p.events = {{1.0, Event::Config, 1}};
     p.seconds = 2.0;
+  } else if (name == "fig20-entry") {
+    // The Fig. 20 sweep (1/3 Hz/s, relative) from 44.8 Hz: the window opens
+    // at its lower edge 0.5 s in and the output ramps up, as the full sweep
+    // does 14.9 s in.
+    s.fe_of_t = [](double t) { return 40.0 + 20.0 * (t + 14.4) / 60.0; };
+    p.seconds = 1.2;
+  } else if (name == "saturation") {
+    // Every saturation of the fast path, open loop. A 250 Hz control rate
+    // (valid: Ts 4 ms) makes w0 Ts = 1.26, beyond the integrator gain's
+    // Q1.47 (saturated); with a 0.02 Hz high-pass the integrators' DC gain
+    // is ~2000, so +-0.9 FS offsets of opposite sign on the two channels
+    // drive v' and x' to +-512 FS, their differences and the feedback law
+    // beyond range, the limit both ways; then the offsets swap. Then the
+    // absorber code frozen for 65 600 periods: the monitor's 16-bit stuck
+    // counter saturates; then live again.
+    s.controller.Ts = 4e-3;
+    s.controller.hpf_hz = 0.02;
+    s.controller.lpf_fc_min_hz = 20.0;  // below fs / 4
+    s.controller.lpf_fc_max_hz = 60.0;
+    s.controller.sensor_stuck_s = 0.1;  // >= 16 periods
+    const double Ts = s.controller.Ts;
+    p.synthetic = [Ts](long k, std::mt19937_64& g, atmd::ControllerInputs& in) {
+      std::uniform_real_distribution<double> noise(-0.01, 0.01);
+      const double sign = k < 1500 ? 1.0 : k < 4500 ? -1.0 : 0.0;
+      in.accel_table = adc_code(0.9 * sign + noise(g));
+      in.accel_absorber =
+          k >= 4500 && k < 4500 + 65600 ? -777777 : adc_code(-0.9 * sign + noise(g));
+      in.reference = reference_code(k, 50.0, Ts);
+    };
+    p.seconds = 70300 * Ts;
+  } else if (name == "high-reference") {
+    // Open loop, a 500 Hz reference with the valid range opened to 1 kHz:
+    // the frequency saturates at its format's 128 Hz (the coefficients are
+    // designed there); the averaging length steps 1 -> 8, each length's
+    // entry of the meter's 1/N table in turn.
+    s.controller.f_valid_max_hz = 1000.0;
+    s.controller.ref_prefilter_shift = 3;  // its corner ~1 kHz: the 500 Hz passes the hysteresis
+    for (int n = 1; n <= 8; ++n) {
+      atmd::ControllerConfig c = s.controller;
+      c.period_average = n;
+      p.configs.push_back(c);
+      if (n > 1) p.events.push_back({0.02 * (n - 1), Event::Config, n - 1});
+    }
+    const double Ts = s.controller.Ts;
+    p.synthetic = [Ts](long k, std::mt19937_64& g, atmd::ControllerInputs& in) {
+      std::uniform_real_distribution<double> noise(-1e-3, 1e-3);
+      in.accel_table = adc_code(noise(g));
+      in.accel_absorber = adc_code(noise(g));
+      in.reference = reference_code(k, 500.0, Ts);
+    };
+    p.seconds = 0.16;
+  } else if (name == "engine-extremes") {
+    // Valid configurations at the slow format's edges and down the
+    // program's rarer paths, written one after another at 50 Hz, then a
+    // restart: the coefficient engine's products and sums saturate both
+    // ways (the gamma design, the eq. 9 polynomial, the guard's powers of
+    // sigma, the realized gains beyond +-128), the low-pass K clamped both
+    // ways or skipped, the guard stable at its bracket's lower end, the
+    // gains without chain compensation.
+    const atmd::ControllerConfig a = s.controller;
+    std::vector<atmd::ControllerConfig> c(12, a);
+    c[1].k2 = 1e9;  // k2_n saturated, tuned to 30 Hz: gamma beyond range
+    c[1].fa_hz = 30.0;
+    c[2].beta_poly = {1e8};        // beta saturated: g_v beyond +128, g_p beyond -128
+    c[3].beta_poly = {-7.0, 1e8};  // (fe - 60 Hz) 1e8: the product and its sum below range
+    c[3].beta_poly_center_hz = 60.0;
+    c[4].guard_sigma = 1e4;  // sigma^4 below range, its negation saturates
+    c[5] = c[1];             // absolute, with this table: stable at beta = lo
+    c[5].measurement = atmd::Measurement::Absolute;
+    c[5].guard_m1 = 6.4;
+    c[5].guard_k1 = 0.056;
+    c[5].guard_c1 = 0.316;
+    c[5].guard_c2 = 0.0018;
+    c[5].guard_sigma = 0.0;
+    c[6].lpf_fc_min_hz = 3000.0;  // the rule's K below k_min
+    c[6].lpf_fc_max_hz = 4000.0;
+    c[7].lpf_fc_min_hz = 10.0;  // above k_max
+    c[7].lpf_fc_max_hz = 20.0;
+    c[8].lpf_lead = 1e-4;  // u <= 0: K = k_max
+    c[8].lpf_lag = 1.0;
+    c[9].chain_compensation = false;
+    c[10] = c[9];
+    c[10].feedback = atmd::Feedback::Acceleration;
+    c[11] = c[2];  // after the restart the set for fa = 2 Hz: g_v beyond -128
+    c[11].fa_hz = 2.0;
+    p.configs = c;
+    // Writes from 0.05 s (the first estimate is valid by then), 20 ms apart.
+    for (int k = 1; k < 12; ++k) p.events.push_back({0.03 + 0.02 * k, Event::Config, k});
+    p.events.push_back({0.27, Event::Reset, 0});
+    const double Ts = a.Ts;
+    p.synthetic = [Ts](long k, std::mt19937_64& g, atmd::ControllerInputs& in) {
+      std::uniform_real_distribution<double> noise(-1e-3, 1e-3);
+      const double x = 0.01 * std::sin(2.0 * std::numbers::pi * 50.0 * static_cast<double>(k) * Ts);
+      in.accel_table = adc_code(x + noise(g));
+      in.accel_absorber = adc_code(2.0 * x + noise(g));
+      in.reference = reference_code(k, 50.0, Ts);
+    };
+    p.seconds = 0.33;
   } else if (name == "config-changes") {
     s.fe_of_t = [](double) { return 51.0; };
     atmd::ControllerConfig b = s.controller;
@@ -221,6 +335,12 @@ const std::vector<VectorScenario>& vector_scenarios() {
       {"config-changes", "measurement switched, window moved away and back", 100000},
       {"window-entry", "44 -> 47 Hz at 1 Hz/s: the window switches on, the ramp", 150000},
       {"limits", "59 Hz, window 40-60 Hz: the 1 A limit, then 1.6 A beyond the DAC range", 100000},
+      {"fig20-entry", "the Fig. 20 sweep from 44.8 Hz: the window opens, the ramp", 60000},
+      {"saturation", "open loop, Ts 4 ms: integrators, differences, feedback law, stuck counter",
+       70300},
+      {"high-reference", "500 Hz reference, valid to 1 kHz: the frequency saturates; averaging 1-8",
+       8000},
+      {"engine-extremes", "configurations at the slow format's edges, then a restart", 16500},
       {"smoke", "0.2 s: start-up, ramp and a 50 -> 51 Hz step (committed)", 10000},
       {"smoke-events", "0.2 s: a configuration write and a reset (committed)", 10000},
   };
@@ -274,6 +394,9 @@ VectorSet generate_vectors(const std::string& name, std::uint64_t seed, long per
       in.accel_table = code(rng);
       in.accel_absorber = code(rng);
       in.reference = code(rng);
+      float_dac = open_loop.step(in).dac_code;
+    } else if (p.synthetic) {
+      p.synthetic(k, rng, in);
       float_dac = open_loop.step(in).dac_code;
     } else {
       const atmd::LoopSample& x = loop.step();  // runs the float controller

@@ -1,14 +1,138 @@
 // SPDX-License-Identifier: Apache-2.0
 // The CI regression's scenarios reach what they are in the list for
 // (rtl_sim/rtl_regression.cpp): the window's entry and full ramp, the
-// current limit, and the DAC code beyond full scale, in the HLS model's
-// expected columns that the RTL is compared against.
+// current limit, the DAC code beyond full scale, and every saturation the
+// RTL has that a valid configuration reaches, in the HLS model's expected
+// columns that the RTL is compared against (or, inside the coefficient
+// engine, in its run for the same request). Each count must stay above
+// zero: a change that stops a scenario reaching its edge fails here.
 #include "host/vector_scenarios.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "atmd_core.hpp"
+#include "host/pack_config.hpp"
+
 namespace atmd_hls {
 namespace {
+
+typedef DefaultFormats F;
+typedef F::slow_t S;
+
+// The saturations one coefficient-engine run meets: the program run again
+// beside the HLS interpreter (coefficient_engine.hpp), with each product
+// and each store also formed in exact integers, as the RTL checks them
+// (p1: the product rounded to Q20.44; store: the 72-bit sum; neg: a
+// negated product at the format's minimum). Its results must be the
+// interpreter's bits, so it follows the same path.
+struct EngineSaturations {
+  long p1_hi = 0, p1_lo = 0, store_hi = 0, store_lo = 0, neg_min = 0;
+};
+
+__int128 raw128(const S& x) { return static_cast<std::int64_t>(atmd_raw(x)); }
+
+EngineSaturations engine_saturations(const F::freq_t& fe, const CoreConfig& cfg) {
+  typedef ap_fixed<S::width + 8, S::iwidth + 8> acc_t;
+  const __int128 max = (static_cast<__int128>(1) << 63) - 1, min = -max - 1;
+  EngineSaturations n;
+  S r[engine::kRegisters];
+  for (int k = 0; k < engine::kRegisters; ++k)
+    r[k] = k < engine::kConstCount ? engine_constant<S>(k) : engine_input<F>(k, fe, cfg);
+  acc_t acc = 0;
+  __int128 acc_exact = 0;
+  int pc = 0, cycles = 0;
+  for (;;) {
+    const engine::Instr& in = engine::kProgram.code[pc];
+    cycles += engine_clocks(in);
+    if (cycles > kEngineMaxCycles || in.op == engine::kOpHalt) break;
+    const S a = r[in.a], b = r[in.b];
+    int next = pc + 1;
+    switch (in.op) {
+      case engine::kOpMul: {
+        if (in.a != engine::kOne && in.b != engine::kOne) {
+          const __int128 q = (raw128(a) * raw128(b) + (static_cast<__int128>(1) << 43)) >> 44;
+          n.p1_hi += q > max;
+          n.p1_lo += q < min;
+        }
+        const S p1 = a * b;
+        n.neg_min += in.neg && raw128(p1) == min;
+        const S p = in.neg ? S(-p1) : p1;
+        const __int128 x = raw128(p);
+        switch (in.mode) {
+          case engine::kWrite:
+            r[in.dst] = p;
+            break;
+          case engine::kLoad:
+            acc = p;
+            acc_exact = x;
+            break;
+          case engine::kLoadNeg:
+            acc = -p;
+            acc_exact = -x;
+            break;
+          case engine::kAdd:
+            acc = acc + p;
+            acc_exact += x;
+            break;
+          case engine::kSub:
+            acc = acc - p;
+            acc_exact -= x;
+            break;
+          default: {
+            const bool add = in.mode == engine::kStoreAdd;
+            const __int128 sum = add ? acc_exact + x : acc_exact - x;
+            n.store_hi += sum > max;
+            n.store_lo += sum < min;
+            r[in.dst] = add ? S(acc + p) : S(acc - p);
+            acc = r[in.dst];
+            acc_exact = raw128(r[in.dst]);
+          }
+        }
+        break;
+      }
+      case engine::kOpRecip:
+        r[in.dst] = reciprocal(a);
+        break;
+      case engine::kOpRecipSigned:
+        r[in.dst] = reciprocal_signed(a);
+        break;
+      case engine::kOpQuantCoef:
+        r[in.dst] = in.mode == 0 ? S(F::lpf_coef_t(a * b)) : S(F::pole_t(a * b));
+        break;
+      case engine::kOpBranchGt:
+        if (a > b) next = in.target;
+        break;
+      case engine::kOpBranchLe:
+        if (a <= b) next = in.target;
+        break;
+      case engine::kOpBranchCfg:
+        if (engine_cfg_bit(in.a, cfg) != (in.neg != 0)) next = in.target;
+        break;
+      default:
+        next = in.target;
+    }
+    pc = next;
+  }
+  const CoefficientSet<F> want = run_coefficient_engine<F>(fe, cfg);
+  EXPECT_EQ(atmd_raw(r[engine::kOutGamma]), atmd_raw(want.gains.gamma_n));
+  EXPECT_EQ(atmd_raw(r[engine::kOutBetaReq]), atmd_raw(want.gains.beta_req_n));
+  EXPECT_EQ(atmd_raw(F::gain_t(r[engine::kOutGp])), atmd_raw(want.gains.g_p));
+  EXPECT_EQ(atmd_raw(F::gain_t(r[engine::kOutGv])), atmd_raw(want.gains.g_v));
+  return n;
+}
+
+// Raw bounds of the trace formats.
+const std::int64_t kMax48 = (std::int64_t(1) << 47) - 1, kMin48 = -kMax48 - 1;
+const std::int64_t kMax56 = (std::int64_t(1) << 55) - 1, kMin56 = -kMax56 - 1;
 
 TEST(VectorScenarios, WindowEntrySwitchesOnAndRampsUp) {
   const VectorSet s = generate_vectors("window-entry", 1, 0);
@@ -35,6 +159,146 @@ TEST(VectorScenarios, LimitsBindAndTheDacSaturates) {
   EXPECT_GT(limited_before, 1000);
   EXPECT_EQ(saturated_before, 0) << "within the DAC's range while the limit is 1 A";
   EXPECT_GT(saturated_after, 1000);
+}
+
+// The Fig. 20 sweep's own rate through the window's lower edge (the CI
+// job that stands for the sweep: its first second, 40 Hz, never opens it).
+TEST(VectorScenarios, Fig20EntryOpensTheWindowAtTheSweepRate) {
+  const VectorSet s = generate_vectors("fig20-entry", 1, 0);
+  ASSERT_EQ(s.rows.size(), 60000u);
+  long first_on = -1, full = 0;
+  for (size_t k = 0; k < s.rows.size(); ++k) {
+    if (s.rows[k].v[kActive] && first_on < 0) first_on = static_cast<long>(k);
+    full += s.rows[k].v[kRamp] == (std::int64_t(1) << 31);
+  }
+  // 45 Hz - 0.02 Hz edge tolerance at 0.54 s, one period to measure it.
+  EXPECT_GT(first_on, 25000);
+  EXPECT_LT(first_on, 30000);
+  EXPECT_GT(full, 20000) << "the ramp reaches 1";
+}
+
+// The fast path's saturations: the integrators (v', x' at +-512 FS, both
+// signs on each channel), the relative differences, the feedback law
+// (+-128 FS) and the limit both ways; the integrator gain w0 Ts beyond its
+// Q1.47; the monitor's stuck counter at 0xFFFF. (The low-pass output and
+// the ramped command have saturations no valid input reaches: |a_f| stays
+// below 1.1 FS, |command| below the limit.)
+TEST(VectorScenarios, SaturationDrivesEveryFastPathBound) {
+  const VectorSet s = generate_vectors("saturation", 1, 0);
+  ASSERT_EQ(s.rows.size(), 70300u);
+  const CoreConfig cfg = pack_config<F>(s.configs.at(0));
+  EXPECT_GE(cfg.theta0, S(1)) << "the integrator gain saturates to Q1.47";
+  ASSERT_TRUE(cfg.relative && cfg.position_feedback);
+  std::map<std::string, long> n;
+  long same = 0, longest = 0;
+  for (size_t k = 0; k < s.rows.size(); ++k) {
+    const auto* v = s.rows[k].v;
+    for (const auto& [c, name] : {std::pair{kV1, "v1"}, {kX1, "x1"}, {kV2, "v2"}, {kX2, "x2"}}) {
+      n[std::string(name) + "+"] += v[c] == kMax56;
+      n[std::string(name) + "-"] += v[c] == kMin56;
+    }
+    // The differences, formed exactly: beyond Q10.46 they saturate.
+    const __int128 dv = static_cast<__int128>(v[kV2]) - v[kV1];
+    const __int128 dx = static_cast<__int128>(v[kX2]) - v[kX1];
+    n["dv+"] += dv > kMax56;
+    n["dv-"] += dv < kMin56;
+    n["dx+"] += dx > kMax56;
+    n["dx-"] += dx < kMin56;
+    n["force+"] += v[kForce] == kMax48;
+    n["force-"] += v[kForce] == kMin48;
+    n["limit+"] += v[kLimited] && v[kForce] > 0;
+    n["limit-"] += v[kLimited] && v[kForce] < 0;
+    same = k > 0 && v[kAccelAbsorber] == s.rows[k - 1].v[kAccelAbsorber] ? same + 1 : 0;
+    longest = std::max(longest, same);
+  }
+  for (const auto& [name, count] : n) EXPECT_GT(count, 0) << name;
+  EXPECT_GE(longest, 0xFFFF + 16) << "the stuck counter saturates and stays there";
+  EXPECT_EQ(s.rows.back().v[kSensorStuck], 0) << "the channel lives again";
+}
+
+// fs / period beyond Q8.32's 128 Hz, with every averaging length (the
+// period meter's table of 1/N) producing estimates.
+TEST(VectorScenarios, HighReferenceSaturatesTheFrequencyForEveryAveraging) {
+  const VectorSet s = generate_vectors("high-reference", 1, 0);
+  std::map<int, long> saturated;  // by averaging length
+  for (const auto& r : s.rows)
+    saturated[s.configs.at(static_cast<size_t>(r.v[kConfigId])).period_average] +=
+        r.v[kFeValid] && r.v[kFe] == (std::int64_t(1) << 39) - 1;
+  for (int n = 1; n <= 8; ++n) EXPECT_GT(saturated[n], 500) << "N = " << n;
+}
+
+// The coefficient engine's saturations: its products and stores beyond
+// Q20.44 both ways, a negated minimum, and the realized gains beyond +-128
+// (to Q8.40) both ways, over the runs the scenario requests: at reset (for
+// fa), and at each configuration write and restart (for the estimate then,
+// or fa); and the program's paths no other scenario takes.
+TEST(VectorScenarios, EngineExtremesSaturateTheSlowPath) {
+  const VectorSet s = generate_vectors("engine-extremes", 1, 0);
+  std::vector<CoreConfig> cfgs;
+  for (const auto& c : s.configs) cfgs.push_back(pack_config<F>(c));
+  std::set<std::pair<std::int64_t, size_t> > requests = {
+      {static_cast<std::int64_t>(atmd_raw(cfgs[0].fa_hz)), 0}};
+  size_t in_force = 0;
+  for (const auto& r : s.rows) {
+    if (r.v[kReset])
+      requests.insert({static_cast<std::int64_t>(atmd_raw(cfgs[in_force].fa_hz)), in_force});
+    if (r.v[kConfigWrite]) {
+      in_force = static_cast<size_t>(r.v[kConfigId]);
+      ASSERT_TRUE(r.v[kFeValid]) << "each write meets a valid estimate";
+      requests.insert({r.v[kFe], in_force});
+    }
+  }
+  EngineSaturations n;
+  // The program's rarer paths, in the sets it computes: the low-pass K
+  // clamped to k_min, to k_max, or k_max for u <= 0; the guard stable at its
+  // bracket's lower end (beta_min = lo); the gains without the chain.
+  long k_min = 0, k_max = 0, u_skip = 0, guard_lo = 0, no_chain_p = 0, no_chain_a = 0;
+  for (const auto& [fe_raw, id] : requests) {
+    const F::freq_t fe = atmd_from_raw<F::freq_t>(fe_raw);
+    const CoreConfig& c = cfgs[id];
+    const CoefficientSet<F> set = run_coefficient_engine<F>(fe, c);
+    const S w_n = S(fe) * ratio<S>(1, 50);
+    const bool skip = S(S(c.lpf_lead_n * reciprocal(w_n)) - S(c.lpf_lag_n * w_n)) <= S(0);
+    k_min += set.K == c.lpf_k_min;
+    k_max += set.K == c.lpf_k_max && !skip;
+    u_skip += set.K == c.lpf_k_max && skip;
+    const S span = S(4) * S(c.c1_n + c.c2_n);
+    guard_lo += set.gains.feasible && set.gains.beta_min_n == S(S(-c.c2_n) - span);
+    no_chain_p += !c.chain_compensation && c.position_feedback &&
+                  set.gains.g_p == F::gain_t(set.gains.gamma_n);
+    no_chain_a += !c.chain_compensation && !c.position_feedback &&
+                  set.gains.g_p == F::gain_t(set.gains.alpha_n);
+    const EngineSaturations x = engine_saturations(fe, c);
+    n.p1_hi += x.p1_hi;
+    n.p1_lo += x.p1_lo;
+    n.store_hi += x.store_hi;
+    n.store_lo += x.store_lo;
+    n.neg_min += x.neg_min;
+  }
+  EXPECT_GT(k_min, 0);
+  EXPECT_GT(k_max, 0);
+  EXPECT_GT(u_skip, 0);
+  EXPECT_GT(guard_lo, 0);
+  EXPECT_GT(no_chain_p, 0);
+  EXPECT_GT(no_chain_a, 0);
+  EXPECT_GT(n.p1_hi, 0);
+  EXPECT_GT(n.p1_lo, 0);
+  EXPECT_GT(n.store_hi, 0);
+  EXPECT_GT(n.store_lo, 0);
+  EXPECT_GT(n.neg_min, 0);
+  long gamma_max = 0, gp_hi = 0, gp_lo = 0, gv_hi = 0, gv_lo = 0;
+  for (const auto& r : s.rows) {
+    gamma_max += r.v[kGamma] == std::numeric_limits<std::int64_t>::max();
+    gp_hi += r.v[kGp] == kMax48;
+    gp_lo += r.v[kGp] == kMin48;
+    gv_hi += r.v[kGv] == kMax48;
+    gv_lo += r.v[kGv] == kMin48;
+  }
+  EXPECT_GT(gamma_max, 0) << "k2_n (fe / fa)^2 beyond Q20.44, in the set in force";
+  EXPECT_GT(gp_hi, 0);
+  EXPECT_GT(gp_lo, 0);
+  EXPECT_GT(gv_hi, 0);
+  EXPECT_GT(gv_lo, 0);
 }
 
 }  // namespace
