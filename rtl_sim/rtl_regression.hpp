@@ -40,10 +40,14 @@ RegressionResult run_regression(const atmd_hls::VectorSet& set, const Regression
 std::string format_mismatch(const RegressionMismatch& m);
 
 // The CI subset (`atmd rtl regress --scenarios ci`, rtl_core_vectors_test):
-// scenario and periods (0: its full length), 1 135 000 periods in all: the
-// sweep's start (fig20-relative, 1 s), the window's entry and ramp
-// (window-entry), the current limit and the DAC beyond full scale (limits),
-// steps, events, every fault through its detection and fade, random inputs.
+// scenario and periods (0: its full length), 1 239 800 periods in all: the
+// Fig. 20 sweep through the window's lower edge at its own rate
+// (fig20-entry), the window's entry and ramp (window-entry), the current
+// limit and the DAC beyond full scale (limits), steps, events, every fault
+// through its detection and fade, random inputs, and every saturation a
+// valid configuration reaches: the fast path's (saturation), the
+// frequency's (high-reference), the coefficient engine's (engine-extremes);
+// tests/vector_scenarios_test.cpp checks that each scenario gets there.
 struct RegressionJob {
   const char* scenario;
   long periods;
