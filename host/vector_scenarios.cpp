@@ -173,26 +173,31 @@ Plan plan_for(const std::string& name) {
     };
     p.seconds = 70300 * Ts;
   } else if (name == "high-reference") {
-    // Open loop, a 500 Hz reference with the valid range opened to 1 kHz:
-    // the frequency saturates at its format's 128 Hz (the coefficients are
-    // designed there); the averaging length steps 1 -> 8, each length's
-    // entry of the meter's 1/N table in turn.
+    // Open loop, a reference sweeping 250 -> 550 Hz with the valid range
+    // opened to 1 kHz: the frequency saturates at its format's 128 Hz (the
+    // coefficients are designed there); the mean period spans an octave, so
+    // the meter's reciprocal meets every entry of its seed table; the
+    // averaging length steps 1 -> 8, each length's entry of the meter's 1/N
+    // table in turn.
     s.controller.f_valid_max_hz = 1000.0;
-    s.controller.ref_prefilter_shift = 3;  // its corner ~1 kHz: the 500 Hz passes the hysteresis
+    s.controller.ref_prefilter_shift = 3;  // its corner ~1 kHz: the reference passes the hysteresis
+    const double T = 0.5;
     for (int n = 1; n <= 8; ++n) {
       atmd::ControllerConfig c = s.controller;
       c.period_average = n;
       p.configs.push_back(c);
-      if (n > 1) p.events.push_back({0.02 * (n - 1), Event::Config, n - 1});
+      if (n > 1) p.events.push_back({T / 8 * (n - 1) - T / 16, Event::Config, n - 1});
     }
     const double Ts = s.controller.Ts;
-    p.synthetic = [Ts](long k, std::mt19937_64& g, atmd::ControllerInputs& in) {
+    p.synthetic = [Ts, T](long k, std::mt19937_64& g, atmd::ControllerInputs& in) {
       std::uniform_real_distribution<double> noise(-1e-3, 1e-3);
       in.accel_table = adc_code(noise(g));
       in.accel_absorber = adc_code(noise(g));
-      in.reference = reference_code(k, 500.0, Ts);
+      const double t = static_cast<double>(k) * Ts;
+      in.reference = adc_code(
+          0.3 * std::sin(2.0 * std::numbers::pi * (250.0 * t + 300.0 * t * t / (2.0 * T))));
     };
-    p.seconds = 0.16;
+    p.seconds = T;
   } else if (name == "engine-extremes") {
     // Valid configurations at the slow format's edges and down the
     // program's rarer paths, written one after another at 50 Hz, then a
@@ -338,8 +343,8 @@ const std::vector<VectorScenario>& vector_scenarios() {
       {"fig20-entry", "the Fig. 20 sweep from 44.8 Hz: the window opens, the ramp", 60000},
       {"saturation", "open loop, Ts 4 ms: integrators, differences, feedback law, stuck counter",
        70300},
-      {"high-reference", "500 Hz reference, valid to 1 kHz: the frequency saturates; averaging 1-8",
-       8000},
+      {"high-reference", "250 -> 550 Hz reference, valid to 1 kHz: fe saturates; averaging 1-8",
+       25000},
       {"engine-extremes", "configurations at the slow format's edges, then a restart", 16500},
       {"smoke", "0.2 s: start-up, ramp and a 50 -> 51 Hz step (committed)", 10000},
       {"smoke-events", "0.2 s: a configuration write and a reset (committed)", 10000},

@@ -217,14 +217,27 @@ TEST(VectorScenarios, SaturationDrivesEveryFastPathBound) {
 }
 
 // fs / period beyond Q8.32's 128 Hz, with every averaging length (the
-// period meter's table of 1/N) producing estimates.
+// period meter's table of 1/N) producing estimates, and mean periods over
+// an octave: the meter's reciprocal of the mean (Q16.32 taken as Q20.44)
+// meets each of the 64 seed intervals of its normalized mantissa.
 TEST(VectorScenarios, HighReferenceSaturatesTheFrequencyForEveryAveraging) {
   const VectorSet s = generate_vectors("high-reference", 1, 0);
   std::map<int, long> saturated;  // by averaging length
-  for (const auto& r : s.rows)
+  std::set<int> seeds;
+  for (const auto& r : s.rows) {
     saturated[s.configs.at(static_cast<size_t>(r.v[kConfigId])).period_average] +=
         r.v[kFeValid] && r.v[kFe] == (std::int64_t(1) << 39) - 1;
+    if (!r.v[kFeValid]) continue;
+    // The seed index: the six bits after the leading one (rounded to 40
+    // significant bits first, as hls/reciprocal.hpp).
+    const std::uint64_t x = static_cast<std::uint64_t>(r.v[kPeriod]);
+    const int k = 63 - __builtin_clzll(x);
+    std::uint64_t m = k > 39 ? (x + (std::uint64_t(1) << (k - 40))) >> (k - 39) : x << (39 - k);
+    if (m >> 40) m >>= 1;
+    seeds.insert(static_cast<int>((m >> 33) & 63));
+  }
   for (int n = 1; n <= 8; ++n) EXPECT_GT(saturated[n], 500) << "N = " << n;
+  EXPECT_EQ(seeds.size(), 64u);
 }
 
 // The coefficient engine's saturations: its products and stores beyond
