@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // The core's bit-accuracy regression under ctest: vector sets from the
-// golden model (the CI subset of rtl_regression.hpp, 1 135 000 periods)
+// golden model (the CI subset of rtl_regression.hpp, 1 256 800 periods)
 // through the Verilated atmd_core, every output and trace signal every
 // period; the committed sets too; the latency bound; and a flipped bit in
 // an expected value must be caught at exactly its period and signal.
@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <memory>
 #include <utility>
+#include <vector>
 
 #include "atmd_core.hpp"
 #include "host/pack_config.hpp"
@@ -140,45 +141,93 @@ TEST(RtlCore, StatusAndTraceRegistersReadTheLastPeriod) {
 }
 
 // STATUS's state bits against the HLS core's state, read after every
-// period of a run through start-up, the window switching on and new
-// estimates: window_on (bit 8) is st.window_on, swap_pending (11) is a
-// countdown running, beta_clamped (12) the set in force's flag;
-// commit_pending (10) is 0 without a COMMIT. (engine_busy, bit 9, depends
-// on the clock within the period, which the HLS model does not count.)
-TEST(RtlCore, StatusStateBitsFollowTheHlsCoreEveryPeriod) {
-  const atmd_hls::VectorSet set = atmd_hls::generate_vectors("window-entry", 1, 0);
-  const auto cfg = atmd_hls::pack_config<atmd_hls::DefaultFormats>(set.configs[0]);
+// period and after each COMMIT (before its period): window_on (bit 8) is
+// st.window_on, commit_pending (10) a configuration write the HLS core
+// takes with the coming period (set from the COMMIT until that period's
+// end), swap_pending (11) a countdown running, beta_clamped (12) the set in
+// force's flag. (engine_busy, bit 9, depends on the clock within the
+// period, which the HLS model does not count.)
+struct StatusRun {
+  long periods = 0, mismatches = 0, window_on = 0, window_changes = 0, pending = 0,
+       pending_changes = 0, clamped = 0, clamped_changes = 0, commits = 0;
+};
+
+StatusRun status_against_hls(const atmd_hls::VectorSet& set) {
+  std::vector<atmd_hls::CoreConfig> packed;
+  for (const auto& c : set.configs)
+    packed.push_back(atmd_hls::pack_config<atmd_hls::DefaultFormats>(c));
   RtlCore core;
-  core.power_on(cfg);
+  core.power_on(packed.at(0));
   auto st = std::make_unique<atmd_hls::CoreState>();
-  atmd_hls::core_reset(cfg, *st);
+  atmd_hls::core_reset(packed.at(0), *st);
+  StatusRun n;
+  auto compare = [&](bool commit_pending) {
+    const std::uint32_t s = core.axi_read(atmd_hls::kRegStatus);
+    const std::pair<int, bool> want[] = {{8, st->window_on},
+                                         {10, commit_pending},
+                                         {11, st->countdown != 0},
+                                         {12, static_cast<bool>(st->active.gains.clamped)}};
+    for (const auto& [bit, v] : want) n.mismatches += (((s >> bit) & 1u) != 0) != v;
+  };
+  bool was_on = false, was_pending = false, was_clamped = false;
   atmd_hls::VectorRow got{};
-  long mismatches = 0, window_on = 0, pending = 0, clamped = 0;
   for (const auto& r : set.rows) {
+    const auto& cfg = packed.at(static_cast<size_t>(r.v[atmd_hls::kConfigId]));
+    if (r.v[atmd_hls::kReset]) {
+      core.restart();
+      const atmd_hls::CoreConfig latched = st->cfg;  // a restart keeps the configuration
+      atmd_hls::core_reset(latched, *st);
+    }
+    const bool write = r.v[atmd_hls::kConfigWrite] != 0;
+    if (write) {
+      core.commit(cfg);
+      compare(true);
+      ++n.commits;
+    }
     const auto a = static_cast<std::int32_t>(r.v[atmd_hls::kAccelTable]);
     const auto b = static_cast<std::int32_t>(r.v[atmd_hls::kAccelAbsorber]);
     const auto ref = static_cast<std::int32_t>(r.v[atmd_hls::kReference]);
     core.step(a, b, ref, got);
-    atmd_hls::CoreInputs in{a, b, ref, false};
+    atmd_hls::CoreInputs in{a, b, ref, write};
     atmd_hls::CoreOutputs out{};
     atmd_hls::CoreStatus status{};
     atmd_hls::CoreTrace tr{};
     atmd_hls::core_step(in, cfg, out, status, tr, *st);
-    const std::uint32_t s = core.axi_read(atmd_hls::kRegStatus);
-    const std::pair<int, bool> want[] = {{8, st->window_on},
-                                         {10, false},
-                                         {11, st->countdown != 0},
-                                         {12, static_cast<bool>(st->active.gains.clamped)}};
-    for (const auto& [bit, v] : want) mismatches += (((s >> bit) & 1u) != 0) != v;
-    window_on += st->window_on;
-    pending += st->countdown != 0;
-    clamped += st->active.gains.clamped;
+    compare(false);
+    const bool pending = st->countdown != 0, clamped = st->active.gains.clamped;
+    n.window_on += st->window_on;
+    n.window_changes += st->window_on != was_on;
+    n.pending += pending;
+    n.pending_changes += pending != was_pending;
+    n.clamped += clamped;
+    n.clamped_changes += clamped != was_clamped;
+    was_on = st->window_on;
+    was_pending = pending;
+    was_clamped = clamped;
+    ++n.periods;
   }
-  EXPECT_EQ(mismatches, 0);
-  EXPECT_GT(window_on, 1000);  // the window switched on
-  EXPECT_GT(pending, 10);      // new sets were pending
-  std::printf("STATUS vs HLS state: %zu periods, window on %ld, swap pending %ld, clamped %ld\n",
-              set.rows.size(), window_on, pending, clamped);
+  std::printf(
+      "STATUS vs HLS state, %s: %ld periods, window on %ld (%ld changes), swap pending %ld (%ld "
+      "changes), clamped %ld (%ld changes), %ld COMMITs pending\n",
+      set.scenario.c_str(), n.periods, n.window_on, n.window_changes, n.pending, n.pending_changes,
+      n.clamped, n.clamped_changes, n.commits);
+  return n;
+}
+
+// window-entry: start-up, the window switching on, new estimates;
+// engine-extremes: COMMITs, sets clamped and not, the window off and on
+// again, a restart.
+TEST(RtlCore, StatusStateBitsFollowTheHlsCoreEveryPeriod) {
+  const StatusRun entry = status_against_hls(atmd_hls::generate_vectors("window-entry", 1, 0));
+  EXPECT_EQ(entry.mismatches, 0);
+  EXPECT_GT(entry.window_on, 1000);  // the window switched on
+  EXPECT_GT(entry.pending, 10);      // new sets were pending
+  const StatusRun ext = status_against_hls(atmd_hls::generate_vectors("engine-extremes", 1, 0));
+  EXPECT_EQ(ext.mismatches, 0);
+  EXPECT_EQ(ext.commits, 11);
+  EXPECT_GE(ext.window_changes, 3) << "on, off and on again";
+  EXPECT_GE(ext.clamped_changes, 2) << "clamped and released";
+  EXPECT_GE(ext.pending_changes, 2 * ext.commits);
 }
 
 }  // namespace
