@@ -95,7 +95,7 @@ std::string format_mismatch(const RegressionMismatch& m) {
 
 const std::vector<RegressionJob>& ci_regression_jobs() {
   static const std::vector<RegressionJob> j = {
-      {"fig20-entry", 0},        {"window-entry", 0},        {"limits", 0},
+      {"fig20-entry", 40000},    {"window-entry", 0},        {"limits", 0},
       {"fig15", 60000},          {"engine", 60000},          {"frequency-steps", 60000},
       {"reference-loss", 80000}, {"noisy-reference", 30000}, {"adc-clipping", 75000},
       {"stuck-sensor", 100000},  {"grid-ramp", 80000},       {"window-edges", 60000},

@@ -40,7 +40,7 @@ RegressionResult run_regression(const atmd_hls::VectorSet& set, const Regression
 std::string format_mismatch(const RegressionMismatch& m);
 
 // The CI subset (`atmd rtl regress --scenarios ci`, rtl_core_vectors_test):
-// scenario and periods (0: its full length), 1 256 800 periods in all: the
+// scenario and periods (0: its full length), 1 236 800 periods in all: the
 // Fig. 20 sweep through the window's lower edge at its own rate
 // (fig20-entry), the window's entry and ramp (window-entry), the current
 // limit and the DAC beyond full scale (limits), steps, events, every fault

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
 # Verilator line and toggle coverage of atmd_core over the CI regression
-# (1 256 800 periods), the random differential test and the register tests: a separate build in
+# (1 236 800 periods), the random differential test and the register tests: a separate build in
 # build/coverage/, the merged data and an annotated copy of the RTL there.
 set -euo pipefail
 cd "$(dirname "$0")/.."

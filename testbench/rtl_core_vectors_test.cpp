@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // The core's bit-accuracy regression under ctest: vector sets from the
-// golden model (the CI subset of rtl_regression.hpp, 1 256 800 periods)
+// golden model (the CI subset of rtl_regression.hpp, 1 236 800 periods)
 // through the Verilated atmd_core, every output and trace signal every
 // period; the committed sets too; the latency bound; and a flipped bit in
 // an expected value must be caught at exactly its period and signal.
