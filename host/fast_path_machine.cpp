@@ -40,6 +40,7 @@ void Machine::reset() {
   done = false;
   go_seen_ = false;
   par_ = false;
+  written_ = 0;
   u1_ = u2_ = u3_ = u3b_ = u4_ = Uop{};
   fin_v_ = r_v_ = false;
   dac = 0;
@@ -64,7 +65,10 @@ void Machine::clock(const MachineInputs& in) {
   if (s1.a_pp) raddr ^= (par_ ? 1 : 0) << 2;
   if (s1.a_p) raddr = (raddr & ~0xC) | (pos_ ? 0x8 : (par_ ? 4 : 0));
   raddr &= kRamWords - 1;
-  const std::int16_t rdata_n = static_cast<std::int16_t>(ram[raddr]);
+  // A state word not written since the last clear reads 0 (the RTL's mask,
+  // looked up with the read address, applied to the registered word).
+  const bool rvalid = raddr >= kStateWords || ((written_ >> raddr) & 1) != 0;
+  const std::int16_t rdata_n = rvalid ? static_cast<std::int16_t>(ram[raddr]) : std::int16_t(0);
   std::int64_t bsrc = 0;
   switch (s1.b_src) {
     case kBB0:
@@ -108,7 +112,7 @@ void Machine::clock(const MachineInputs& in) {
   if (s1.we) {
     we = true;
     waddr = (s1.waddr ^ (s1.w_pp && par_ ? 4 : 0)) & (kRamWords - 1);
-    wdata = s1.wzero ? 0 : static_cast<std::uint16_t>(limb(out_, s1.widx, s1.w_top) & 0xFFFF);
+    wdata = static_cast<std::uint16_t>(limb(out_, s1.widx, s1.w_top) & 0xFFFF);
   }
   switch (s1.cap) {
     case kCapATab:
@@ -213,9 +217,9 @@ void Machine::clock(const MachineInputs& in) {
   if (running && !(pc_ == P.wait_pc && !go_seen_)) {
     u1_n = P.rom.at(pc_);
     pc_n = pc_ + 1;
-    if (pc_ == P.sample_length - 1 || pc_ == static_cast<int>(P.rom.size()) - 1) running_n = false;
+    if (pc_ == P.sample_length - 1) running_n = false;
   }
-  done_n = s1.done && !clear_mode_;
+  done_n = s1.done;
 
   // Window and ramp, on go.
   bool window_on_n = window_on;
@@ -248,11 +252,13 @@ void Machine::clock(const MachineInputs& in) {
   std::int64_t limit_n = limit_, nlimit_n = nlimit_;
   std::int32_t x1_n[2] = {x1_[0], x1_[1]}, x2_n[2] = {x2_[0], x2_[1]};
   std::int64_t sum_n[2] = {sum_[0], sum_[1]};
-  bool clear_mode_n = clear_mode_;
+  std::uint32_t written_n = written_;
+  if (we && waddr < kStateWords) written_n |= std::uint32_t(1) << waddr;
   if (in.clear) {
-    pc_n = P.clear_entry;
-    running_n = true;
-    clear_mode_n = true;
+    // No program: the mask forgets every state word in this clock, and a
+    // sample in flight is dropped (nothing after stage 1 writes the RAM).
+    running_n = false;
+    written_n = 0;
     u1_n = Uop{};
     par_n = false;
     go_seen_n = false;
@@ -262,7 +268,6 @@ void Machine::clock(const MachineInputs& in) {
   } else if (in.start) {
     pc_n = P.sample_entry;
     running_n = true;
-    clear_mode_n = false;
     u1_n = Uop{};
     par_n = !par_;
     go_seen_n = in.go;
@@ -314,7 +319,7 @@ void Machine::clock(const MachineInputs& in) {
   pc_ = pc_n;
   running = running_n;
   done = done_n;
-  clear_mode_ = clear_mode_n;
+  written_ = written_n;
   go_seen_ = go_seen_n;
   window_on = window_on_n;
   ramp = ramp_n;

@@ -19,7 +19,7 @@ __extension__ typedef __int128 wide_t;
 
 struct MachineInputs {
   bool start = false;           // a sample: a1, a2 and the configuration bits latched
-  bool clear = false;           // restart: state cleared (the clear program), ramp and window off
+  bool clear = false;           // restart: state words cleared (the written mask), ramp and window off
   bool go = false;              // the period's window decision: fe, valid, feasible valid now
   std::int32_t a1 = 0, a2 = 0;  // 24-bit ADC codes
   // Coefficient set in force (raw bits)
@@ -40,7 +40,7 @@ struct MachineInputs {
 class Machine {
  public:
   Machine() { reset(); }
-  void reset();  // rst_ni: control registers; the RAM keeps its contents
+  void reset();  // rst_ni: control registers and the written mask; the RAM keeps its contents
   void clock(const MachineInputs& in);
   [[nodiscard]] bool admit(const MachineInputs& in) const;
 
@@ -57,7 +57,7 @@ class Machine {
   const Program* prog_;
   int pc_ = 0;
   bool go_seen_ = false;
-  bool clear_mode_ = false;
+  std::uint32_t written_ = 0;  // state words written since the last clear (others read 0)
   bool par_ = false;
   bool rel_ = false, pos_ = false;
   std::int64_t limit_ = 0, nlimit_ = 0;

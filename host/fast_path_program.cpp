@@ -44,7 +44,6 @@ constexpr int kY = 0;     // two slots of 4 limbs: bit 2 is the period parity
 constexpr int kPos = 8;   // x' (the p operand's address with position feedback)
 constexpr int kVel = 12;  // v'
 constexpr int kDiffP = 32;
-constexpr int kStateWords = 32;
 
 Term ram(int addr, int n, std::uint8_t b, int nb, bool neg, bool pp = false, bool p = false,
          int off = 0) {
@@ -275,7 +274,6 @@ struct Scheduler {
       // Keep write-back / capture fields already placed on this clock.
       Uop merged = m;
       merged.we = slot.we;
-      merged.wzero = slot.wzero;
       merged.w_pp = slot.w_pp;
       merged.w_top = slot.w_top;
       merged.waddr = slot.waddr;
@@ -369,15 +367,6 @@ Program build() {
       if (p.wait_pc >= 0) throw std::logic_error("fast path program: one wait");
       p.wait_pc = k;
     }
-  p.clear_entry = static_cast<int>(p.rom.size());
-  for (int a = 0; a < kStateWords; ++a) {
-    Uop w;
-    w.we = true;
-    w.wzero = true;
-    w.waddr = static_cast<std::uint8_t>(a);
-    p.rom.push_back(w);
-  }
-  p.rom.back().done = true;
   return p;
 }
 
@@ -416,7 +405,6 @@ struct Field {
   X(outw, 1)               \
   X(lsh2, 1)               \
   X(we, 1)                 \
-  X(wzero, 1)              \
   X(w_pp, 1)               \
   X(w_top, 1)              \
   X(waddr, 6)              \
@@ -465,7 +453,7 @@ std::string uop_sv() {
   o << "localparam int UopBits = " << lsb << ";\n"
     << "localparam int RomWords = " << p.rom.size() << ";\n"
     << "localparam int SampleEntry = " << p.sample_entry << ";\n"
-    << "localparam int ClearEntry = " << p.clear_entry << ";\n"
+    << "localparam int StateWords = " << kStateWords << ";\n"
     << "localparam int SampleLength = " << p.sample_length << ";\n"
     << "localparam int WaitPc = " << p.wait_pc << ";\n";
   return o.str();

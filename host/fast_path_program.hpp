@@ -28,6 +28,9 @@
 // Data RAM (64 x 16): per channel c (base 16 c) the low-pass output y in two
 // slots (ping-pong by period parity: y1 in one, y2 in the other, the new y
 // over y2), the integrator states v' and x'; the relative differences at 32.
+// A RESTART clears the state words (0 .. kStateWords - 1) in one clock: a
+// mask of written words, cleared, makes an unwritten one read as 0, so the
+// core takes a sample in the very next clock.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -36,6 +39,7 @@ namespace atmd_hls {
 namespace fastpath {
 
 constexpr int kLimbBits = 15;  // A limb; a B limb pair is 30 bits
+constexpr int kStateWords = 32;  // the RAM words that carry state across periods
 constexpr int kAccBits = 56;
 constexpr int kSlots = 3;  // kept result columns
 constexpr int kRamWords = 64;
@@ -92,17 +96,17 @@ struct Uop {
   std::uint8_t k = 0, fs = 0, outw = kW56;
   bool lsh2 = false;
   // Write port (OUT limb to the RAM) and trace captures
-  bool we = false, wzero = false, w_pp = false, w_top = false;
+  bool we = false, w_pp = false, w_top = false;
   std::uint8_t waddr = 0, widx = 0;
   std::uint8_t cap = kCapNone;
   // Sequencing
   bool wait = false;  // hold here until the period's window decision (go)
-  bool done = false;  // last micro-op of the sample program / of the clear
+  bool done = false;  // last micro-op of the sample program
 };
 
 struct Program {
   std::vector<Uop> rom;
-  int sample_entry = 0, clear_entry = 0;
+  int sample_entry = 0;
   int sample_length = 0;  // micro-ops of the sample program, start to done
   int wait_pc = 0;        // the micro-op that waits for the window decision
 };

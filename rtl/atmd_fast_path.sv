@@ -22,8 +22,10 @@
 //     the ramp steps; the output stage's micro-op waits for it
 //   done_o: one clock, with every output registered; SampleLength + 2
 //     clocks after start_i (170).
-//   clear_i: filters, integrators, window and ramp cleared (RESTART): the
-//     clear program writes zeros to the 32 state words; busy_o until done.
+//   clear_i: filters, integrators, window and ramp cleared (RESTART), in
+//     that clock: the RAM's StateWords state words are masked (written_q,
+//     one flop each), an unwritten one reads as 0, so a start_i may follow
+//     in the next clock; a sample in flight is dropped.
 // Every register-to-register path is one clock: no multicycle path.
 `default_nettype none
 `include "atmd_assert.svh"
@@ -88,7 +90,6 @@ module atmd_fast_path (
                          CapCommand = 4'd9;
   localparam int PcW = 8;
   localparam logic [PcW-1:0] SampleLast = PcW'(SampleLength - 1);
-  localparam logic [PcW-1:0] ClearLast = PcW'(RomWords - 1);
   localparam logic [PcW-1:0] WaitAt = PcW'(WaitPc);
 
   // ---------------------------------------------------------------------------
@@ -98,7 +99,7 @@ module atmd_fast_path (
   `include "atmd_fast_path_rom.svh"
 
   logic [PcW-1:0]     pc_q;
-  logic               run_q, clear_mode_q, go_seen_q, u1_v_q, par_q;
+  logic               run_q, go_seen_q, u1_v_q, par_q;
   logic [UopBits-1:0] rom_q, u1, u2_q, u3_q;
   logic               issue;
 
@@ -114,21 +115,17 @@ module atmd_fast_path (
     if (!rst_ni) begin
       pc_q <= '0;
       run_q <= 1'b0;
-      clear_mode_q <= 1'b0;
       go_seen_q <= 1'b0;
       u1_v_q <= 1'b0;
       par_q <= 1'b0;
     end else if (clear_i) begin
-      pc_q <= PcW'(ClearEntry);
-      run_q <= 1'b1;
-      clear_mode_q <= 1'b1;
+      run_q <= 1'b0;
       go_seen_q <= 1'b0;
       u1_v_q <= 1'b0;
       par_q <= 1'b0;
     end else if (start_i) begin
       pc_q <= PcW'(SampleEntry);
       run_q <= 1'b1;
-      clear_mode_q <= 1'b0;
       go_seen_q <= go_i;
       u1_v_q <= 1'b0;
       par_q <= !par_q;
@@ -137,7 +134,7 @@ module atmd_fast_path (
       if (go_i) go_seen_q <= 1'b1;
       if (issue) begin
         pc_q <= pc_q + PcW'(1);
-        if (pc_q == SampleLast || pc_q == ClearLast) run_q <= 1'b0;
+        if (pc_q == SampleLast) run_q <= 1'b0;
       end
     end
   end
@@ -192,16 +189,38 @@ module atmd_fast_path (
     waddr = u1[Uop_waddr_Lsb +: Uop_waddr_W];
     if (u1[Uop_w_pp_Lsb +: Uop_w_pp_W]) waddr[2] = waddr[2] ^ par_q;
     we = u1[Uop_we_Lsb +: Uop_we_W];
-    wdata = '0;
-    if (!u1[Uop_wzero_Lsb +: Uop_wzero_W]) begin
-      wdata = u1[Uop_w_top_Lsb +: Uop_w_top_W] ? out[15 * u1[Uop_widx_Lsb +: 2] +: 16]
-                              : {1'b0, out[15 * u1[Uop_widx_Lsb +: 2] +: 15]};
+    wdata = u1[Uop_w_top_Lsb +: Uop_w_top_W] ? out[15 * u1[Uop_widx_Lsb +: 2] +: 16]
+                                             : {1'b0, out[15 * u1[Uop_widx_Lsb +: 2] +: 15]};
+  end
+
+  logic [15:0] ram_rdata;
+  atmd_ram_1r1w #(.Words(64), .Width(16)) u_ram (
+    .clk_i, .we_i(we), .waddr_i(waddr), .wdata_i(wdata), .re_i(1'b1), .raddr_i(raddr),
+    .rdata_o(ram_rdata)
+  );
+
+  // The written mask of the state words: cleared with clear_i (and reset),
+  // set by a write; looked up with the read address, so it qualifies the
+  // RAM's registered word in the next clock. The program never reads a word
+  // in the clock it writes it (host/fast_path_program.cpp checks that).
+  logic [StateWords-1:0] written_q;
+  logic                  rvalid_q;
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      written_q <= '0;
+    end else if (clear_i) begin
+      written_q <= '0;
+    end else if (we && 32'(waddr) < StateWords) begin
+      written_q[waddr[$clog2(StateWords)-1:0]] <= 1'b1;
     end
   end
 
-  atmd_ram_1r1w #(.Words(64), .Width(16)) u_ram (
-    .clk_i, .we_i(we), .waddr_i(waddr), .wdata_i(wdata), .re_i(1'b1), .raddr_i(raddr), .rdata_o(rdata)
-  );
+  always_ff @(posedge clk_i) begin
+    rvalid_q <= 32'(raddr) >= StateWords || written_q[raddr[$clog2(StateWords)-1:0]];
+  end
+
+  assign rdata = rvalid_q ? ram_rdata : 16'd0;
 
   always_comb begin
     unique case (u1[Uop_b_src_Lsb +: Uop_b_src_W])
@@ -340,7 +359,7 @@ module atmd_fast_path (
     if (!rst_ni) begin
       done_o <= 1'b0;
     end else begin
-      done_o <= u1[Uop_done_Lsb +: Uop_done_W] && !clear_mode_q;
+      done_o <= u1[Uop_done_Lsb +: Uop_done_W];
     end
   end
 
@@ -350,15 +369,13 @@ module atmd_fast_path (
   // Assertions (simulation only: atmd_assert.svh)
   // ---------------------------------------------------------------------------
   // The program's layout as the sequencer assumes it: the 8-bit pc spans the
-  // ROM, the clear program follows the sample program, the wait is inside it.
+  // ROM, which is the sample program, the wait inside it; the state words
+  // are the mask's.
   `ATMD_ASSERT_INIT(FpRomFitsPc, RomWords <= 256)
-  `ATMD_ASSERT_INIT(FpRomLayout, ClearEntry == SampleLength && WaitPc < SampleLength &&
-                                 SampleEntry == 0)
-  // A sample run stays inside the sample program (else it would run into the clear program).
-  `ATMD_ASSERT(FpPcInSample, (run_q && !clear_mode_q) |-> pc_q <= SampleLast, clk_i, rst_ni)
-  // A clear run stays inside the clear program, hence inside the ROM.
-  `ATMD_ASSERT(FpPcInClear, (run_q && clear_mode_q) |-> (pc_q >= PcW'(ClearEntry) &&
-                                                         pc_q <= ClearLast), clk_i, rst_ni)
+  `ATMD_ASSERT_INIT(FpRomLayout, RomWords == SampleLength && WaitPc < SampleLength &&
+                                 SampleEntry == 0 && StateWords == 32)
+  // A run stays inside the program.
+  `ATMD_ASSERT(FpPcInSample, run_q |-> pc_q <= SampleLast, clk_i, rst_ni)
   // A start in flight would restart the program over a half-finished period.
   `ATMD_ASSERT(FpStartWhenIdle, (start_i && !clear_i) |-> !busy_o, clk_i, rst_ni)
   // done_o is one clock (the core registers its outputs on it).
@@ -370,8 +387,8 @@ module atmd_fast_path (
   `ATMD_ASSERT(FpRamNoReadOfWrite, (we && u1[Uop_mac_Lsb] &&
                                     u1[Uop_a_src_Lsb +: Uop_a_src_W] == ARam) |-> waddr != raddr,
                clk_i, rst_ni)
-  // RESTART's clear program writes zeros only (the state words it clears).
-  `ATMD_ASSERT(FpClearWritesZero, (we && clear_mode_q) |-> wdata == '0, clk_i, rst_ni)
+  // A clear leaves nothing running: the next clock may start a sample.
+  `ATMD_ASSERT(FpClearStopsTheRun, clear_i |=> !busy_o, clk_i, rst_ni)
 
 endmodule
 

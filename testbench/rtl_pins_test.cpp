@@ -275,6 +275,36 @@ TEST(RtlPins, ARestartInAnyClockOfASampleLeavesTheDacAtZero) {
   }
 }
 
+TEST(RtlPins, AStrobeRightAfterARestartIsASample) {
+  // The state is cleared in the RESTART's clock (the fast path's written
+  // mask), so a strobe in any clock after it starts a sample with the usual
+  // latency; it is not dropped, and not counted as an overrun. (The core
+  // once ran a 32-clock clear program there, and a strobe inside it started
+  // the sample program over the clear.)
+  RtlCore core(RtlCore::Pacing::Fast);
+  core.power_on(rig_config());
+  Vatmd_core& m = core.model();
+  atmd_hls::VectorRow row{};
+  Drive d;
+  for (int n = 0; n < 2000; ++n) d.step(core, row);
+  const std::uint32_t overruns = core.axi_read(reg("strobe_overruns"));
+  for (int wait = 0; wait <= 40; ++wait) {
+    for (int k = 0; k < 900; ++k) core.tick();  // idle
+    ASSERT_EQ(core.axi_write(kRegCtrl, atmd_hls::kCtrlRestart), 0);  // returns after its B
+    for (int k = 0; k < wait; ++k) core.tick();
+    m.strobe_i = 1;
+    core.tick();
+    m.strobe_i = 0;
+    int latency = 1;
+    while (!m.valid_o && latency < 400) {
+      core.tick();
+      ++latency;
+    }
+    EXPECT_EQ(latency, 171) << "a strobe " << wait << " clocks after the RESTART's response";
+  }
+  EXPECT_EQ(core.axi_read(reg("strobe_overruns")), overruns);
+}
+
 TEST(RtlPins, EveryCtrlCombinationHasItsMeaning) {
   RtlCore core(RtlCore::Pacing::Fast);
   core.power_on(rig_config());

@@ -151,8 +151,8 @@ TEST(FastPathProgram, ScheduleFitsTheLatencyBudget) {
   const fastpath::Program& p = fastpath::program();
   int macs = 0;
   for (const auto& u : p.rom) macs += u.mac;
-  std::printf("fast path program: %d micro-ops (%d products), clear %zu, ROM %zu words\n",
-              p.sample_length, macs, p.rom.size() - p.clear_entry, p.rom.size());
+  std::printf("fast path program: %d micro-ops (%d products), ROM %zu words, %d state words\n",
+              p.sample_length, macs, p.rom.size(), fastpath::kStateWords);
   // 200 clocks from the strobe to the DAC code, less the core's strobe
   // register, start and output register.
   EXPECT_LE(p.sample_length, 190);
@@ -233,10 +233,13 @@ TEST(FastPathProgram, RandomRawValuesSaturateEverywhere) {
     in.feasible = g() % 4 != 0;
     in.fe_valid = g() % 8 != 0;
     if (seg % 5 == 0) {
+      // A restart, and the next sample up to 40 clocks later: from the very
+      // next clock on (the state reads as cleared at once).
       MachineInputs clr;
       clr.clear = true;
       m.clock(clr);
-      for (int k = 0; k < 40; ++k) m.clock(MachineInputs{});
+      const int idle = seg % 10 == 0 ? 0 : static_cast<int>(g() % 41);
+      for (int k = 0; k < idle; ++k) m.clock(MachineInputs{});
       h.reset();
     }
     for (int k = 0; k < 200; ++k) {
