@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
 cmake_minimum_required(VERSION 3.25)
-project(atmd_core VERSION 0.1.0 LANGUAGES CXX)
+project(atmd_core VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -46,6 +46,8 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 
+# The driver first: its unit conversion (C) is the golden model's and the host's too.
+add_subdirectory(driver)
 add_subdirectory(golden_model)
 add_subdirectory(hls)
 add_subdirectory(host)

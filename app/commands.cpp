@@ -118,7 +118,27 @@ int run_scenarios(const CommonOptions& c, const std::vector<std::string>& names)
   return report(c, "scenario", rs);
 }
 
-int run_demo(const CommonOptions& c) {
+namespace {
+
+// The report as markdown: each result's text verbatim (its tables are
+// aligned for a fixed-width font), the wall-clock tail left out so that a
+// rerun on another machine changes only figures that the code changes.
+std::string demo_markdown(const std::vector<ScenarioResult>& rs) {
+  std::ostringstream o;
+  for (const auto& r : rs) {
+    if (r.name == "demo") continue;
+    o << "\n### " << r.name << (r.passed ? "" : " (targets NOT met)") << "\n\n```text\n"
+      << r.text << (r.text.empty() || r.text.back() == '\n' ? "" : "\n") << "```\n";
+  }
+  return o.str() + "\n";
+}
+
+}  // namespace
+
+int run_demo(const CommonOptions& c, const std::string& update_doc) {
+  // A missing or unmarked document fails now, not after the whole run.
+  const std::string doc_text = update_doc.empty() ? "" : read_text_file(update_doc);
+  if (!update_doc.empty()) (void)with_marked_block(doc_text, "demo", "", update_doc);
   const ScenarioContext ctx = make_context(c);
   std::vector<ScenarioResult> rs;
   const auto t0 = std::chrono::steady_clock::now();
@@ -142,6 +162,10 @@ int run_demo(const CommonOptions& c) {
               ctx.out_dir.string() + "/ (report.txt, CSV, PNG)\n";
   tail.summary["elapsed_s"] = dt;
   rs.push_back(tail);
+  const std::string md = demo_markdown(rs);
+  write_file_atomically(ctx.out_dir / "report.md", md);
+  if (!update_doc.empty())
+    write_file_atomically(update_doc, with_marked_block(doc_text, "demo", md, update_doc));
   return report(c, "demo", rs, ctx.out_dir / "report.txt");
 }
 

@@ -89,6 +89,9 @@ int main(int argc, char** argv) {
   auto* demo =
       app.add_subcommand("demo", "the main job: every scenario, the tables, plots and a report");
   add_common(demo);
+  std::string demo_doc;
+  demo->add_option("--update-doc", demo_doc,
+                   "rewrite the demo block of this markdown file (doc/results.md) from this run");
 
   int bench_repeats = 3;
   auto* study =
@@ -141,7 +144,7 @@ int main(int argc, char** argv) {
 
   std::string gen_root = ".";
   auto* gen = app.add_subcommand(
-      "rtl-generate", "write rtl/generated/ (ROM, register map, C header) and the README table");
+      "rtl-generate", "write rtl/generated/ (ROM, register map), driver/generated/ (C headers) and the table of doc/register-map.md");
   gen->add_option("--root", gen_root, "project root")->capture_default_str();
 
   auto* bench =
@@ -165,7 +168,7 @@ int main(int argc, char** argv) {
     if (dm->parsed()) return run_identify_damping(common, id);
     if (bf->parsed()) return run_identify_beta(common, id);
     if (cf->parsed()) return run_config(print_default, check_file);
-    if (demo->parsed()) return run_demo(common);
+    if (demo->parsed()) return run_demo(common, demo_doc);
     if (bench->parsed()) return run_bench(common, bench_repeats);
     if (study->parsed()) return run_hls_study(common);
     if (hlsc->parsed()) return run_hls_attenuation(common);

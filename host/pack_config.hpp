@@ -5,28 +5,18 @@
 // core's units (hls/core_config.hpp). This is what a driver writes over
 // AXI4-Lite; the testbenches use it so the float and fixed-point chains run
 // the very same configuration.
-#include <cmath>
-#include <numbers>
+#include <string>
 
 #include "atmd_core.hpp"
+#include "atmd_units.h"
 #include "controller/coefficients.hpp"
 #include "controller/controller_config.hpp"
 #include "controller/sensor_monitor.hpp"
 #include "core_config.hpp"
+#include "host/physical_config.hpp"
 #include "io/errors.hpp"
 
 namespace atmd_hls {
-
-struct PackedUnits {
-  double A_fs;  // accelerometer ADC full scale [m/s^2]
-  double F_fs;  // force at DAC full scale [N]
-  double Cx;    // A_fs / (w0^2 F_fs)
-};
-
-PackedUnits packed_units(const atmd::ControllerConfig& c);
-namespace pack_detail {
-constexpr double kW0 = 2.0 * std::numbers::pi * 50.0;
-}
 
 // Throws atmd::InputError if a value cannot be represented (e.g. a timeout
 // beyond the period format). Templated on the formats for the word-length study.
@@ -40,61 +30,59 @@ CoreConfigT<F> pack_config(const atmd::ControllerConfig& c, bool enable = true) 
   if (c.tuner_enable)
     throw atmd::InputError(
         "controller.tuner_enable: the self-tuner is not in the fixed-point core yet (float only)");
-  const PackedUnits u = packed_units(c);
+  // The one conversion to the core's units, shared with the C driver.
+  atmd_core_values v;
+  atmd_units_error err{};
+  const atmd_physical_config p = physical_config(c, enable);
+  if (atmd_core_values_from_physical(&p, &v, &err) != 0)
+    throw atmd::InputError(std::string("controller.") + err.field + ": " + err.message);
   typedef typename F::slow_t S;
   CoreConfigT<F> r{};
-  r.enable = enable;
-  r.position_feedback = c.feedback == atmd::Feedback::Position;
-  r.relative = c.measurement == atmd::Measurement::Relative;
-  r.vcm = c.actuator == atmd::Actuator::VcmCurrentAmplifier;
-  r.chain_compensation = c.chain_compensation;
-  r.theta0 = pack_detail::kW0 * c.Ts;
-  r.fs_hz = 1.0 / c.Ts;
-  r.theta_lat = pack_detail::kW0 * c.output_latency_s;
-  r.wac_n = c.accel_ac_corner_hz / 50.0;
-  r.ref_hysteresis = c.ref_hysteresis_v / c.ref_adc_full_scale_v;
-  r.ref_prefilter_shift = static_cast<uint8_t>(c.ref_prefilter_shift);
-  r.period_average = static_cast<uint8_t>(c.period_average);
-  const double timeout = std::round(c.ref_timeout_s / c.Ts);
-  if (timeout >= 32768) throw atmd::InputError("controller.ref_timeout_s: at most 32767 periods");
-  r.timeout_samples = static_cast<uint32_t>(timeout);
-  r.period_min = 1.0 / (c.f_valid_max_hz * c.Ts);
-  r.period_max = std::min(1.0 / (c.f_valid_min_hz * c.Ts), 32767.0);
-  r.fa_hz = c.fa_hz;
-  r.k2_n = c.k2 * u.Cx;
-  r.m2_n = c.m2() * pack_detail::kW0 * pack_detail::kW0 * u.Cx;
-  r.fa_inv2 = 1.0 / (c.fa_hz * c.fa_hz);
-  for (int i = 0; i < 4; ++i)
-    r.beta_poly[i] = i < static_cast<int>(c.beta_poly.size())
-                         ? S(c.beta_poly[static_cast<size_t>(i)] * pack_detail::kW0 * u.Cx)
-                         : S(0);
-  r.beta_center = c.beta_poly_center_hz;
-  const double RK = c.coil_R + c.amp_Kp;
-  r.amp_dc = c.amp_Kp / RK;
-  r.tau_n = pack_detail::kW0 * c.coil_L / RK;
-  r.bemf_n = pack_detail::kW0 * c.Kf * c.Kf / RK * u.Cx;
-  r.hpf_x = 2.0 * std::numbers::pi * c.hpf_hz * c.Ts;
-  const atmd::LowpassRule rule = atmd::lowpass_rule(c);
-  r.lpf_lead_n = rule.lead / 50.0;
-  r.lpf_lag_n = rule.lag * 50.0;
-  r.lpf_k_min = std::tan(std::numbers::pi * c.lpf_fc_min_hz * c.Ts);
-  r.lpf_k_max = std::tan(std::numbers::pi * c.lpf_fc_max_hz * c.Ts);
-  r.window_lo = c.window_lo_hz;
-  r.window_hi = c.window_hi_hz;
-  r.window_edge_tol = c.window_edge_tol_hz;
-  r.window_hysteresis = c.window_hysteresis_hz;
-  r.ramp_step = c.ramp_time_s > 0 ? c.Ts / c.ramp_time_s : 1.0;
-  r.m1_n = c.guard_m1 * pack_detail::kW0 * pack_detail::kW0 * u.Cx;
-  r.c1_n = c.guard_c1 * pack_detail::kW0 * u.Cx;
-  r.k1_n = c.guard_k1 * u.Cx;
-  r.c2_n = c.guard_c2 * pack_detail::kW0 * u.Cx;
-  r.sigma_n = c.guard_sigma / pack_detail::kW0;
-  const double limit = c.actuator == atmd::Actuator::VcmCurrentAmplifier
-                           ? c.i_limit_a / (c.amp_gain_a_per_v * c.dac_full_scale_v)
-                           : c.force_limit_n / (c.ideal_force_n_per_v * c.dac_full_scale_v);
-  r.limit = limit;
-  r.sensor_stuck_periods = static_cast<uint16_t>(atmd::sensor_stuck_periods(c));
-  r.sensor_hold_periods = static_cast<uint16_t>(atmd::sensor_hold_periods(c));
+  r.enable = v.enable != 0;
+  r.position_feedback = v.position_feedback != 0;
+  r.relative = v.relative != 0;
+  r.vcm = v.vcm != 0;
+  r.chain_compensation = v.chain_compensation != 0;
+  r.theta0 = v.theta0;
+  r.fs_hz = v.fs_hz;
+  r.theta_lat = v.theta_lat;
+  r.wac_n = v.wac_n;
+  r.ref_hysteresis = v.ref_hysteresis;
+  r.ref_prefilter_shift = static_cast<uint8_t>(v.ref_prefilter_shift);
+  r.period_average = static_cast<uint8_t>(v.period_average);
+  r.timeout_samples = static_cast<uint32_t>(v.timeout_samples);
+  r.period_min = v.period_min;
+  r.period_max = v.period_max;
+  r.fa_hz = v.fa_hz;
+  r.k2_n = v.k2_n;
+  r.m2_n = v.m2_n;
+  r.fa_inv2 = v.fa_inv2;
+  r.beta_poly[0] = S(v.beta_poly0);
+  r.beta_poly[1] = S(v.beta_poly1);
+  r.beta_poly[2] = S(v.beta_poly2);
+  r.beta_poly[3] = S(v.beta_poly3);
+  r.beta_center = v.beta_center;
+  r.amp_dc = v.amp_dc;
+  r.tau_n = v.tau_n;
+  r.bemf_n = v.bemf_n;
+  r.hpf_x = v.hpf_x;
+  r.lpf_lead_n = v.lpf_lead_n;
+  r.lpf_lag_n = v.lpf_lag_n;
+  r.lpf_k_min = v.lpf_k_min;
+  r.lpf_k_max = v.lpf_k_max;
+  r.window_lo = v.window_lo;
+  r.window_hi = v.window_hi;
+  r.window_edge_tol = v.window_edge_tol;
+  r.window_hysteresis = v.window_hysteresis;
+  r.ramp_step = v.ramp_step;
+  r.m1_n = v.m1_n;
+  r.c1_n = v.c1_n;
+  r.k1_n = v.k1_n;
+  r.c2_n = v.c2_n;
+  r.sigma_n = v.sigma_n;
+  r.limit = v.limit;
+  r.sensor_stuck_periods = static_cast<uint16_t>(v.sensor_stuck_periods);
+  r.sensor_hold_periods = static_cast<uint16_t>(v.sensor_hold_periods);
   if (!config_valid(r)) throw atmd::InputError("controller: values out of the HLS core's ranges");
   return r;
 }

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 #include "atmd_core.hpp"
 #include "coefficient_engine.hpp"
@@ -19,26 +20,51 @@ std::uint64_t low_bits(std::int64_t v, int w) {
   return w >= 64 ? u : (u & ((std::uint64_t(1) << w) - 1));
 }
 
-#define ATMD_FIELD(name, w, s, fmt, doc)                                               \
-  ConfigField {                                                                        \
-#name, w, s, fmt, doc,                                                             \
-        [](const CoreConfig&                                                           \
-               c) { return low_bits(static_cast<std::int64_t>(atmd_raw(c.name)), w); } \
+// A fixed-point field's format and quantization, from its type in CoreConfig:
+// the driver's generated table (atmd_config_fields.h) quantizes a double as
+// the type's assignment does.
+template <class T>
+struct FieldFormat;
+template <int W, int I, ap_q_mode Q, ap_o_mode O, int N>
+struct FieldFormat<ap_fixed<W, I, Q, O, N> > {
+  static constexpr int width = W, frac = W - I;
+  static constexpr int quant = Q == AP_RND ? kQuantRound : Q == AP_TRN ? kQuantFloor : -1;
+};
+template <int W, int I, ap_q_mode Q, ap_o_mode O, int N>
+struct FieldFormat<ap_ufixed<W, I, Q, O, N> > {
+  static constexpr int width = W, frac = W - I;
+  static constexpr int quant = Q == AP_RND ? kQuantRound : Q == AP_TRN ? kQuantFloor : -1;
+};
+template <class T>
+constexpr int checked_frac(int w) {
+  return FieldFormat<T>::width == w && FieldFormat<T>::quant >= 0 ? FieldFormat<T>::frac : -1;
+}
+#define ATMD_FMT(member) std::remove_cv_t<std::remove_reference_t<decltype(member)> >
+
+#define ATMD_FIELD(name, w, s, fmt, doc)                                                         \
+  ConfigField {                                                                                  \
+#name, w, s, fmt, doc,                                                                       \
+        [](const CoreConfig&                                                                     \
+               c) { return low_bits(static_cast<std::int64_t>(atmd_raw(c.name)), w); },          \
+        checked_frac<ATMD_FMT(CoreConfig{}.name)>(w), FieldFormat<ATMD_FMT(CoreConfig{}.name)>::quant \
   }
 #define ATMD_FLAG(name, doc)                                                                       \
   ConfigField {                                                                                    \
-#name, 1, false, "bit", doc, [](const CoreConfig& c) { return std::uint64_t(c.name ? 1 : 0); } \
+#name, 1, false, "bit", doc, [](const CoreConfig& c) { return std::uint64_t(c.name ? 1 : 0); }, \
+        0, kQuantWhole                                                                             \
   }
 #define ATMD_UINT(name, w, doc)                                                             \
   ConfigField {                                                                             \
-#name, w, false, "uint", doc, [](const CoreConfig& c) { return std::uint64_t(c.name); } \
+#name, w, false, "uint", doc, [](const CoreConfig& c) { return std::uint64_t(c.name); }, 0, \
+        kQuantWhole                                                                         \
   }
 #define ATMD_BETA(i)                                                                       \
   ConfigField {                                                                            \
     "beta_poly" #i, 64, true, "Q20.44", "eq. 9 coefficient b" #i " w0 Cx [per Hz^" #i "]", \
         [](const CoreConfig& c) {                                                          \
           return low_bits(static_cast<std::int64_t>(atmd_raw(c.beta_poly[i])), 64);        \
-        }                                                                                  \
+        },                                                                                 \
+        checked_frac<CoreConfig::slow_t>(64), FieldFormat<CoreConfig::slow_t>::quant       \
   }
 
 std::vector<ConfigField> layout() {
@@ -103,6 +129,7 @@ std::vector<ConfigField> layout() {
 #undef ATMD_FLAG
 #undef ATMD_UINT
 #undef ATMD_BETA
+#undef ATMD_FMT
 
 // snake_case -> CamelCase, the RTL's parameter style.
 std::string camel(const std::string& s) {
@@ -433,6 +460,67 @@ std::string regmap_c_header() {
   return o.str();
 }
 
+namespace {
+
+// "Q8.32" -> 32, "UQ1.31" -> 31; 0 for "uint" and "bits".
+int format_frac(const std::string& fmt) {
+  const size_t dot = fmt.find('.');
+  return dot == std::string::npos ? 0 : std::stoi(fmt.substr(dot + 1));
+}
+
+std::string rule_text(int k) {
+  static const char* const op_text[] = {" > ", " >= ", " < ", " <= "};
+  const cfgcheck::Rule& r = cfgcheck::kRules[k];
+  return std::string(cfgcheck::kFieldNames[r.field]) + op_text[r.op] +
+         (r.other >= 0 ? std::string(cfgcheck::kFieldNames[r.other]) : std::to_string(r.bound));
+}
+
+}  // namespace
+
+std::string driver_fields_header() {
+  std::ostringstream o;
+  o << "/* SPDX-License-Identifier: Apache-2.0 */\n";
+  o << "/* " << kGeneratedNote << "; do not edit. */\n"
+    << "/* The register map as tables for the driver (X-macros, C99): each\n"
+    << "   configuration field's address, stored bits, fraction bits, signedness and\n"
+    << "   quantization (those of its type in hls/core_config.hpp), the range rules\n"
+    << "   behind CONFIG_REJECT_REASON, and the formats of the trace registers. */\n"
+    << "#ifndef ATMD_CONFIG_FIELDS_H\n#define ATMD_CONFIG_FIELDS_H\n\n"
+    << "#define ATMD_QUANT_WHOLE " << kQuantWhole << " /* flags and counts: a whole number */\n"
+    << "#define ATMD_QUANT_ROUND " << kQuantRound << " /* round half up (AP_RND) */\n"
+    << "#define ATMD_QUANT_FLOOR " << kQuantFloor << " /* floor (AP_TRN) */\n\n"
+    << "/* X(name, address, stored bits, fraction bits, signed, quantization) */\n"
+    << "#define ATMD_CONFIG_FIELDS(X) \\\n";
+  const std::vector<ConfigField>& fields = config_fields();
+  for (size_t k = 0; k < fields.size(); ++k) {
+    const ConfigField& f = fields[k];
+    if (f.frac < 0 || f.quant < 0)
+      throw std::logic_error(std::string("register field ") + f.name +
+                             ": its width or quantization does not match its type");
+    static const char* const q[] = {"ATMD_QUANT_WHOLE", "ATMD_QUANT_ROUND", "ATMD_QUANT_FLOOR"};
+    o << "  X(" << f.name << ", 0x" << hex(f.address, 3) << "u, " << f.width << ", " << f.frac
+      << ", " << (f.is_signed ? 1 : 0) << ", " << q[f.quant] << ")"
+      << (k + 1 < fields.size() ? " \\" : "") << "\n";
+  }
+  o << "\n/* CONFIG_REJECT_REASON: X(code, the range rule that failed first) */\n"
+    << "#define ATMD_REJECT_RULES(X) \\\n";
+  for (int k = 0; k < cfgcheck::kRuleCount; ++k)
+    o << "  X(" << k + 1 << "u, \"" << rule_text(k) << "\")"
+      << (k + 1 < cfgcheck::kRuleCount ? " \\" : "") << "\n";
+  o << "#define ATMD_REJECT_HALF_WRITTEN 63u /* a two-word field with one word written */\n\n"
+    << "/* Trace registers: X(name, address, stored bits, fraction bits, signed) */\n"
+    << "#define ATMD_TRACE_REGISTERS(X) \\\n";
+  std::vector<const StatusRegister*> trace;
+  for (const StatusRegister& r : status_registers())
+    if (r.format[0] == 'Q' || r.format[0] == 'U') trace.push_back(&r);
+  for (size_t k = 0; k < trace.size(); ++k)
+    o << "  X(" << trace[k]->name << ", 0x" << hex(trace[k]->address, 3) << "u, " << trace[k]->width
+      << ", " << format_frac(trace[k]->format) << ", " << (trace[k]->format[0] == 'Q' ? 1 : 0)
+      << ")" << (k + 1 < trace.size() ? " \\" : "") << "\n";
+  o << "\n#endif /* ATMD_CONFIG_FIELDS_H */\n";
+  return o.str();
+}
+
 std::string regmap_markdown() {
   std::ostringstream o;
   o << "| address | name | bits | format | meaning |\n|---|---|---|---|---|\n";
@@ -443,13 +531,8 @@ std::string regmap_markdown() {
     o << "| 0x" << hex(f.address, 3) << " | `" << f.name << "` | " << f.width << " | " << f.format
       << " | " << f.doc << " |\n";
   o << "\nCONFIG_REJECT_REASON codes (the range rules, `hls/config_rules.hpp`): ";
-  static const char* const op_text[] = {" > ", " >= ", " < ", " <= "};
-  for (int k = 0; k < cfgcheck::kRuleCount; ++k) {
-    const cfgcheck::Rule& r = cfgcheck::kRules[k];
-    o << (k ? ", " : "") << k + 1 << " `" << cfgcheck::kFieldNames[r.field] << op_text[r.op]
-      << (r.other >= 0 ? std::string(cfgcheck::kFieldNames[r.other]) : std::to_string(r.bound))
-      << "`";
-  }
+  for (int k = 0; k < cfgcheck::kRuleCount; ++k)
+    o << (k ? ", " : "") << k + 1 << " `" << rule_text(k) << "`";
   o << "; 63 a two-word field half written.\n";
   o << "\nSTATUS bits: ";
   int bit = 0;

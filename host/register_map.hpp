@@ -4,7 +4,7 @@
 // registers and every configuration field of hls/core_config.hpp with its
 // word address, width and format. From this table `atmd rtl-generate`
 // writes the RTL's package (rtl/generated/atmd_pkg.sv), the C header for
-// drivers (rtl/generated/atmd_regs.h) and the README's register table; the
+// drivers (driver/generated/atmd_regs.h) and doc/register-map.md's table; the
 // testbenches pack a configuration into register words with it.
 #include <cstdint>
 #include <string>
@@ -53,6 +53,11 @@ const std::vector<StatusRegister>& status_registers();
 // STATUS bits, in order from bit 0.
 const std::vector<std::pair<const char*, const char*> >& status_bits();
 
+// How a double becomes a field's stored bits (the type's quantization mode):
+// flags and counts take whole numbers; fixed-point fields round half up
+// (AP_RND) or floor (AP_TRN, the ADC-code formats).
+enum FieldQuant { kQuantWhole = 0, kQuantRound = 1, kQuantFloor = 2 };
+
 struct ConfigField {
   const char* name;  // as in CoreConfig
   int width;         // stored bits (1..64)
@@ -60,6 +65,8 @@ struct ConfigField {
   const char* format;  // Q notation or "bit" / "uint"
   const char* doc;
   std::uint64_t (*get)(const CoreConfig&);  // the stored bits, zero-extended to 64
+  int frac;                                 // fraction bits (0 for flags and counts)
+  int quant;                                // FieldQuant
   std::uint32_t address = 0;                // filled in by the layout
   int lsb = 0;                              // in the RTL's flat configuration vector
 };
@@ -82,6 +89,9 @@ std::string rtl_package_sv();
 std::string regmap_defines_svh();
 std::string regmap_c_header();
 std::string regmap_markdown();
+// driver/generated/atmd_config_fields.h: the field, reject-rule and trace
+// tables the C driver packs and decodes with.
+std::string driver_fields_header();
 std::string coefficient_rom_sv();
 // rtl/generated/atmd_config_rules.svh: the range rules of hls/config_rules.hpp.
 std::string config_rules_svh();

@@ -5,7 +5,7 @@
 # scenario of the golden model, the HLS core against the float one, the
 # Verilator regression of the RTL against the HLS model, the RTL in the loop
 # (attenuation table 45-55 Hz and the Fig. 20 sweep) and the synthesis
-# figures; CSV, PNG and report.txt in out/, the summary on stdout (--json for
+# figures; CSV, PNG, report.txt and report.md in out/, the summary on stdout (--json for
 # a machine-readable one). Extra arguments go to `atmd demo`.
 set -euo pipefail
 cd "$(dirname "$0")/.."

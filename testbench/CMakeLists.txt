@@ -115,3 +115,8 @@ target_link_libraries(atmd-soak PRIVATE atmd_hls_host atmd_golden Threads::Threa
 target_include_directories(atmd-soak PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${ATMD_HARNESS_INCLUDE})
 verilate(atmd-soak SOURCES ${ATMD_CORE_RTL} TOP_MODULE atmd_core PREFIX Vatmd_core TRACE_FST
          VERILATOR_ARGS ${ATMD_VERILATOR_ARGS} ${ATMD_RTL_INCLUDE} -O3)
+
+add_executable(rtl_driver_test rtl_driver_test.cpp)
+target_link_libraries(rtl_driver_test PRIVATE atmd_rtl_core atmd_driver GTest::gtest_main)
+target_compile_definitions(rtl_driver_test PRIVATE ATMD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(rtl_driver_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl TIMEOUT 900)

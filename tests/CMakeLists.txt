@@ -12,6 +12,8 @@ foreach(src IN LISTS ATMD_TEST_SOURCES)
   target_compile_definitions(${name} PRIVATE ATMD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS golden TIMEOUT 900)
 endforeach()
+# The C driver, with its Linux back end.
+target_link_libraries(driver_test PRIVATE atmd_driver_linux)
 
 if(TARGET fixed_point_test)
   # fixed_point_test checks hls/fixed against SystemC's sc_fixed (libsystemc-dev). Only the

@@ -409,6 +409,15 @@ TEST_F(BadInputCli, MissingFilesExit2AndNameTheFile) {
   }
 }
 
+TEST_F(BadInputCli, DemoDocWithoutItsMarkersFailsBeforeTheRun) {
+  const fs::path doc = file("results.md", "# Results\n\nno markers here\n");
+  const CliRun r = atmd("demo --update-doc " + q(doc) + " --out " + q(dir_ / "o"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(doc.string() + ": no <!-- demo:begin -->"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(doc), "# Results\n\nno markers here\n");
+  EXPECT_FALSE(fs::exists(dir_ / "o" / "report.txt"));  // nothing ran
+}
+
 TEST_F(BadInputCli, TruncatedVectorFileExits2) {
   const std::string good = atmd_hls::format_vectors(atmd_hls::generate_vectors("smoke", 1, 3));
   const fs::path v = file("v.csv", good.substr(0, good.size() - 20));

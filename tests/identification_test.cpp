@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// Tests of the identification procedures (physics notes §4): Nelder–Mead,
+// Tests of the identification procedures (doc/physics.md §4): Nelder–Mead,
 // spring identification (paper eq. 8), damping reverse fit, beta polynomial.
 #include <gtest/gtest.h>
 

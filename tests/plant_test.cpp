@@ -108,7 +108,7 @@ TEST(PlantFrf, EngineFeaturesMatchThePaper) {
   EXPECT_NEAR(ft.peaks[0].f_hz, 2.0, 0.3);
   EXPECT_NEAR(ft.peaks[1].f_hz, 54.8, 0.3);
   EXPECT_NEAR(ft.notches[0].f_hz, 50.0, 0.3);
-  // Passive absorber holds 20 um only in about 50 +- 0.5 Hz (paper, notes 2.1).
+  // Passive absorber holds 20 um only in about 50 +- 0.5 Hz (paper; doc/physics.md §2.1).
   const auto band =
       band_below([&](double f) { return ep.force_amplitude * mag(f); }, 50.0, 20e-6, 40.0, 54.0);
   EXPECT_NEAR(band.first, 49.5, 0.1);

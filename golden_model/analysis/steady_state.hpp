@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Steady-state figures of one closed-loop run at a constant excitation
-// frequency, and the attenuation table built from them (physics notes 6):
+// frequency, and the attenuation table built from them (doc/physics.md §6):
 // amplitude at fe by least-squares sine fit over the measurement window after
 // the transients have decayed, against the passive TMD (VCM coil open) and
 // against the amplifier enabled at zero command.

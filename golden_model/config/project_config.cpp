@@ -291,7 +291,7 @@ class Binder {
 };
 
 void bind(Binder& b, RigParams& p) {
-  b.begin("rig", "Test rig plant truth (paper eq. 7, Table 2; physics notes 2.2)");
+  b.begin("rig", "Test rig plant truth (paper eq. 7, Table 2; doc/physics.md §2.2)");
   b.num("m1", p.m1, "table + VCM base + absorber stationary mass [kg]");
   b.num("m2", p.m2, "absorber dynamic mass + VCM coil [kg]");
   b.num("c1", p.c1, "table damping [Ns/m]");
@@ -316,7 +316,7 @@ void bind(Binder& b, RigParams& p) {
 }
 
 void bind(Binder& b, EngineParams& p) {
-  b.begin("engine", "Stirling engine plant truth (paper eq. 1; physics notes 2.1)");
+  b.begin("engine", "Stirling engine plant truth (paper eq. 1; doc/physics.md §2.1)");
   b.num("m1", p.m1, "engine case [kg]");
   b.num("m2", p.m2, "absorber dynamic mass [kg]");
   b.num("k1", p.k1, "mounts [N/m]");

@@ -5,19 +5,18 @@
 #include <cmath>
 #include <numbers>
 
+#include "atmd_units.h"
+
 namespace atmd {
 
+// The rule's derivation is the C driver's (atmd_units.h), so the registers a
+// processor writes carry the very lead and lag the float controller uses.
 LowpassRule lowpass_rule(const ControllerConfig& cfg) {
-  const double s2 = std::numbers::sqrt2;
-  double amp_tau = 0.0;
-  if (cfg.actuator == Actuator::VcmCurrentAmplifier)
-    amp_tau = cfg.coil_L / (cfg.coil_R + cfg.amp_Kp);
+  const double amp_tau =
+      cfg.actuator == Actuator::VcmCurrentAmplifier ? cfg.coil_L / (cfg.coil_R + cfg.amp_Kp) : 0.0;
   LowpassRule r;
-  r.lead = cfg.lpf_lead >= 0 ? cfg.lpf_lead : (cfg.accel_ac_corner_hz + 2.0 * cfg.hpf_hz) / s2;
-  r.lag = cfg.lpf_lag >= 0
-              ? cfg.lpf_lag
-              : s2 * std::numbers::pi * (cfg.output_latency_s + amp_tau - 0.5 * cfg.Ts);
-  r.lag = std::max(r.lag, 0.0);
+  r.lead = atmd_lowpass_lead(cfg.lpf_lead, cfg.accel_ac_corner_hz, cfg.hpf_hz);
+  r.lag = atmd_lowpass_lag(cfg.lpf_lag, cfg.output_latency_s, amp_tau, cfg.Ts);
   return r;
 }
 

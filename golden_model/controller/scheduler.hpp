@@ -2,7 +2,7 @@
 #pragma once
 // Gain scheduler (float reference of hls/scheduler).
 //
-// Design gains, the force the masses must feel at fe (paper eq. 6, notes 3):
+// Design gains, the force the masses must feel at fe (paper eq. 6, doc/physics.md §3):
 //   position:      gamma = k2 ((fe/fa)^2 - 1), alpha = 0
 //   acceleration:  alpha = k2 / we^2 - m2,      gamma = 0
 //   velocity:      beta  = eq. 9 polynomial, clamped to the stability guard

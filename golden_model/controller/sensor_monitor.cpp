@@ -3,14 +3,17 @@
 
 #include <cmath>
 
+#include "atmd_units.h"
+
 namespace atmd {
 
+// Rounded as the driver rounds them (atmd_units.h).
 std::uint32_t sensor_stuck_periods(const ControllerConfig& cfg) {
-  return static_cast<std::uint32_t>(std::lround(cfg.sensor_stuck_s / cfg.Ts));
+  return static_cast<std::uint32_t>(atmd_periods_of(cfg.sensor_stuck_s, cfg.Ts));
 }
 
 std::uint32_t sensor_hold_periods(const ControllerConfig& cfg) {
-  return static_cast<std::uint32_t>(std::lround(cfg.sensor_hold_s / cfg.Ts));
+  return static_cast<std::uint32_t>(atmd_periods_of(cfg.sensor_hold_s, cfg.Ts));
 }
 
 void SensorMonitor::retune(const ControllerConfig& cfg) {

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Routh-Hurwitz stability guard on the closed-loop denominator of paper eq. 5
-// (physics notes 3), with a relative-stability margin: every root of D(s) must
+// (doc/physics.md §3), with a relative-stability margin: every root of D(s) must
 // lie left of -sigma, tested as D(s - sigma) being Hurwitz.
 //
 // Quartic a4 s^4 + a3 s^3 + a2 s^2 + a1 s + a0 (a4 > 0) is Hurwitz iff all

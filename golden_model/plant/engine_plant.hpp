@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
-// Stirling engine 2-DOF model (paper eq. 1, physics notes 2.1).
+// Stirling engine 2-DOF model (paper eq. 1, doc/physics.md §2.1).
 //   m1 a1 = F - k1 x1 - c1 v1 + k2 x_rel + c2 v_rel - Fa
 //   m2 a2 =            - k2 x_rel - c2 v_rel + Fa
 // States [x1, x2, v1, v2]; inputs [F, Fa] (excitation on the case, actuator
@@ -10,7 +10,7 @@
 namespace atmd {
 
 struct EngineParams {
-  double m1 = 50.0;                 // engine case [kg] (assumed scale, notes 2.1)
+  double m1 = 50.0;                 // engine case [kg] (assumed scale, doc/physics.md §2.1)
   double m2 = 10.0;                 // absorber dynamic mass [kg], m2/m1 = 0.2 as the rig
   double k1 = 9477.0;               // mounts [N/m]: low peak at 2.0 Hz
   double c1 = 60.0;                 // mounts [Ns/m] (assumed)

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
-// Electromechanical test rig (paper eq. 7, Table 2, physics notes 2.2).
+// Electromechanical test rig (paper eq. 7, Table 2, doc/physics.md §2.2).
 //   m1 a1 = Ks is - k1 x1 - c1 v1 + k2 x_rel + c2 v_rel - Kf i
 //   m2 a2 =                      - k2 x_rel - c2 v_rel + Kf i
 //   Ls dis/dt = Vs - Rs is - Ks v1                 shaker coil
@@ -20,7 +20,7 @@ struct RigParams {
   double m2 = 0.4125;     // absorber dynamic mass + VCM coil [kg]
   double c1 = 1.0;        // [Ns/m]
   double c2 = 7.0;        // VCM eddy-current damping at 50 Hz [Ns/m] (fitted)
-  double c2_slope = 0.3;  // dc2/dfe [Ns/m/Hz], quasi-static (assumed, notes 2.2)
+  double c2_slope = 0.3;  // dc2/dfe [Ns/m/Hz], quasi-static (assumed, doc/physics.md §2.2)
   double c2_ref_hz = 50.0;
   double k1 = 12300.0;                      // [N/m]
   double k2 = 40714.0;                      // [N/m], 50.0 Hz with m2

@@ -7,7 +7,7 @@ create_clock -name atmd_clk -period 25.000 [get_ports clk_i]
 
 # The core's inputs: strobe_i and the ADC codes are sampled in the clock
 # domain of clk_i (the codes stable from the strobe until sampled, see the
-# integration notes in README.md); the AXI4-Lite port is synchronous to clk_i.
+# doc/integration.md); the AXI4-Lite port is synchronous to clk_i.
 # As an out-of-context block, its inputs and outputs get half a period.
 set_input_delay -clock atmd_clk 12.500 [get_ports -filter {DIRECTION == IN && NAME != clk_i}]
 set_output_delay -clock atmd_clk 12.500 [get_ports -filter {DIRECTION == OUT}]
