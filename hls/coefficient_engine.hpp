@@ -160,6 +160,11 @@ struct EngineRun {
   int cycles;  // clocks, the reciprocals' included
   bool halted;
   bool read_unwritten;  // a scratch register was read before written (host only)
+  // Host only (0 in synthesis): the saturations the run met, in exact
+  // integers as the RTL's checks form them: a product (not by one) whose
+  // rounding to the format is beyond it, a store's exact sum beyond it, a
+  // negated product at the format's minimum.
+  long product_hi, product_lo, store_hi, store_lo, negated_min;
 };
 
 template <class F>
@@ -173,6 +178,9 @@ CoefficientSet<F> run_coefficient_engine(const typename F::freq_t& fe, const Cor
 #ifndef __SYNTHESIS__
   bool written[engine::kRegisters];
   bool unwritten_read = false;
+  __extension__ typedef __int128 exact_t;
+  const exact_t s_max = (exact_t(1) << (S::width - 1)) - 1, s_min = -s_max - 1;
+  long sat[5] = {0, 0, 0, 0, 0};  // product hi, lo, store hi, lo, negated min
 #endif
 INIT:
   for (int k = 0; k < engine::kRegisters; ++k) {
@@ -205,6 +213,21 @@ EXECUTE:
       case engine::kOpMul: {
         const S p1 = a * b;
         const S p = in.neg ? S(-p1) : p1;
+#ifndef __SYNTHESIS__
+        const int fb = S::width - S::iwidth;
+        if (in.a != engine::kOne && in.b != engine::kOne) {
+          const exact_t q = (exact_t(atmd_raw(a)) * exact_t(atmd_raw(b)) + (exact_t(1) << (fb - 1))) >> fb;
+          sat[0] += q > s_max;
+          sat[1] += q < s_min;
+        }
+        sat[4] += in.neg && exact_t(atmd_raw(p1)) == s_min;
+        if (in.mode == engine::kStoreAdd || in.mode == engine::kStoreSub) {  // exact sums
+          const S hi = atmd_from_raw<S>(s_max), lo = atmd_from_raw<S>(s_min);
+          const bool add = in.mode == engine::kStoreAdd;
+          sat[2] += add ? acc + p > hi : acc - p > hi;
+          sat[3] += add ? acc + p < lo : acc - p < lo;
+        }
+#endif
         switch (in.mode) {
           case engine::kWrite:
             w = p;
@@ -296,8 +319,14 @@ EXECUTE:
     run->halted = halted;
 #ifndef __SYNTHESIS__
     run->read_unwritten = unwritten_read;
+    run->product_hi = sat[0];
+    run->product_lo = sat[1];
+    run->store_hi = sat[2];
+    run->store_lo = sat[3];
+    run->negated_min = sat[4];
 #else
     run->read_unwritten = false;
+    run->product_hi = run->product_lo = run->store_hi = run->store_lo = run->negated_min = 0;
 #endif
   }
   return s;

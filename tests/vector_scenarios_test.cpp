@@ -27,108 +27,8 @@ namespace {
 
 typedef DefaultFormats F;
 typedef F::slow_t S;
+__extension__ typedef __int128 i128;  // exact differences of two raw values
 
-// The saturations one coefficient-engine run meets: the program run again
-// beside the HLS interpreter (coefficient_engine.hpp), with each product
-// and each store also formed in exact integers, as the RTL checks them
-// (p1: the product rounded to Q20.44; store: the 72-bit sum; neg: a
-// negated product at the format's minimum). Its results must be the
-// interpreter's bits, so it follows the same path.
-struct EngineSaturations {
-  long p1_hi = 0, p1_lo = 0, store_hi = 0, store_lo = 0, neg_min = 0;
-};
-
-__int128 raw128(const S& x) { return static_cast<std::int64_t>(atmd_raw(x)); }
-
-EngineSaturations engine_saturations(const F::freq_t& fe, const CoreConfig& cfg) {
-  typedef ap_fixed<S::width + 8, S::iwidth + 8> acc_t;
-  const __int128 max = (static_cast<__int128>(1) << 63) - 1, min = -max - 1;
-  EngineSaturations n;
-  S r[engine::kRegisters];
-  for (int k = 0; k < engine::kRegisters; ++k)
-    r[k] = k < engine::kConstCount ? engine_constant<S>(k) : engine_input<F>(k, fe, cfg);
-  acc_t acc = 0;
-  __int128 acc_exact = 0;
-  int pc = 0, cycles = 0;
-  for (;;) {
-    const engine::Instr& in = engine::kProgram.code[pc];
-    cycles += engine_clocks(in);
-    if (cycles > kEngineMaxCycles || in.op == engine::kOpHalt) break;
-    const S a = r[in.a], b = r[in.b];
-    int next = pc + 1;
-    switch (in.op) {
-      case engine::kOpMul: {
-        if (in.a != engine::kOne && in.b != engine::kOne) {
-          const __int128 q = (raw128(a) * raw128(b) + (static_cast<__int128>(1) << 43)) >> 44;
-          n.p1_hi += q > max;
-          n.p1_lo += q < min;
-        }
-        const S p1 = a * b;
-        n.neg_min += in.neg && raw128(p1) == min;
-        const S p = in.neg ? S(-p1) : p1;
-        const __int128 x = raw128(p);
-        switch (in.mode) {
-          case engine::kWrite:
-            r[in.dst] = p;
-            break;
-          case engine::kLoad:
-            acc = p;
-            acc_exact = x;
-            break;
-          case engine::kLoadNeg:
-            acc = -p;
-            acc_exact = -x;
-            break;
-          case engine::kAdd:
-            acc = acc + p;
-            acc_exact += x;
-            break;
-          case engine::kSub:
-            acc = acc - p;
-            acc_exact -= x;
-            break;
-          default: {
-            const bool add = in.mode == engine::kStoreAdd;
-            const __int128 sum = add ? acc_exact + x : acc_exact - x;
-            n.store_hi += sum > max;
-            n.store_lo += sum < min;
-            r[in.dst] = add ? S(acc + p) : S(acc - p);
-            acc = r[in.dst];
-            acc_exact = raw128(r[in.dst]);
-          }
-        }
-        break;
-      }
-      case engine::kOpRecip:
-        r[in.dst] = reciprocal(a);
-        break;
-      case engine::kOpRecipSigned:
-        r[in.dst] = reciprocal_signed(a);
-        break;
-      case engine::kOpQuantCoef:
-        r[in.dst] = in.mode == 0 ? S(F::lpf_coef_t(a * b)) : S(F::pole_t(a * b));
-        break;
-      case engine::kOpBranchGt:
-        if (a > b) next = in.target;
-        break;
-      case engine::kOpBranchLe:
-        if (a <= b) next = in.target;
-        break;
-      case engine::kOpBranchCfg:
-        if (engine_cfg_bit(in.a, cfg) != (in.neg != 0)) next = in.target;
-        break;
-      default:
-        next = in.target;
-    }
-    pc = next;
-  }
-  const CoefficientSet<F> want = run_coefficient_engine<F>(fe, cfg);
-  EXPECT_EQ(atmd_raw(r[engine::kOutGamma]), atmd_raw(want.gains.gamma_n));
-  EXPECT_EQ(atmd_raw(r[engine::kOutBetaReq]), atmd_raw(want.gains.beta_req_n));
-  EXPECT_EQ(atmd_raw(F::gain_t(r[engine::kOutGp])), atmd_raw(want.gains.g_p));
-  EXPECT_EQ(atmd_raw(F::gain_t(r[engine::kOutGv])), atmd_raw(want.gains.g_v));
-  return n;
-}
 
 // Raw bounds of the trace formats.
 const std::int64_t kMax48 = (std::int64_t(1) << 47) - 1, kMin48 = -kMax48 - 1;
@@ -198,8 +98,8 @@ TEST(VectorScenarios, SaturationDrivesEveryFastPathBound) {
       n[std::string(name) + "-"] += v[c] == kMin56;
     }
     // The differences, formed exactly: beyond Q10.46 they saturate.
-    const __int128 dv = static_cast<__int128>(v[kV2]) - v[kV1];
-    const __int128 dx = static_cast<__int128>(v[kX2]) - v[kX1];
+    const i128 dv = static_cast<i128>(v[kV2]) - v[kV1];
+    const i128 dx = static_cast<i128>(v[kX2]) - v[kX1];
     n["dv+"] += dv > kMax56;
     n["dv-"] += dv < kMin56;
     n["dx+"] += dx > kMax56;
@@ -261,7 +161,7 @@ TEST(VectorScenarios, EngineExtremesSaturateTheSlowPath) {
       requests.insert({r.v[kFe], in_force});
     }
   }
-  EngineSaturations n;
+  EngineRun n{};  // the runs' saturations summed
   // The program's rarer paths, in the sets it computes: the low-pass K
   // clamped to k_min, to k_max, or k_max for u <= 0; the guard stable at its
   // bracket's lower end (beta_min = lo); the gains without the chain.
@@ -269,7 +169,8 @@ TEST(VectorScenarios, EngineExtremesSaturateTheSlowPath) {
   for (const auto& [fe_raw, id] : requests) {
     const F::freq_t fe = atmd_from_raw<F::freq_t>(fe_raw);
     const CoreConfig& c = cfgs[id];
-    const CoefficientSet<F> set = run_coefficient_engine<F>(fe, c);
+    EngineRun run{};
+    const CoefficientSet<F> set = run_coefficient_engine<F>(fe, c, &run);
     const S w_n = S(fe) * ratio<S>(1, 50);
     const bool skip = S(S(c.lpf_lead_n * reciprocal(w_n)) - S(c.lpf_lag_n * w_n)) <= S(0);
     k_min += set.K == c.lpf_k_min;
@@ -281,12 +182,12 @@ TEST(VectorScenarios, EngineExtremesSaturateTheSlowPath) {
                   set.gains.g_p == F::gain_t(set.gains.gamma_n);
     no_chain_a += !c.chain_compensation && !c.position_feedback &&
                   set.gains.g_p == F::gain_t(set.gains.alpha_n);
-    const EngineSaturations x = engine_saturations(fe, c);
-    n.p1_hi += x.p1_hi;
-    n.p1_lo += x.p1_lo;
-    n.store_hi += x.store_hi;
-    n.store_lo += x.store_lo;
-    n.neg_min += x.neg_min;
+    // The saturations, as the interpreter counts them (EngineRun).
+    n.product_hi += run.product_hi;
+    n.product_lo += run.product_lo;
+    n.store_hi += run.store_hi;
+    n.store_lo += run.store_lo;
+    n.negated_min += run.negated_min;
   }
   EXPECT_GT(k_min, 0);
   EXPECT_GT(k_max, 0);
@@ -294,11 +195,11 @@ TEST(VectorScenarios, EngineExtremesSaturateTheSlowPath) {
   EXPECT_GT(guard_lo, 0);
   EXPECT_GT(no_chain_p, 0);
   EXPECT_GT(no_chain_a, 0);
-  EXPECT_GT(n.p1_hi, 0);
-  EXPECT_GT(n.p1_lo, 0);
+  EXPECT_GT(n.product_hi, 0);
+  EXPECT_GT(n.product_lo, 0);
   EXPECT_GT(n.store_hi, 0);
   EXPECT_GT(n.store_lo, 0);
-  EXPECT_GT(n.neg_min, 0);
+  EXPECT_GT(n.negated_min, 0);
   long gamma_max = 0, gp_hi = 0, gp_lo = 0, gv_hi = 0, gv_lo = 0;
   for (const auto& r : s.rows) {
     gamma_max += r.v[kGamma] == std::numeric_limits<std::int64_t>::max();
