@@ -4,9 +4,10 @@
 // signal out; configuration and status over AXI4-Lite.
 //
 //   strobe_i -> in_q (ADC codes held) -- one clock --> update:
-//     atmd_sensor_monitor, atmd_reference_prefilter, atmd_period_meter's
-//       sample step; the meter's estimate as of the last period (its
-//       arithmetic runs over the clocks after a crossing) ------+
+//     atmd_sensor_monitor, atmd_reference_prefilter (four clocks, then
+//       atmd_period_meter's sample step on its output; the meter's
+//       configuration taken at the update); the meter's estimate as of
+//       the last period (its arithmetic runs after a crossing) -+
 //     atmd_fast_path (low-pass, integrators, feedback law,     |
 //       window, output stage; started at the strobe, the window |
 //       decision at the update), outputs registered at its done |
@@ -23,11 +24,13 @@
 //
 // Timing: at the strobe the ADC codes are taken, the coefficient set is
 // swapped and atmd_fast_path starts (its program runs on one multiplier).
-// The sensor monitor, the meter's sample step and the window decision
-// follow a clock later (the update); a crossing's divisions then run on the
-// slow path's multiplier and reciprocal (atmd_wide_unit), which the engine
-// lends the meter at its next operation boundary (two loans of at most 55
-// and 62 clocks, each after at most 48 of the engine's; the engine held).
+// The sensor monitor, the prefilter's first stage, the meter's
+// configuration and the window decision follow a clock later (the update),
+// the meter's sample step four clocks after that (the prefilter's output,
+// registered); a crossing's divisions then run on the slow path's
+// multiplier and reciprocal (atmd_wide_unit), which the engine lends the
+// meter at its next operation boundary (two loans of at most 55 and 62
+// clocks, each after at most 48 of the engine's; the engine held).
 // Every register-to-register path is one clock: no multicycle path. valid_o
 // rises 171 clocks after the clock edge that samples strobe_i (the fast
 // path's 170 and the output register). Strobe spacing: a set lands twelve
@@ -242,14 +245,21 @@ module atmd_core #(
   // ---------------------------------------------------------------------------
   // Reference prefilter and period meter
   // ---------------------------------------------------------------------------
+  // The meter takes its configuration at the update and the filtered
+  // reference at the prefilter's valid (four clocks later, within the
+  // sample: busy_q and the meter's own busy_o cover them); its outputs, as
+  // the fast path and the registers take them at the update, are the last
+  // period's either way.
   logic signed [23:0] ref_filtered;
+  logic               ref_valid;
   logic signed [39:0] meter_fe;
   logic signed [47:0] meter_period;
   logic               meter_valid, meter_lost, meter_updated, meter_math;
 
   atmd_reference_prefilter u_reference_prefilter (
     .clk_i, .rst_ni(rst_n), .clear_i(restart), .strobe_i(update), .ref_i(ref_q),
-    .shift_i(cfg[atmd_pkg::CfgRefPrefilterShiftLsb +: 4]), .ref_o(ref_filtered)
+    .shift_i(cfg[atmd_pkg::CfgRefPrefilterShiftLsb +: 4]), .valid_o(ref_valid),
+    .ref_o(ref_filtered)
   );
 
   // The shared unit's ports (atmd_wide_unit, below)
@@ -265,7 +275,7 @@ module atmd_core #(
 
   atmd_period_meter u_period_meter (
     .clk_i, .rst_ni(rst_n), .clear_i(restart), .strobe_i(update), .ref_i(ref_filtered),
-    .hysteresis_i(cfg[atmd_pkg::CfgRefHysteresisLsb +: 24]),
+    .ref_valid_i(ref_valid), .hysteresis_i(cfg[atmd_pkg::CfgRefHysteresisLsb +: 24]),
     .average_i(cfg[atmd_pkg::CfgPeriodAverageLsb +: 4]),
     .timeout_i(cfg[atmd_pkg::CfgTimeoutSamplesLsb +: 32]),
     .period_min_i(cfg[atmd_pkg::CfgPeriodMinLsb +: 48]), .period_max_i(cfg[atmd_pkg::CfgPeriodMaxLsb +: 48]),

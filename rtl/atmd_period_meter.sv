@@ -1,25 +1,32 @@
 // SPDX-License-Identifier: Apache-2.0
 // Period measurement of the excitation reference, bit-exact to
-// hls/period_meter.hpp. A sample's step (strobe_i) is a few compares; a
-// crossing's arithmetic then runs over the following clocks on the slow
-// path's shared multiplier and reciprocal (atmd_wide_unit, the unit_* port:
-// requested by unit_req_o, used once unit_grant_i), and its results (the
-// outputs) are in place well before the next strobe: the core acts on them
-// one period late, as the HLS core does (period_meter_estimate before
-// period_meter).
+// hls/period_meter.hpp. A sample comes in two parts: strobe_i (the core's
+// update) takes the configuration and the timeout's compares, ref_valid_i
+// (the prefiltered reference, a few clocks later: atmd_reference_prefilter)
+// the sample's step, a few compares on ref_i. A crossing's arithmetic then
+// runs over the following clocks on the slow path's shared multiplier and
+// reciprocal (atmd_wide_unit, the unit_* port: requested by unit_req_o,
+// used once unit_grant_i), and its results (the outputs) are in place well
+// before the next strobe: the core acts on them one period late, as the
+// HLS core does (period_meter_estimate before period_meter).
 //
-//   strobe_i: ref_i (Q1.23) --hysteresis arm--> rising crossing prev < 0 <= ref
+//   strobe_i: -hysteresis, N, period bounds, fs as at the update; since + 1
+//     and its timeout (32 b compares), updated_o cleared
+//   ref_valid_i: ref_i (Q1.23) --hysteresis arm--> rising crossing
+//     prev < 0 <= ref
 //   on a crossing, over at most ~230 clocks (the unit's two loans of 55 and
 //   62, the ring's sum, the waits for the engine's operations):
 //     d = ref - prev (Q26.38) -> reciprocal -> inv
 //     offset = sat48(round(inv * -ref, 32 b))            Q16.32 in (-1, 0]
-//     period = since + offset - offset_last              Q16.32 samples
+//     period = sat48(since + offset - offset_last)       Q16.32 samples (50 b
+//       sum, registered), then its range check (48 b compares) a clock later
 //     ring of the last N periods (N = 1..8, RAM), sum (Q20.32, exact; one
 //       entry per clock)
 //     mean = sat48(round(sum * round(2^44 / N), 32 b))   Q16.32
 //     fe = sat40(round(fs * reciprocal(mean), 32 b))     Q8.32 Hz
-// Strobes must be further apart than a crossing's arithmetic (busy_o); the
-// core's fast path takes longer, so it never meets one in flight.
+// Strobes must be further apart than a sample's step and a crossing's
+// arithmetic (busy_o, from strobe_i on); the core's fast path takes longer,
+// so it never meets one in flight.
 `default_nettype none
 `include "atmd_assert.svh"
 
@@ -27,8 +34,9 @@ module atmd_period_meter (
   input  logic               clk_i,
   input  logic               rst_ni,
   input  logic               clear_i,         // synchronous: as after reset
-  input  logic               strobe_i,
-  input  logic signed [23:0] ref_i,           // Q1.23
+  input  logic               strobe_i,        // the update: configuration taken
+  input  logic signed [23:0] ref_i,           // Q1.23, with ref_valid_i
+  input  logic               ref_valid_i,     // the sample's step (after strobe_i)
   input  logic signed [23:0] hysteresis_i,    // Q1.23, >= 0
   input  logic        [3:0]  average_i,       // 1..8
   input  logic        [31:0] timeout_i,       // samples
@@ -63,9 +71,10 @@ module atmd_period_meter (
   localparam logic [3:0] Idle = 4'd0, RecipD = 4'd1, WaitD = 4'd2, MulOffset = 4'd3,
                          WaitOffset = 4'd4, Period = 4'd5, Sum = 4'd6, MulMean = 4'd7,
                          WaitMean = 4'd8, RecipP = 4'd9, WaitP = 4'd10, MulFe = 4'd11,
-                         WaitFe = 4'd12;
+                         WaitFe = 4'd12, Range = 4'd13;
 
   // Sample state
+  logic               pend_q;         // strobe_i taken, its step (ref_valid_i) to come
   logic               armed_q, have_prev_q, have_cross_q;
   logic signed [23:0] prev_q;
   logic        [31:0] since_q;
@@ -85,13 +94,17 @@ module atmd_period_meter (
   logic               count_q;        // the period counts (no timeout in between)
   logic        [3:0]  n_q;            // averaging length at the crossing
   logic               bad_q;          // the crossing's reciprocal saturated
-  logic signed [47:0] offset_q;
+  logic signed [47:0] offset_q, period_q;
   logic signed [51:0] sum_q;
   logic        [3:0]  k_q;            // the sum's next entry
-  // The configuration the crossing's arithmetic uses, as at its strobe (a
-  // COMMIT applied at that strobe must not reach the arithmetic after it)
+  // The configuration the step and a crossing's arithmetic use, as at
+  // strobe_i (a COMMIT applied at that edge must not reach them), and the
+  // step's timeout, from the sample state (unchanged until the step)
+  logic signed [23:0] neg_hyst_q;     // -hysteresis (24 b, as the compare's width)
   logic signed [47:0] period_min_q, period_max_q;
   logic signed [63:0] fs_q;
+  logic        [31:0] since_d_q;      // since + 1 unless timed out
+  logic               tmo_q;          // since + 1 >= timeout: a crossing's period lost
 
   // ---------------------------------------------------------------------------
   // The crossing's operations on the shared unit
@@ -108,7 +121,8 @@ module atmd_period_meter (
                     state_q == MulMean || state_q == MulFe;
   assign grant_start = op_state && unit_grant_i;
   // Not while the ring is summed: the engine goes on meanwhile.
-  assign unit_req_o = state_q != Idle && state_q != Period && state_q != Sum;
+  assign unit_req_o = state_q != Idle && state_q != Period && state_q != Range &&
+                      state_q != Sum;
   assign unit_start_o = grant_start;
   assign unit_recip_o = state_q == RecipD || state_q == RecipP;
   assign unit_f_o = (state_q == RecipD) ? 6'd38 : 6'd44;
@@ -167,9 +181,8 @@ module atmd_period_meter (
     else fe = {fe_r[71], {39{!fe_r[71]}}};
     period_exact = {2'b00, since_x_q, 32'd0} + {{2{offset_q[47]}}, offset_q} -
                    {{2{offset_last_q[47]}}, offset_last_q};
-    if (period_exact > ((50'sd1 <<< 47) - 50'sd1)) period = 48'sh7fff_ffff_ffff;
-    else if (period_exact < -(50'sd1 <<< 47)) period = -48'sh7fff_ffff_ffff - 48'sd1;
-    else period = period_exact[47:0];
+    if (&period_exact[49:47] || !(|period_exact[49:47])) period = period_exact[47:0];
+    else period = {period_exact[49], {47{!period_exact[49]}}};
   end
 
   always_comb begin
@@ -190,19 +203,23 @@ module atmd_period_meter (
   // ---------------------------------------------------------------------------
   // The sample's step
   // ---------------------------------------------------------------------------
-  logic        armed_d, crossing;
-  logic [31:0] since_d;
+  // At strobe_i: since_d = since + 1 while counting (since < timeout) and
+  // the timeout since_d >= timeout, as an equality once counting (since + 1
+  // <= timeout there), not a compare behind the increment.
+  logic        armed_d, crossing, since_lt;
+  logic [31:0] since_inc, since_d;
   always_comb begin
-    since_d = since_q;
-    if (have_cross_q && since_q < timeout_i) since_d = since_q + 32'd1;
-    armed_d = armed_q || (ref_i < -hysteresis_i);
+    since_lt = since_q < timeout_i;
+    since_inc = since_q + 32'd1;
+    since_d = (have_cross_q && since_lt) ? since_inc : since_q;
+    armed_d = armed_q || (ref_i < neg_hyst_q);
     crossing = armed_d && have_prev_q && prev_q < 0 && ref_i >= 0;
   end
 
   // The period's place in the ring and the count of good periods after it
   logic       in_range;
   logic [3:0] good_next;
-  assign in_range = period >= period_min_q && period <= period_max_q;
+  assign in_range = period_q >= period_min_q && period_q <= period_max_q;
   assign good_next = !in_range ? 4'd0 : (good_q < n_q) ? good_q + 4'd1 : good_q;
 
   // ---------------------------------------------------------------------------
@@ -212,9 +229,9 @@ module atmd_period_meter (
   // ---------------------------------------------------------------------------
   logic               ring_we, ring_written_q;
   logic signed [47:0] ring_rdata, entry;
-  assign ring_we = state_q == Period && count_q && in_range;
+  assign ring_we = state_q == Range && count_q && in_range;
   atmd_ram_1r1w #(.Words(8), .Width(48)) u_ring (
-    .clk_i, .we_i(ring_we), .waddr_i(head_q), .wdata_i(period), .re_i(1'b1), .raddr_i(k_q[2:0]),
+    .clk_i, .we_i(ring_we), .waddr_i(head_q), .wdata_i(period_q), .re_i(1'b1), .raddr_i(k_q[2:0]),
     .rdata_o(ring_rdata)
   );
   always_ff @(posedge clk_i) ring_written_q <= written_q[k_q[2:0]];
@@ -222,6 +239,7 @@ module atmd_period_meter (
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
+      pend_q <= 1'b0;
       armed_q <= 1'b0;
       have_prev_q <= 1'b0;
       have_cross_q <= 1'b0;
@@ -239,6 +257,7 @@ module atmd_period_meter (
       updated_q <= 1'b0;
       state_q <= Idle;
     end else if (clear_i) begin
+      pend_q <= 1'b0;
       armed_q <= 1'b0;
       have_prev_q <= 1'b0;
       have_cross_q <= 1'b0;
@@ -255,80 +274,93 @@ module atmd_period_meter (
       math_error_q <= 1'b0;
       updated_q <= 1'b0;
       state_q <= Idle;
-    end else if (strobe_i) begin
-      updated_q <= 1'b0;
-      prev_q <= ref_i;
-      have_prev_q <= 1'b1;
-      armed_q <= armed_d;
-      since_q <= since_d;
-      if (crossing) begin
-        armed_q <= 1'b0;
-        have_cross_q <= 1'b1;
-        ref_lost_q <= 1'b0;
-        since_q <= '0;
-        state_q <= RecipD;
-      end else if (have_cross_q && since_d >= timeout_i) begin
-        have_cross_q <= 1'b0;
-        good_q <= '0;
-        valid_q <= 1'b0;
-        ref_lost_q <= 1'b1;
-      end
     end else begin
-      case (state_q)
-        WaitD: if (unit_done_i) state_q <= MulOffset;
-        MulOffset: if (unit_grant_i) state_q <= WaitOffset;
-        WaitOffset: if (unit_done_i) state_q <= Period;
-        Period: begin
-          offset_last_q <= offset_q;
-          math_error_q <= math_error_q || bad_q;
-          state_q <= Idle;
-          if (count_q) begin
-            if (in_range) begin
-              written_q[head_q] <= 1'b1;
-              head_q <= ({1'b0, head_q} + 4'd1 >= n_q) ? 3'd0 : head_q + 3'd1;
-            end
-            good_q <= good_next;
-            if (good_next == n_q) state_q <= Sum;
-          end
+      if (strobe_i) begin
+        updated_q <= 1'b0;
+        pend_q <= 1'b1;
+      end
+      if (ref_valid_i) begin
+        pend_q <= 1'b0;
+        prev_q <= ref_i;
+        have_prev_q <= 1'b1;
+        armed_q <= armed_d;
+        since_q <= since_d_q;
+        if (crossing) begin
+          armed_q <= 1'b0;
+          have_cross_q <= 1'b1;
+          ref_lost_q <= 1'b0;
+          since_q <= '0;
+          state_q <= RecipD;
+        end else if (have_cross_q && tmo_q) begin
+          have_cross_q <= 1'b0;
+          good_q <= '0;
+          valid_q <= 1'b0;
+          ref_lost_q <= 1'b1;
         end
-        Sum: if (k_q == n_q) state_q <= MulMean;
-        MulMean: if (unit_grant_i) state_q <= WaitMean;
-        WaitMean: if (unit_done_i) state_q <= RecipP;
-        RecipP: if (unit_grant_i) state_q <= WaitP;
-        WaitP: if (unit_done_i) state_q <= MulFe;
-        MulFe: if (unit_grant_i) state_q <= WaitFe;
-        WaitFe: begin
-          if (unit_done_i) begin
-            fe_q <= fe;
-            valid_q <= 1'b1;
-            updated_q <= 1'b1;
-            math_error_q <= math_error_q || unit_bad_i;
+      end else begin
+        case (state_q)
+          WaitD: if (unit_done_i) state_q <= MulOffset;
+          MulOffset: if (unit_grant_i) state_q <= WaitOffset;
+          WaitOffset: if (unit_done_i) state_q <= Period;
+          Period: state_q <= Range;  // period_q
+          Range: begin
+            offset_last_q <= offset_q;
+            math_error_q <= math_error_q || bad_q;
             state_q <= Idle;
+            if (count_q) begin
+              if (in_range) begin
+                written_q[head_q] <= 1'b1;
+                head_q <= ({1'b0, head_q} + 4'd1 >= n_q) ? 3'd0 : head_q + 3'd1;
+              end
+              good_q <= good_next;
+              if (good_next == n_q) state_q <= Sum;
+            end
           end
-        end
-        RecipD: if (unit_grant_i) state_q <= WaitD;
-        default: state_q <= Idle;
-      endcase
-      if (state_q == WaitMean && unit_done_i) period_avg_q <= mean;
+          Sum: if (k_q == n_q) state_q <= MulMean;
+          MulMean: if (unit_grant_i) state_q <= WaitMean;
+          WaitMean: if (unit_done_i) state_q <= RecipP;
+          RecipP: if (unit_grant_i) state_q <= WaitP;
+          WaitP: if (unit_done_i) state_q <= MulFe;
+          MulFe: if (unit_grant_i) state_q <= WaitFe;
+          WaitFe: begin
+            if (unit_done_i) begin
+              fe_q <= fe;
+              valid_q <= 1'b1;
+              updated_q <= 1'b1;
+              math_error_q <= math_error_q || unit_bad_i;
+              state_q <= Idle;
+            end
+          end
+          RecipD: if (unit_grant_i) state_q <= WaitD;
+          default: state_q <= Idle;
+        endcase
+        if (state_q == WaitMean && unit_done_i) period_avg_q <= mean;
+      end
     end
   end
 
-  // Datapath registers of the crossing in flight: no reset (state_q says
-  // when they hold a value).
+  // Datapath registers of the step and the crossing in flight: no reset
+  // (pend_q and state_q say when they hold a value).
   always_ff @(posedge clk_i) begin
-    if (strobe_i && crossing) begin
-      r_q <= ref_i;
-      d_q <= {{25{ref_i[23]}}, ref_i, 15'd0} - {{25{prev_q[23]}}, prev_q, 15'd0};
-      since_x_q <= since_d[15:0];
-      count_q <= have_cross_q && since_d < timeout_i;
+    if (strobe_i) begin
+      neg_hyst_q <= -hysteresis_i;
       n_q <= n_avg;
       period_min_q <= period_min_i;
       period_max_q <= period_max_i;
       fs_q <= fs_i;
+      since_d_q <= since_d;
+      tmo_q <= !since_lt || (have_cross_q && since_inc == timeout_i);
+    end
+    if (ref_valid_i && crossing) begin
+      r_q <= ref_i;
+      d_q <= {{25{ref_i[23]}}, ref_i, 15'd0} - {{25{prev_q[23]}}, prev_q, 15'd0};
+      since_x_q <= since_d_q[15:0];
+      count_q <= have_cross_q && !tmo_q;
     end
     if (state_q == WaitD && unit_done_i) bad_q <= unit_bad_i;
     if (state_q == WaitOffset && unit_done_i) offset_q <= offset;
-    if (state_q == Period) begin
+    if (state_q == Period) period_q <= period;
+    if (state_q == Range) begin
       sum_q <= '0;
       k_q <= '0;
     end
@@ -338,7 +370,7 @@ module atmd_period_meter (
     end
   end
 
-  assign busy_o = state_q != Idle;
+  assign busy_o = pend_q || state_q != Idle;
   assign fe_o = fe_q;
   assign period_o = period_avg_q;
   assign valid_o = valid_q;
@@ -352,8 +384,10 @@ module atmd_period_meter (
   // The documented contract: strobes further apart than a crossing's
   // arithmetic. A strobe in flight would freeze it, or restart it on a crossing.
   `ATMD_ASSERT(MeterStrobeWhenIdle, (strobe_i && !clear_i) |-> !busy_o, clk_i, rst_ni)
-  // The state register holds one of the thirteen states.
-  `ATMD_ASSERT(MeterStateLegal, state_q <= WaitFe, clk_i, rst_ni)
+  // A step belongs to the strobe before it (its configuration and timeout).
+  `ATMD_ASSERT(MeterStepAfterStrobe, (ref_valid_i && !clear_i) |-> pend_q, clk_i, rst_ni)
+  // The state register holds one of the fourteen states.
+  `ATMD_ASSERT(MeterStateLegal, state_q <= Range, clk_i, rst_ni)
   // The shared unit: an operation only while granted, the grant only while requested.
   `ATMD_ASSERT(MeterUnitOnlyGranted, unit_start_o |-> unit_grant_i, clk_i, rst_ni)
   `ATMD_ASSERT(MeterGrantOnlyRequested, unit_grant_i |-> unit_req_o, clk_i, rst_ni)

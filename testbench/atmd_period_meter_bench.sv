@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 // The period meter with the shared unit to itself, as atmd_core gives it
 // when the engine is idle: the top of the meter's Verilator bench
-// (rtl_period_meter_test), with the meter's own ports.
+// (rtl_period_meter_test), with the meter's own ports. As in the core, the
+// sample's step (ref_valid_i) comes four clocks after strobe_i (the
+// prefilter's stages), ref_i held until then.
 `default_nettype none
 
 module atmd_period_meter_bench (
@@ -30,8 +32,15 @@ module atmd_period_meter_bench (
   logic        [5:0]  f;
   logic       [127:0] p;
 
+  logic [3:0] step_q;
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) step_q <= '0;
+    else if (clear_i) step_q <= '0;
+    else step_q <= {step_q[2:0], strobe_i};
+  end
+
   atmd_period_meter u_period_meter (
-    .clk_i, .rst_ni, .clear_i, .strobe_i, .ref_i, .hysteresis_i, .average_i, .timeout_i,
+    .clk_i, .rst_ni, .clear_i, .strobe_i, .ref_i, .ref_valid_i(step_q[3]), .hysteresis_i, .average_i, .timeout_i,
     .period_min_i, .period_max_i, .fs_i, .busy_o, .fe_o, .period_o, .valid_o, .ref_lost_o,
     .updated_o, .math_error_o,
     .unit_req_o(req), .unit_grant_i(req), .unit_start_o(start), .unit_recip_o(recip),

@@ -116,7 +116,10 @@ namespace {
 // One strobe every 800 clocks at the defaults (40 MHz, 50 kHz), none while
 // disabled, and the count restarts on enable.
 // Every shift 0..15 (13..15 count as 12) on a noisy sine with rail-to-rail
-// steps: the saturation bounds and the floor of each shift reached.
+// steps: the saturation bounds and the floor of each shift reached. An
+// update takes four clocks after its strobe (valid_o, then ref_o held); the
+// inputs are taken at the strobe only; strobes four (the closest the block
+// takes) or five clocks apart.
 TEST(RtlBlocks, ReferencePrefilterMatchesHlsAtEveryShift) {
   auto ctx = std::make_unique<VerilatedContext>();
   Vatmd_reference_prefilter rtl(ctx.get());
@@ -137,9 +140,18 @@ TEST(RtlBlocks, ReferencePrefilterMatchesHlsAtEveryShift) {
       rtl.ref_i = static_cast<std::uint32_t>(code) & 0xFFFFFF;
       rtl.shift_i = static_cast<std::uint8_t>(shift);
       rtl.strobe_i = 1;
-      rtl.eval();
-      if (sext(rtl.ref_o, 24) != atmd_raw(y)) ++mismatches;
       clock(rtl);
+      rtl.strobe_i = 0;
+      rtl.ref_i = static_cast<std::uint32_t>(rng()) & 0xFFFFFF;  // taken at the strobe only
+      rtl.shift_i = static_cast<std::uint8_t>(rng() % 16);
+      int clocks = 1;
+      while (!rtl.valid_o && clocks < 8) {
+        clock(rtl);
+        ++clocks;
+      }
+      if (clocks != 4 || sext(rtl.ref_o, 24) != atmd_raw(y)) ++mismatches;
+      if (k % 2) clock(rtl);  // ref_o holds past valid_o
+      if (sext(rtl.ref_o, 24) != atmd_raw(y)) ++mismatches;
       ++periods;
     }
   }
