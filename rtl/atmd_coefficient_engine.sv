@@ -24,12 +24,15 @@
 //   A * B + bias (atmd_wide_unit's multiplier, signed, 128 b exact; 6 clocks,
 //     the engine stalled): the bias rounds half up at the bit each result keeps
 //   p1 = sat64(prod >>> 44)  (or p1 = the other operand, for a product by one)
-//   base +- x (72 b, one adder): write p = neg ? sat(-p1) : p1 | acc op |
-//     store sat(acc +- p)
+//   base +- x (72 b, one carry-select adder: 40 b, and 32 b for either
+//     carry): write p = neg ? sat(-p1) : p1 | acc op | store sat(acc +- p)
 //   1/A (atmd_wide_unit's reciprocal over RecipClocks clocks, the engine
 //   stalled; 64 b Q20.44), quantize A * B to Q2.38 or Q1.47,
-//   compare A, B or a configuration bit -> pc
-// start_i (re)starts a run with fe_i; the results hold until the next start.
+//   compare A, B (two 32-bit compares) or a configuration bit -> pc
+// start_i (re)starts a run with fe_i; the results hold until the next start
+// (the output formats converted a clock after their words are written).
+// Every instruction takes the clocks it took before (cycles_o is the HLS
+// model's): the work is arranged within the clock, not spread over more.
 `default_nettype none
 `include "atmd_regmap_defines.svh"
 `include "atmd_assert.svh"
@@ -115,7 +118,10 @@ module atmd_coefficient_engine (
   logic [3:0]  op;
   logic [2:0]  mode;
   logic        neg;
-  logic [6:0]  dst, ia, ib;
+  logic [6:0]  dst;
+  /* verilator lint_off UNUSEDSIGNAL */
+  logic [6:0]  ia, ib;  // the high bits decoded ahead (src_a_q, src_b_q); the assertions read them
+  /* verilator lint_on UNUSEDSIGNAL */
   logic [8:0]  target;
   assign instr  = {control_q[23:15], operands_q, control_q[14:0]};
   assign op     = instr[3:0];
@@ -126,12 +132,26 @@ module atmd_coefficient_engine (
   assign ib     = instr[28:22];
   assign target = instr[37:29];
 
-  function automatic logic signed [63:0] operand(input logic [6:0] k, input logic [63:0] scratch,
+  // An operand field's decode, {the constant one, source}: chosen ahead
+  // with the fields and registered (src_a_q, src_b_q), so an operand is a
+  // mux of its sources behind flops only.
+  localparam logic [1:0] SrcConst = 2'd0, SrcFe = 2'd1, SrcCfg = 2'd2, SrcScratch = 2'd3;
+  function automatic logic [2:0] src_decode(input logic [6:0] k);
+    src_decode[2] = k == atmd_pkg::EngineConstOne;
+    if (k < FirstInput) src_decode[1:0] = SrcConst;
+    else if (k == FirstInput) src_decode[1:0] = SrcFe;
+    else if (k < FirstScratch) src_decode[1:0] = SrcCfg;
+    else src_decode[1:0] = SrcScratch;
+  endfunction
+  function automatic logic signed [63:0] operand(input logic [1:0] src, input logic [3:0] k,
+                                                 input logic [63:0] scratch,
                                                  input logic [63:0] cfg, input logic [39:0] fe);
-    if (k < FirstInput) operand = engine_constant(k[3:0]);
-    else if (k == FirstInput) operand = {{12{fe[39]}}, fe, 12'd0};  // Q8.32 -> Q20.44, exact
-    else if (k < FirstScratch) operand = cfg;
-    else operand = scratch;
+    case (src)
+      SrcConst: operand = engine_constant(k);
+      SrcFe: operand = {{12{fe[39]}}, fe, 12'd0};  // Q8.32 -> Q20.44, exact
+      SrcCfg: operand = cfg;
+      default: operand = scratch;
+    endcase
   endfunction
 
   // ---------------------------------------------------------------------------
@@ -139,9 +159,13 @@ module atmd_coefficient_engine (
   // ---------------------------------------------------------------------------
   // The next pc (what pc_q becomes at this edge): the ROM and the banks are
   // read a clock ahead, for the instruction it holds and its operands; while
-  // an instruction stalls the same word and fields are read again.
-  logic [8:0]  pc_n;
-  logic        take;
+  // an instruction stalls the same word and fields are read again. A
+  // branch's decision (a 64-bit compare) comes late in the clock, so the
+  // operand fields of each possible next pc are looked up and decoded (bank
+  // slots, scratch addresses, forwarding compares) beside it and only
+  // chosen by it.
+  logic [8:0]  pc_n, pc_inc;
+  logic        take, advance;
   logic        bank_q, bank_rd;
   logic [13:0] operands_n;  // the next instruction's {b, a}
   logic [4:0]  ia_n, ib_n;  // the next instruction's operands as bank slots
@@ -149,13 +173,45 @@ module atmd_coefficient_engine (
   logic [5:0]  raddr_a, raddr_b, waddr;
   logic        in_we_lo, in_we_hi;
   logic [31:0] a_lo, a_hi, b_lo, b_hi;
+  // The candidates for the next instruction's fields: pc 0 (a start), pc +
+  // 1, the target (a branch taken), pc_q's (no advance); nsel picks one.
+  localparam logic [1:0] NextZero = 2'd0, NextInc = 2'd1, NextTarget = 2'd2, NextSame = 2'd3;
+  localparam logic [13:0] Ops0 = engine_rom_operands(9'd0);
+  // (Flat vectors, candidate i at [i * w +: w]: Yosys 0.23 takes no packed arrays.)
+  logic [1:0]  nsel;
+  logic [55:0] c_ops;             // {b, a}
+  logic [19:0] c_ia, c_ib;        // bank slots (index - 17)
+  logic [27:0] c_ra, c_rb;        // scratch addresses (index - 48)
+  logic [3:0]  c_fwd_a, c_fwd_b;  // the word being written (scr_waddr) read
+  logic [11:0] c_src_a, c_src_b;  // src_decode
+  logic [2:0]  src_a_q, src_b_q;
+  logic [6:0]  scr_waddr;
+  assign advance = running_q && !cut && !stall && !hold_i;
+  assign pc_inc = pc_q + 9'd1;
   always_comb begin
+    c_ops[NextZero * 14 +: 14] = Ops0;
+    c_ops[NextInc * 14 +: 14] = engine_rom_operands(pc_inc);
+    c_ops[NextTarget * 14 +: 14] = engine_rom_operands(target);
+    c_ops[NextSame * 14 +: 14] = operands_q;
+    for (int i = 0; i < 4; i++) begin
+      c_ia[i * 5 +: 5] = 5'(c_ops[i * 14 +: 7] - (FirstInput + 7'd1));
+      c_ib[i * 5 +: 5] = 5'(c_ops[i * 14 + 7 +: 7] - (FirstInput + 7'd1));
+      c_ra[i * 7 +: 7] = c_ops[i * 14 +: 7] - FirstScratch;
+      c_rb[i * 7 +: 7] = c_ops[i * 14 + 7 +: 7] - FirstScratch;
+      c_fwd_a[i] = scr_waddr == c_ra[i * 7 +: 7];
+      c_fwd_b[i] = scr_waddr == c_rb[i * 7 +: 7];
+      c_src_a[i * 3 +: 3] = src_decode(c_ops[i * 14 +: 7]);
+      c_src_b[i * 3 +: 3] = src_decode(c_ops[i * 14 + 7 +: 7]);
+    end
+    if (start_i) nsel = NextZero;
+    else if (advance) nsel = take ? NextTarget : NextInc;
+    else nsel = NextSame;
     if (start_i) pc_n = '0;
-    else if (running_q && !cut && !stall && !hold_i) pc_n = take ? target : pc_q + 9'd1;
+    else if (advance) pc_n = take ? target : pc_inc;
     else pc_n = pc_q;
-    operands_n = engine_rom_operands(pc_n);
-    ia_n = 5'(operands_n[6:0] - (FirstInput + 7'd1));
-    ib_n = 5'(operands_n[13:7] - (FirstInput + 7'd1));
+    operands_n = c_ops[nsel * 14 +: 14];
+    ia_n = c_ia[nsel * 5 +: 5];
+    ib_n = c_ib[nsel * 5 +: 5];
     // A swap comes with a start: the first instruction already reads the new bank.
     bank_rd = cfg_swap_i ? !bank_q : bank_q;
     raddr_a = {bank_rd, ia_n};
@@ -170,10 +226,21 @@ module atmd_coefficient_engine (
     if (!rst_ni) bank_q <= 1'b0;
     else if (cfg_swap_i) bank_q <= !bank_q;
   end
-  // The ROM's registered reads: the instruction pc_q holds (pc_q is pc_n's register).
+  // The ROM's registered reads: the instruction pc_q holds (pc_q is pc_n's
+  // register; operands_q reset with it, as the fields at pc 0).
   always_ff @(posedge clk_i) begin
     control_q <= engine_rom_control[pc_n];
-    operands_q <= operands_n;
+  end
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      operands_q <= Ops0;
+      src_a_q <= src_decode(Ops0[6:0]);
+      src_b_q <= src_decode(Ops0[13:7]);
+    end else begin
+      operands_q <= operands_n;
+      src_a_q <= c_src_a[nsel * 3 +: 3];
+      src_b_q <= c_src_b[nsel * 3 +: 3];
+    end
   end
   // One copy per operand (a product may take both from the configuration).
   atmd_ram_1r1w #(.Words(64), .Width(32)) u_in_a_lo (
@@ -201,11 +268,11 @@ module atmd_coefficient_engine (
   // word being written takes the written value instead (the RAM would give
   // the old one).
   logic        scr_we, fwd_a_q, fwd_b_q;
-  logic [6:0]  scr_waddr, ra_n, rb_n;
+  logic [6:0]  ra_n, rb_n;
   logic [63:0] wdata, fwd_q, scr_a, scr_b;
-  assign ra_n = operands_n[6:0] - FirstScratch;
-  assign rb_n = operands_n[13:7] - FirstScratch;
   assign scr_waddr = dst - FirstScratch;
+  assign ra_n = c_ra[nsel * 7 +: 7];
+  assign rb_n = c_rb[nsel * 7 +: 7];
   atmd_ram_1r1w #(.Words(Scratch), .Width(64)) u_scratch_a (
     .clk_i, .we_i(scr_we), .waddr_i(scr_waddr), .wdata_i(wdata), .re_i(1'b1),
     .raddr_i(ra_n), .rdata_o(scr_a)
@@ -215,19 +282,52 @@ module atmd_coefficient_engine (
     .raddr_i(rb_n), .rdata_o(scr_b)
   );
   always_ff @(posedge clk_i) begin
-    fwd_a_q <= scr_we && scr_waddr == ra_n;
-    fwd_b_q <= scr_we && scr_waddr == rb_n;
+    fwd_a_q <= scr_we && c_fwd_a[nsel];
+    fwd_b_q <= scr_we && c_fwd_b[nsel];
     fwd_q <= wdata;
   end
 
   logic signed [63:0] a, b;
-  assign a = operand(ia, fwd_a_q ? fwd_q : scr_a, {a_hi, a_lo}, fe_q);
-  assign b = operand(ib, fwd_b_q ? fwd_q : scr_b, {b_hi, b_lo}, fe_q);
+  logic               a_min, b_min;  // a == Min64, b == Min64: from each source, beside the mux
+  assign a = operand(src_a_q[1:0], ia[3:0], fwd_a_q ? fwd_q : scr_a, {a_hi, a_lo}, fe_q);
+  assign b = operand(src_b_q[1:0], ib[3:0], fwd_b_q ? fwd_q : scr_b, {b_hi, b_lo}, fe_q);
+  // The constants that are Min64 (none in the generated table; a mask
+  // fixed at elaboration, not a compare on the table's output). The
+  // frequency never is: its bits 63 and 62 are both its sign.
+  localparam logic [15:0] ConstMin = {
+      engine_constant(4'd15) == Min64, engine_constant(4'd14) == Min64,
+      engine_constant(4'd13) == Min64, engine_constant(4'd12) == Min64,
+      engine_constant(4'd11) == Min64, engine_constant(4'd10) == Min64,
+      engine_constant(4'd9) == Min64, engine_constant(4'd8) == Min64,
+      engine_constant(4'd7) == Min64, engine_constant(4'd6) == Min64,
+      engine_constant(4'd5) == Min64, engine_constant(4'd4) == Min64,
+      engine_constant(4'd3) == Min64, engine_constant(4'd2) == Min64,
+      engine_constant(4'd1) == Min64, engine_constant(4'd0) == Min64};
+  // (And-or, not a mux: Yosys would share one compare behind a mux.)
+  function automatic logic operand_min(input logic [1:0] src, input logic [3:0] k,
+                                       input logic [15:0] cmin, input logic fwd,
+                                       input logic [63:0] fwd_word,
+                                       input logic [63:0] scratch, input logic [63:0] cfg);
+    operand_min = (src == SrcConst && cmin[k]) || (src == SrcCfg && cfg == Min64) ||
+                  (src == SrcScratch && fwd && fwd_word == Min64) ||
+                  (src == SrcScratch && !fwd && scratch == Min64);
+  endfunction
+  assign a_min = operand_min(src_a_q[1:0], ia[3:0], ConstMin, fwd_a_q, fwd_q, scr_a,
+                             {a_hi, a_lo});
+  assign b_min = operand_min(src_b_q[1:0], ib[3:0], ConstMin, fwd_b_q, fwd_q, scr_b,
+                             {b_hi, b_lo});
 
   // Datapath
   logic signed [63:0]  p1, addend, recip_x, recip_y, recip_w, qcoef, qpole;
   logic signed [71:0]  base, res, acc_d;
   logic signed [63:0]  store;
+  logic signed [71:0]  opd;
+  /* verilator lint_off UNUSEDSIGNAL */
+  logic        [41:0]  sum_lo;   // {carry out, 40 b, carry in's bit}
+  logic        [32:0]  sum_hi1;  // {32 b, carry in's bit}
+  /* verilator lint_on UNUSEDSIGNAL */
+  logic        [31:0]  sum_hi0;
+  logic                p_ovf, p1_min, ok_hi0, ok_hi1, store_ok;
   logic                write, sub, by_one, is_product;
   logic                recip_bad, recip_neg;
 
@@ -240,7 +340,7 @@ module atmd_coefficient_engine (
   // A product by the constant one is the other operand (S(x 1) = x): one
   // clock. Every other product, and every quantization, runs on the
   // multiplier.
-  assign by_one = ia == atmd_pkg::EngineConstOne || ib == atmd_pkg::EngineConstOne;
+  assign by_one = src_a_q[2] || src_b_q[2];
   assign is_product = (op == atmd_pkg::EngineOpMul && !by_one) || op == atmd_pkg::EngineOpQuant;
 
   // Reciprocals and products: started at the instruction's first clock, the
@@ -291,9 +391,16 @@ module atmd_coefficient_engine (
     r44 = $signed(mul_p[127:44]);
     r50 = $signed(mul_p[127:50]);
     r41 = $signed(mul_p[127:41]);
-    // Q20.44, saturated; a product by one is exact.
-    if (by_one) p1 = (ia == atmd_pkg::EngineConstOne) ? b : a;
-    else p1 = (&r44[83:63] || !(|r44[83:63])) ? r44[63:0] : (r44[83] ? Min64 : Max64);
+    // Q20.44, saturated; a product by one is exact. p1_min: p1 == Min64,
+    // found beside p1 (not by a compare behind it).
+    p_ovf = !(&r44[83:63] || !(|r44[83:63]));
+    if (by_one) begin
+      p1 = src_a_q[2] ? b : a;
+      p1_min = src_a_q[2] ? b_min : a_min;
+    end else begin
+      p1 = !p_ovf ? r44[63:0] : (r44[83] ? Min64 : Max64);
+      p1_min = r44[83] && (p_ovf || !(|r44[62:0]));
+    end
     // Quantize the exact product: Q2.38, back into Q20.44 exactly; Q1.47 by
     // way of Q8.40 as the HLS model (then 3 more bits rounded half up), back
     // into Q20.44 rounded half up.
@@ -307,14 +414,30 @@ module atmd_coefficient_engine (
     // One adder for every mode: res = base + p or base - p, p = neg ?
     // sat(-p1) : p1. Negating p folds into the add's sign; sat(-Min) = Max
     // is -(Min + 1), so the addend is p1 with Min replaced by Min + 1 when
-    // negated.
-    addend = (neg && p1 == Min64) ? Min64 + 64'sd1 : p1;
+    // negated (bit 0 set).
+    addend = {p1[63:1], p1[0] | (neg && p1_min)};
     base = (mode == atmd_pkg::EngineModeWrite || mode == atmd_pkg::EngineModeLoad ||
             mode == atmd_pkg::EngineModeLoadNeg) ? 72'sd0 : acc_q;
     sub = neg ^ (mode == atmd_pkg::EngineModeLoadNeg || mode == atmd_pkg::EngineModeSub ||
                  mode == atmd_pkg::EngineModeStoreSub);
-    res = sub ? base - 72'(addend) : base + 72'(addend);
-    store = (&res[71:63] || !(|res[71:63])) ? res[63:0] : (res[71] ? Min64 : Max64);
+    // res = base + (sub ? ~addend : addend) + sub, carry-select: the low 40
+    // bits (carry in at bit 0: {x, 1} + {y, c} is x + y + c, shifted), the
+    // high 32 for either carry out of them, chosen by it; the saturation
+    // check of each high half beside the low chain.
+    opd = {{8{addend[63]}}, addend} ^ {72{sub}};
+    sum_lo = {1'b0, base[39:0], 1'b1} + {1'b0, opd[39:0], sub};
+    sum_hi0 = base[71:40] + opd[71:40];
+    sum_hi1 = {base[71:40], 1'b1} + {opd[71:40], 1'b1};
+    ok_hi0 = &sum_hi0[31:23] || !(|sum_hi0[31:23]);
+    ok_hi1 = &sum_hi1[32:24] || !(|sum_hi1[32:24]);
+    if (sum_lo[41]) begin
+      res = {sum_hi1[32:1], sum_lo[40:1]};
+      store_ok = ok_hi1;
+    end else begin
+      res = {sum_hi0, sum_lo[40:1]};
+      store_ok = ok_hi0;
+    end
+    store = store_ok ? res[63:0] : (res[71] ? Min64 : Max64);
 
     acc_d = acc_q;
     wdata = res[63:0];
@@ -344,10 +467,15 @@ module atmd_coefficient_engine (
     endcase
   end
 
+  // a > b as two 32-bit compares side by side (the high halves signed, the
+  // low unsigned), not one 64-bit chain.
+  logic a_gt_b;
+  assign a_gt_b = ($signed(a[63:32]) > $signed(b[63:32])) ||
+                  (a[63:32] == b[63:32] && a[31:0] > b[31:0]);
   always_comb begin
     case (op)
-      atmd_pkg::EngineOpBranchGt: take = a > b;
-      atmd_pkg::EngineOpBranchLe: take = a <= b;
+      atmd_pkg::EngineOpBranchGt: take = a_gt_b;
+      atmd_pkg::EngineOpBranchLe: take = !a_gt_b;
       atmd_pkg::EngineOpBranchCfg: take = engine_cfg_bit(ia[1:0], cfg_i) != neg;
       atmd_pkg::EngineOpJump: take = 1'b1;
       default: take = 1'b0;
@@ -426,26 +554,36 @@ module atmd_coefficient_engine (
   assign busy_o       = running_q;
   assign cycles_o     = cycles_q;
   assign fe_o         = fe_q;
-  // The results, converted as their words are written (a result's last
-  // write is the run's; like the scratch, they hold until overwritten).
+  // The results, converted a clock after their words are written (from
+  // fwd_q, the word written: its rounding adder not behind the engine's).
+  // A result's last write is the run's, and the run's halt at least a clock
+  // after it, so they are in place when busy_o falls; like the scratch,
+  // they hold until overwritten.
   logic signed [39:0] b0_q, a1_q, a2_q;
   logic signed [47:0] pole_q, gp_q, gv_q;
   logic signed [63:0] gamma_q, alpha_q, beta_q;
   logic               clamped_q, feasible_q;
+  logic               out_we_q;
+  logic        [6:0]  out_addr_q;
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) out_we_q <= 1'b0;
+    else out_we_q <= scr_we;
+  end
   always_ff @(posedge clk_i) begin
-    if (scr_we) begin
-      unique case (scr_waddr)
-        7'(atmd_pkg::EngineOutB0): b0_q <= to_q2_38(wdata);
-        7'(atmd_pkg::EngineOutA1): a1_q <= to_q2_38(wdata);
-        7'(atmd_pkg::EngineOutA2): a2_q <= to_q2_38(wdata);
-        7'(atmd_pkg::EngineOutPole): pole_q <= to_q1_47(wdata);
-        7'(atmd_pkg::EngineOutGamma): gamma_q <= wdata;
-        7'(atmd_pkg::EngineOutAlpha): alpha_q <= wdata;
-        7'(atmd_pkg::EngineOutBeta): beta_q <= wdata;
-        7'(atmd_pkg::EngineOutClamped): clamped_q <= $signed(wdata) > 64'sd0;
-        7'(atmd_pkg::EngineOutFeasible): feasible_q <= $signed(wdata) > 64'sd0;
-        7'(atmd_pkg::EngineOutGp): gp_q <= to_q8_40(wdata);
-        7'(atmd_pkg::EngineOutGv): gv_q <= to_q8_40(wdata);
+    out_addr_q <= scr_waddr;
+    if (out_we_q) begin
+      unique case (out_addr_q)
+        7'(atmd_pkg::EngineOutB0): b0_q <= to_q2_38(fwd_q);
+        7'(atmd_pkg::EngineOutA1): a1_q <= to_q2_38(fwd_q);
+        7'(atmd_pkg::EngineOutA2): a2_q <= to_q2_38(fwd_q);
+        7'(atmd_pkg::EngineOutPole): pole_q <= to_q1_47(fwd_q);
+        7'(atmd_pkg::EngineOutGamma): gamma_q <= fwd_q;
+        7'(atmd_pkg::EngineOutAlpha): alpha_q <= fwd_q;
+        7'(atmd_pkg::EngineOutBeta): beta_q <= fwd_q;
+        7'(atmd_pkg::EngineOutClamped): clamped_q <= $signed(fwd_q) > 64'sd0;
+        7'(atmd_pkg::EngineOutFeasible): feasible_q <= $signed(fwd_q) > 64'sd0;
+        7'(atmd_pkg::EngineOutGp): gp_q <= to_q8_40(fwd_q);
+        7'(atmd_pkg::EngineOutGv): gv_q <= to_q8_40(fwd_q);
         default: ;
       endcase
     end
@@ -489,7 +627,14 @@ module atmd_coefficient_engine (
   `ATMD_ASSERT(EngineNoWriteAtSwap, !(cfg_swap_i && cfg_we_i), clk_i, rst_ni)
   // The bank read ahead is the pc's: the operands read are the instruction's.
   `ATMD_ASSERT(EnginePcFollowsPrefetch, running_q |-> pc_q == $past(pc_n), clk_i, rst_ni)
+  // The results are in place when the run ends (their conversion a clock
+  // after the write): no write in the run's last clock.
+  `ATMD_ASSERT(EngineNoWriteAtEnd, (scr_we |=> busy_o), clk_i, rst_ni)
 `ifdef ATMD_ASSERT_ON
+  // The operand fields chosen ahead (nsel) are the ROM's at the pc.
+  logic [13:0] asrt_ops;
+  assign asrt_ops = engine_rom_operands(pc_q);
+  `ATMD_ASSERT(EngineOperandsAtPc, operands_q == asrt_ops, clk_i, rst_ni)
   // A reference model of the scratch, written as the RAM is: every scratch
   // operand an instruction uses (read a clock ahead, forwarded or not) is
   // the word the program last wrote there.

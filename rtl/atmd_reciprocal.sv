@@ -142,13 +142,34 @@ module atmd_reciprocal (
   assign mul_a_o = (state_q == IssueMy) ? {24'd0, m_q} : {2'd0, y_q};
   assign mul_b_o = (state_q == IssueMy) ? {2'd0, y_q} : {1'd0, e_q};
 
-  // Leading one (x_q > 0 here: bit 63 clear)
-  logic [6:0] k;
-  integer b;
+  // Leading one (x_q > 0 here: bit 63 clear; 0 for x_q = 0), as and-or
+  // trees: the highest of eight 8-bit groups with a one, and the highest one
+  // in each group (a priority chain over 63 bits is 63 muxes deep).
+  logic [62:0] xl;
+  logic [6:0]  k;
+  logic [7:0]  grp_any, grp_top;
+  logic [23:0] grp_pos;  // group g's highest one at [3 g +: 3]
+  logic        higher;
+  assign xl = x_q[62:0];
   always_comb begin
+    for (int g = 0; g < 8; g++) begin
+      grp_any[g] = 1'b0;
+      grp_pos[3 * g +: 3] = 3'd0;
+      higher = 1'b0;
+      for (int j = 7; j >= 0; j--) begin
+        if (8 * g + j < 63) begin
+          grp_pos[3 * g +: 3] = grp_pos[3 * g +: 3] | (3'(j) & {3{xl[8 * g + j] && !higher}});
+          higher = higher || xl[8 * g + j];
+        end
+      end
+      grp_any[g] = higher;
+    end
+    higher = 1'b0;
     k = '0;
-    for (b = 0; b < 63; b = b + 1) begin
-      if (x_q[b]) k = b[6:0];
+    for (int g = 7; g >= 0; g--) begin
+      grp_top[g] = grp_any[g] && !higher;
+      higher = higher || grp_any[g];
+      k = k | ({1'b0, 3'(g), grp_pos[3 * g +: 3]} & {7{grp_top[g]}});
     end
   end
 
@@ -262,9 +283,12 @@ module atmd_reciprocal (
     if (start_i) begin
       x_q <= x_i;
       f_q <= f_i;
-      nonpos_q <= x_i <= 0;  // the steps run on regardless (fixed latency)
     end
-    if (state_q == Lzc) k_q <= k;
+    if (state_q == Lzc) begin
+      k_q <= k;
+      // From x_q, not x_i: no compare behind the caller's operand logic.
+      nonpos_q <= x_q[63] || !(|x_q);  // the steps run on regardless (fixed latency)
+    end
     if (state_q == Norm) begin
       m_q <= m;
       k_q <= k_adj;
