@@ -47,7 +47,13 @@ module atmd_core #(
   // 1: strobe_i comes from another clock domain (an ADC's data-ready): two
   // synchronizing flops before its edge detector; the ADC codes are then
   // taken two clocks later than with 0 and must be stable until then.
-  parameter bit StrobeSync = 1'b0
+  parameter bit StrobeSync = 1'b0,
+  // 1: the trace ports (fe_o .. ramp_o) carry every sample's values, as
+  // the bit-accuracy benches compare them. 0: they are tied to 0 and their
+  // registers are not built (about 1 250 flops on Xilinx); fe, period, the
+  // gains and beta stay readable over AXI4-Lite, and the DAC, the status
+  // pins and every register read are the same bits.
+  parameter bit TracePorts = 1'b1
 ) (
   input  logic               clk_i,
   input  logic               rst_ni,            // asynchronous assert; released
@@ -89,7 +95,7 @@ module atmd_core #(
   output logic               math_error_o,
   output logic               sensor_stuck_o,    // an accelerometer code unchanged too long
   output logic               sensor_fault_o,    // clip or stuck (held): window closed
-  // Trace
+  // Trace (TracePorts = 1; 0 otherwise)
   output logic signed [39:0] fe_o,        // Q8.32 Hz
   output logic signed [47:0] period_o,    // Q16.32 samples
   output logic signed [47:0] a1_o,        // Q4.44
@@ -138,6 +144,26 @@ module atmd_core #(
   logic [5:0]         rule_reason, reason_q, reason_now;
   logic [atmd_pkg::CfgWords-1:0] written;       // shadow words written since the last COMMIT / LOAD
   logic               shadow_rules_ok, incomplete, clear_written;
+  // The trace as the registers read it and the trace ports show it (TracePorts;
+  // with 0, those no register read takes are unused and not built).
+  /* verilator lint_off UNUSEDSIGNAL */
+  logic signed [39:0] tr_fe_q;
+  logic signed [47:0] tr_period_q;
+  logic signed [47:0] tr_a1_q;
+  logic signed [55:0] tr_v1_q;
+  logic signed [55:0] tr_x1_q;
+  logic signed [47:0] tr_a2_q;
+  logic signed [55:0] tr_v2_q;
+  logic signed [55:0] tr_x2_q;
+  logic signed [63:0] tr_gamma_q;
+  logic signed [63:0] tr_alpha_q;
+  logic signed [63:0] tr_beta_q;
+  logic signed [47:0] tr_gp_q;
+  logic signed [47:0] tr_gv_q;
+  logic signed [47:0] tr_force_q;
+  logic signed [47:0] tr_command_q;
+  logic        [31:0] tr_ramp_q;
+  /* verilator lint_on UNUSEDSIGNAL */
   logic [atmd_pkg::StatusBits-1:0] status_word;
   logic [15:0]        engine_cycles;
   logic [31:0]        periods_q;
@@ -154,8 +180,8 @@ module atmd_core #(
     .shadow_wstrb_o(shadow_wstrb), .init_done_o(init_done), .pass_busy_i(pass_busy),
     .pass_done_i(pass_done),
     .commit_o(commit), .restart_o(ctrl_restart_cmd), .load_o(ctrl_load_cmd),
-    .shadow_lock_i(commit || commit_pending_q), .status_i(status_word), .fe_i(fe_o), .period_i(period_o), .gp_i(gp_o), .gv_i(gv_o),
-    .beta_i(beta_o), .cycles_i(engine_cycles), .periods_i(periods_q), .overruns_i(overruns_q),
+    .shadow_lock_i(commit || commit_pending_q), .status_i(status_word), .fe_i(tr_fe_q), .period_i(tr_period_q), .gp_i(tr_gp_q), .gv_i(tr_gv_q),
+    .beta_i(tr_beta_q), .cycles_i(engine_cycles), .periods_i(periods_q), .overruns_i(overruns_q),
     .written_o(written), .clear_written_i(clear_written), .reason_i(reason_q),
     .wd_timeout_o(wd_timeout)
   );
@@ -563,13 +589,13 @@ module atmd_core #(
       math_error_o <= 1'b0;
       sensor_stuck_o <= 1'b0;
       sensor_fault_o <= 1'b0;
-      fe_o <= '0;
-      period_o <= '0;
-      {a1_o, a2_o} <= '0;
-      {v1_o, x1_o, v2_o, x2_o} <= '0;
-      {gamma_o, alpha_o, beta_o} <= '0;
-      {gp_o, gv_o, force_o, command_o} <= '0;
-      ramp_o <= '0;
+      tr_fe_q <= '0;
+      tr_period_q <= '0;
+      {tr_a1_q, tr_a2_q} <= '0;
+      {tr_v1_q, tr_x1_q, tr_v2_q, tr_x2_q} <= '0;
+      {tr_gamma_q, tr_alpha_q, tr_beta_q} <= '0;
+      {tr_gp_q, tr_gv_q, tr_force_q, tr_command_q} <= '0;
+      tr_ramp_q <= '0;
       window_on_o <= 1'b0;
     end else if (restart) begin
       // RESTART: the DAC to 0 at once (not at the next sample).
@@ -593,15 +619,15 @@ module atmd_core #(
         active_o <= fp_ramp != 32'd0;
         limited_o <= fp_limited;
         dac_saturated_o <= fp_dac_sat;
-        a1_o <= fp_a1;
-        v1_o <= fp_v1;
-        x1_o <= fp_x1;
-        a2_o <= fp_a2;
-        v2_o <= fp_v2;
-        x2_o <= fp_x2;
-        force_o <= fp_force;
-        command_o <= fp_command;
-        ramp_o <= fp_ramp;
+        tr_a1_q <= fp_a1;
+        tr_v1_q <= fp_v1;
+        tr_x1_q <= fp_x1;
+        tr_a2_q <= fp_a2;
+        tr_v2_q <= fp_v2;
+        tr_x2_q <= fp_x2;
+        tr_force_q <= fp_force;
+        tr_command_q <= fp_command;
+        tr_ramp_q <= fp_ramp;
         window_on_o <= fp_on;
       end
       if (update) begin
@@ -612,15 +638,53 @@ module atmd_core #(
         math_error_o <= act_math_q || meter_math;
         sensor_stuck_o <= sensor_stuck;
         sensor_fault_o <= sensor_fault;
-        fe_o <= meter_fe;
-        period_o <= meter_period;
-        gamma_o <= act_gamma_q;
-        alpha_o <= act_alpha_q;
-        beta_o <= act_beta_q;
-        gp_o <= act_gp_q;
-        gv_o <= act_gv_q;
+        tr_fe_q <= meter_fe;
+        tr_period_q <= meter_period;
+        tr_gamma_q <= act_gamma_q;
+        tr_alpha_q <= act_alpha_q;
+        tr_beta_q <= act_beta_q;
+        tr_gp_q <= act_gp_q;
+        tr_gv_q <= act_gv_q;
       end
     end
+  end
+
+  // The trace ports: the registers, or 0 (TracePorts = 0: those that no
+  // register read takes are then not built).
+  if (TracePorts) begin : g_trace_ports
+    assign fe_o = tr_fe_q;
+    assign period_o = tr_period_q;
+    assign a1_o = tr_a1_q;
+    assign v1_o = tr_v1_q;
+    assign x1_o = tr_x1_q;
+    assign a2_o = tr_a2_q;
+    assign v2_o = tr_v2_q;
+    assign x2_o = tr_x2_q;
+    assign gamma_o = tr_gamma_q;
+    assign alpha_o = tr_alpha_q;
+    assign beta_o = tr_beta_q;
+    assign gp_o = tr_gp_q;
+    assign gv_o = tr_gv_q;
+    assign force_o = tr_force_q;
+    assign command_o = tr_command_q;
+    assign ramp_o = tr_ramp_q;
+  end else begin : g_no_trace_ports
+    assign fe_o = '0;
+    assign period_o = '0;
+    assign a1_o = '0;
+    assign v1_o = '0;
+    assign x1_o = '0;
+    assign a2_o = '0;
+    assign v2_o = '0;
+    assign x2_o = '0;
+    assign gamma_o = '0;
+    assign alpha_o = '0;
+    assign beta_o = '0;
+    assign gp_o = '0;
+    assign gv_o = '0;
+    assign force_o = '0;
+    assign command_o = '0;
+    assign ramp_o = '0;
   end
 
   // Idle (busy_o low, AXI quiet): clocks change no state; benches skip them.

@@ -6,7 +6,11 @@
 # ATMD_ASSERT_ON: the assertions (rtl/atmd_assert.svh) are the benches' part.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-verilator --lint-only -Wall -Irtl -Irtl/generated rtl/lint_waivers.vlt rtl/generated/atmd_pkg.sv \
-  $(ls rtl/*.sv | grep -v atmd_strobe.sv) --top-module atmd_core
+# Both values of each build parameter (TracePorts, StrobeSync).
+for params in "" "-GTracePorts=1'b0 -GStrobeSync=1'b1"; do
+  # shellcheck disable=SC2086
+  verilator --lint-only -Wall -Irtl -Irtl/generated rtl/lint_waivers.vlt rtl/generated/atmd_pkg.sv \
+    $(ls rtl/*.sv | grep -v atmd_strobe.sv) --top-module atmd_core $params
+done
 verilator --lint-only -Wall rtl/atmd_strobe.sv
 echo "lint: rtl/ clean"

@@ -12,6 +12,9 @@
 #   bash scripts/synth.sh --blocks           also each submodule alone (not checked)
 #   --top "A [B ...]"  top module(s); default atmd_core if rtl/atmd_core.sv
 #                      exists, else atmd_fast_path (or SYNTH_TOP)
+#   --param N=V        a top's parameter (repeatable; or SYNTH_PARAMS "N=V ...");
+#                      default for atmd_core TracePorts=0, the production
+#                      build (the trace ports tied off; see rtl/atmd_core.sv)
 #   --files "F ..."    RTL files; default rtl/*.sv (or SYNTH_FILES), included
 #                      files from rtl/ and rtl/generated/ (or SYNTH_INCDIRS)
 #   --no-ice40 / --no-xilinx   skip one flow
@@ -34,6 +37,8 @@ do_xilinx=1
 if [ -f rtl/atmd_core.sv ]; then top_default=atmd_core; else top_default=atmd_fast_path; fi
 tops=${SYNTH_TOP:-$top_default}
 files=${SYNTH_FILES:-}
+params=${SYNTH_PARAMS:-}
+params_set=${SYNTH_PARAMS:+1}
 while [ $# -gt 0 ]; do
   case "$1" in
     --check) mode=check ;;
@@ -42,6 +47,7 @@ while [ $# -gt 0 ]; do
     --reuse) reuse=1 ;;
     --top) tops=$2; shift ;;
     --files) files=$2; shift ;;
+    --param) params+=" $2"; params_set=1; shift ;;
     --out) out_arg=$2; shift ;;
     --no-ice40) do_ice40=0 ;;
     --no-xilinx) do_xilinx=0 ;;
@@ -51,6 +57,13 @@ while [ $# -gt 0 ]; do
   shift
 done
 if [ -z "$files" ]; then files=$(ls "$root"/rtl/*.sv); fi
+if [ -z "$params_set" ] && [ "$tops" = atmd_core ]; then params="TracePorts=0"; fi
+# Yosys commands that set the parameters on every top that has them.
+chparams=""
+for nv in $params; do
+  case "$nv" in *=*) ;; *) echo "synth.sh: --param wants NAME=VALUE, got '$nv'" >&2; exit 2 ;; esac
+  chparams+="chparam -set ${nv%%=*} ${nv#*=} ${tops};"
+done
 abs_files=""
 # The generated package first (the modules name its constants), unless given.
 pkg="$root/rtl/generated/atmd_pkg.sv"
@@ -116,7 +129,7 @@ run_flow() {
   # one dump per top, merged).
   local t
   for t in "${tl[@]}"; do
-    yosys -q -l "$dir/ports_$t.log" -p "read_verilog -sv $abs_files; hierarchy -top $t; proc; \
+    yosys -q -l "$dir/ports_$t.log" -p "read_verilog -sv $abs_files; $chparams hierarchy -top $t; proc; \
       write_json $dir/ports_$t.json" >/dev/null 2>&1 ||
       { echo "synth.sh: Yosys could not read the RTL for $t (see $dir/ports_$t.log)" >&2; return 1; }
   done
@@ -143,6 +156,7 @@ EOF2
     # Out of context (-noiopad): the core inside a larger design, no pins.
     cat > "$dir/xilinx.ys" <<EOF
 read_verilog -sv $xfiles
+$chparams
 synth_xilinx -top $xtop -flatten -noiopad
 tee -q -o $dir/xilinx_stat.txt stat
 tee -q -o $dir/xilinx_stat.json stat -json
@@ -162,6 +176,7 @@ EOF
     # stat counts them apart from the wrapper; flattened for nextpnr.
     {
       echo "read_verilog -sv $abs_files $dir/wrapper_pins.sv"
+      echo "$chparams"
       echo "setattr -mod -set keep_hierarchy 1 ${tl[*]}"
       echo "synth_ice40 -top atmd_synth_wrapper -device u -dsp -run :coarse"
       ice40_coarse
@@ -219,9 +234,13 @@ EOF3
 if [ $reuse = 1 ]; then
   [ -f "$out/tops" ] || { echo "synth.sh: --reuse: no previous run in build/synth/" >&2; exit 2; }
   tops=$(cat "$out/tops")
+  params=$(cat "$out/params" 2>/dev/null || true)
 else
+  echo "synth: top $tops, parameters: ${params:-(defaults)}"
   run_flow "$out" "$tops"
+  echo "$params" > "$out/params"
 fi
+[ -n "$params" ] && echo "synth: $tops built with $params"
 
 report_args=(--dir "$out" --tops $tops --baseline "$root/scripts/synth/baseline.json")
 [ $mode = check ] && report_args+=(--check)

@@ -70,7 +70,7 @@ gtest_discover_tests(rtl_axil_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl TI
 add_executable(rtl_pins_test rtl_pins_test.cpp)
 target_link_libraries(rtl_pins_test PRIVATE atmd_rtl_core atmd_golden GTest::gtest_main)
 verilate(rtl_pins_test SOURCES ${ATMD_CORE_RTL} TOP_MODULE atmd_core PREFIX Vatmd_core_sync
-         VERILATOR_ARGS ${ATMD_VERILATOR_ARGS} ${ATMD_RTL_INCLUDE} -GStrobeSync=1)
+         VERILATOR_ARGS ${ATMD_VERILATOR_ARGS} ${ATMD_RTL_INCLUDE} -GStrobeSync=1 -GTracePorts=0)
 gtest_discover_tests(rtl_pins_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl TIMEOUT 900)
 
 add_executable(rtl_differential_test rtl_differential_test.cpp)

@@ -471,5 +471,116 @@ TEST(RtlPins, SynchronizedStrobeBuild) {
   EXPECT_EQ(latency, 171 + 2);
 }
 
+// The production build (TracePorts = 0, with the synchronized strobe): the
+// trace ports are 0, and the DAC, every status pin and the trace registers
+// read over AXI4-Lite are the HLS model's bits, period for period, through
+// the window's entry, its ramp and the engine's sets (20 000 periods).
+TEST(RtlPins, TracePortsOffBuildHasTheSameBits) {
+  auto ctx = std::make_unique<VerilatedContext>();
+  Vatmd_core_sync m(ctx.get());
+  auto tick = [&] { atmd_tb::clock(m); };
+  m.s_axil_awvalid_i = m.s_axil_wvalid_i = m.s_axil_arvalid_i = 0;
+  m.s_axil_bready_i = m.s_axil_rready_i = 1;
+  atmd_tb::reset(m);
+  auto wait_for = [&](auto&& done, const char* what) {
+    for (int k = 0; !done(); ++k) {
+      ASSERT_LT(k, 1000) << what;
+      tick();
+    }
+  };
+  auto write = [&](std::uint32_t addr, std::uint32_t data) {
+    m.s_axil_awaddr_i = addr;
+    m.s_axil_wdata_i = data;
+    m.s_axil_wstrb_i = 0xF;
+    m.s_axil_awvalid_i = m.s_axil_wvalid_i = 1;
+    m.eval();
+    wait_for([&] { return m.s_axil_awready_o && m.s_axil_wready_o; }, "AWREADY/WREADY");
+    tick();
+    m.s_axil_awvalid_i = m.s_axil_wvalid_i = 0;
+    m.eval();
+    wait_for([&] { return m.s_axil_bvalid_o != 0; }, "BVALID");
+    EXPECT_EQ(m.s_axil_bresp_o, 0) << "write 0x" << std::hex << addr;
+    tick();
+  };
+  auto read = [&](std::uint32_t addr) {
+    m.s_axil_araddr_i = addr;
+    m.s_axil_arvalid_i = 1;
+    m.eval();
+    wait_for([&] { return m.s_axil_arready_o != 0; }, "ARREADY");
+    tick();
+    m.s_axil_arvalid_i = 0;
+    m.eval();
+    wait_for([&] { return m.s_axil_rvalid_o != 0; }, "RVALID");
+    const std::uint32_t d = m.s_axil_rdata_o;
+    tick();
+    return d;
+  };
+  auto read64 = [&](const char* name) {  // low word first: it latches the high word
+    const std::uint32_t a = reg(name);
+    const std::uint64_t lo = read(a);
+    return lo | (static_cast<std::uint64_t>(read(a + 4)) << 32);
+  };
+  for (int k = 0; k < 4000; ++k) tick();
+  const atmd_hls::CoreConfig& cfg = rig_config();
+  const std::vector<std::uint32_t> words = atmd_hls::config_words(cfg);
+  for (size_t k = 0; k < words.size(); ++k)
+    write(atmd_hls::kRegConfigBase + 4u * static_cast<std::uint32_t>(k), words[k]);
+  write(kRegCtrl, atmd_hls::kCtrlRestart | atmd_hls::kCtrlLoad);
+  for (int k = 0; k < 4000; ++k) tick();
+
+  auto st = std::make_unique<atmd_hls::CoreState>();
+  atmd_hls::core_reset(cfg, *st);
+  long mismatches = 0, on = 0, trace_nonzero = 0, reads = 0, read_mismatches = 0;
+  double phase = 0;
+  for (int n = 0; n < 20000; ++n) {
+    phase += 2 * M_PI * 50.0 * 20e-6;
+    const auto a = static_cast<std::int32_t>(std::lround(2e5 * std::sin(phase)));
+    const auto r = static_cast<std::int32_t>(std::lround(3e6 * std::sin(phase)));
+    m.accel_table_i = static_cast<std::uint32_t>(a) & 0xFFFFFFu;
+    m.accel_absorber_i = static_cast<std::uint32_t>(-a) & 0xFFFFFFu;
+    m.reference_i = static_cast<std::uint32_t>(r) & 0xFFFFFFu;
+    m.strobe_i = 1;
+    int clocks = 0;
+    for (; clocks < 400 && !m.valid_o; ++clocks) tick();
+    m.strobe_i = 0;
+    ASSERT_TRUE(m.valid_o) << "no valid_o, period " << n;
+    atmd_hls::CoreInputs in{a, -a, r, false};
+    atmd_hls::CoreOutputs out{};
+    atmd_hls::CoreStatus status{};
+    atmd_hls::CoreTrace tr{};
+    atmd_hls::core_step(in, cfg, out, status, tr, *st);
+    mismatches += sext(m.dac_o, 16) != out.dac;
+    mismatches += m.active_o != out.active;
+    mismatches += m.limited_o != status.limited;
+    mismatches += m.dac_saturated_o != status.dac_saturated;
+    mismatches += m.fe_valid_o != status.fe_valid;
+    mismatches += m.adc_clip_o != status.adc_clip;
+    mismatches += m.sensor_fault_o != status.sensor_fault;
+    mismatches += m.ref_lost_o != status.ref_lost;
+    mismatches += m.math_error_o != status.math_error;
+    mismatches += m.window_on_o != tr.window_on;
+    on += out.dac != 0;
+    trace_nonzero += m.fe_o != 0 || m.period_o != 0 || m.a1_o != 0 || m.v1_o != 0 ||
+                     m.x1_o != 0 || m.a2_o != 0 || m.v2_o != 0 || m.x2_o != 0 ||
+                     m.gamma_o != 0 || m.alpha_o != 0 || m.beta_o != 0 || m.gp_o != 0 ||
+                     m.gv_o != 0 || m.force_o != 0 || m.command_o != 0 || m.ramp_o != 0;
+    if (n % 500 == 499) {  // the trace registers, between two samples
+      ++reads;
+      read_mismatches += sext(read64("fe"), 40) != static_cast<std::int64_t>(bits(tr.fe));
+      read_mismatches += sext(read64("g_p"), 48) != static_cast<std::int64_t>(bits(tr.g_p));
+      read_mismatches += sext(read64("g_v"), 48) != static_cast<std::int64_t>(bits(tr.g_v));
+      read_mismatches += static_cast<std::int64_t>(read64("beta")) !=
+                         static_cast<std::int64_t>(bits(tr.beta_n));
+    }
+    for (int k = 0; k < 3; ++k) tick();  // the strobe seen low through the synchronizer
+    for (int k = clocks + 3; k < 800 && m.busy_o; ++k) tick();  // idle clocks skipped
+  }
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_GT(on, 10000) << "the output came on";
+  EXPECT_EQ(trace_nonzero, 0) << "the trace ports are tied to 0";
+  EXPECT_EQ(reads, 40);
+  EXPECT_EQ(read_mismatches, 0);
+}
+
 }  // namespace
 }  // namespace atmd_tb
