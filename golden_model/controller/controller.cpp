@@ -151,6 +151,7 @@ ControllerOutputs Controller::step(const ControllerInputs& in) {
   ti.engaged = t.tuner_engaged && settled;
   ti.beta_clamped = active_.gains.beta_clamped;
   ti.limited = t.out.limited;
+  t.tuner_inputs = ti;
   t.tuner_updated = tuner_.step(ti);
   // Slew towards the learned value one set at a time.
   if (pending_countdown_ == 0 && est.valid &&

@@ -37,6 +37,7 @@ struct ControllerTrace {
   double ref_filtered = 0.0;   // the prefiltered reference the period meter sees [V]
   bool tuner_engaged = false;  // the tuner may measure this period
   bool tuner_updated = false;  // it changed its table this period
+  TunerInputs tuner_inputs;    // what the tuner was given this period (tuner_enable only)
 };
 
 struct ControllerOutputs {
