@@ -53,13 +53,13 @@ TEST(HlsTuner, SineCosineSourceWithinItsStatedBound) {
   EXPECT_GE(std::max(worst_s, worst_c), 9.5 * lsb);
 }
 
-LoopSetup rig(const PlantPerturbation& p, Measurement m) {
+LoopSetup rig(const PlantPerturbation& p, Measurement m, double fe) {
   LoopSetup s;
   s.controller.beta_poly = {-7.0, -0.3};
   s.controller.tuner_enable = true;
   s.controller.measurement = m;
   s.rig = perturbed(s.rig, p);
-  s.fe_of_t = [](double) { return 50.0; };
+  s.fe_of_t = [fe](double) { return fe; };
   s.start_steady = true;
   return s;
 }
@@ -74,13 +74,36 @@ std::vector<TunerInputs> record(const LoopSetup& s, double seconds) {
   return r;
 }
 
+// Budgets. The engine arithmetic after normalization is ~1e-10 relative,
+// the accumulators ~1e-12; what remains is the sine source's 1.3e-6: its
+// fundamental is a gain common to both channels (cancels in E and q), the
+// rest mixes each channel's content away from fe (noise, transients) into
+// its phasors, relative to what is at fe. E: measured 0.7e-9 .. 1.7e-7,
+// budget 5e-7. The noise |E| sqrt(q) with q = var(a1) / |a1|^2 = (m Q -
+// |S0|^2) / ((m - 1) |S0|^2): where the table's phasor barely varies from
+// period to period, the difference cancels and q's error is absolute
+// (~1e-10), so the noise's error is budgeted as 5e-8 of itself plus 5e-9 of
+// |E| (measured: up to 2.3e-8 of itself where the noise matters; 2.3e-7 of
+// itself but 4e-10 of |E| where it is 1/55 of |E|, far from the shrink
+// threshold; at most 0.45 of the budget). The table
+// sums the steps, each with E's relative error; that error is largest near
+// the noise floor where the steps are small, so the table's error stays a
+// fixed small fraction of the correction learned: measured 0.4e-10 ..
+// 5.7e-10 of the largest |bin| (400 .. 4600 N/m); budget 1.5e-9 of it.
+constexpr double kBudgetE = 5e-7, kBudgetNoise = 5e-8, kBudgetNoiseE = 5e-9, kBudgetTable = 1.5e-9;
+
 struct ReplayFigures {
   long looks = 0, updates = 0, reflexes = 0;
   long look_mismatch = 0, update_mismatch = 0;
   double e_rel = 0.0;      // worst |E_fx - E_fl| / |E_fl| at a look
   double noise_rel = 0.0;  // worst |noise_fx - noise_fl| / noise_fl
+  double noise_e = 0.0;    // worst |noise_fx - noise_fl| / |E_fl|
+  double noise_fit = 0.0;  // worst |noise_fx - noise_fl| / (budget rel noise + budget |E|)
   double table_abs = 0.0;  // worst |bin_fx - bin_fl| after an update, as stiffness [N/m]
   double table_max = 0.0;  // largest |bin| seen [N/m]
+  // Closest approach of the float's shrink decision to its threshold:
+  // min over looks of |c^2 noise^2 / |E|^2 - 1|.
+  double shrink_margin = 1e300;
 };
 
 // Both tuners on the same quantized inputs, open loop; compared at every
@@ -117,7 +140,14 @@ ReplayFigures replay(const ControllerConfig& cfg, const std::vector<TunerInputs>
                                     ht.last_error().im.to_double() / u.stiffness);
       f.e_rel = std::max(f.e_rel, std::abs(eh - ef) / std::abs(ef));
       const double nh = ht.last_noise().to_double() / u.stiffness;
-      f.noise_rel = std::max(f.noise_rel, std::abs(nh - ft.last_noise()) / ft.last_noise());
+      const double dn = std::abs(nh - ft.last_noise());
+      f.noise_rel = std::max(f.noise_rel, dn / ft.last_noise());
+      f.noise_e = std::max(f.noise_e, dn / std::abs(ef));
+      f.noise_fit = std::max(f.noise_fit,
+                             dn / (kBudgetNoise * ft.last_noise() + kBudgetNoiseE * std::abs(ef)));
+      const double c = cfg.tuner_noise_sigmas;
+      f.shrink_margin = std::min(
+          f.shrink_margin, std::abs(c * c * std::norm(ft.last_noise()) / std::norm(ef) - 1.0));
     }
     if (uf && uh) {
       for (int i = 0; i < ht.bins(); ++i) {
@@ -138,24 +168,49 @@ ReplayFigures replay(const ControllerConfig& cfg, const std::vector<TunerInputs>
   return f;
 }
 
-void replay_scenario(double k2_rel, Measurement m) {
-  const LoopSetup s = rig({0.0, k2_rel, 0.0, 1.0}, m);
-  const std::vector<TunerInputs> in = record(s, 8.0);
+void replay_scenario(const LoopSetup& s, double seconds, const char* label, long min_updates,
+                     long min_reflexes = 0) {
+  const std::vector<TunerInputs> in = record(s, seconds);
   const ReplayFigures f = replay(s.controller, in);
   std::printf(
-      "k2 %+.0f %%, %s: %ld looks, %ld updates, %ld reflexes; worst E error %.3g rel, noise "
-      "%.3g rel, table %.3g N/m (of %.1f N/m)\n",
-      100.0 * k2_rel, to_string(m), f.looks, f.updates, f.reflexes, f.e_rel, f.noise_rel,
-      f.table_abs, f.table_max);
-  EXPECT_GE(f.updates, 3);
+      "%s, %s: %ld looks, %ld updates, %ld reflexes; worst E error %.3g rel, noise %.3g rel "
+      "(%.3g of |E|, %.2f of its budget), table %.3g N/m (%.2g of the largest bin, %.1f N/m); "
+      "shrink decision margin %.3g\n",
+      label, to_string(s.controller.measurement), f.looks, f.updates, f.reflexes, f.e_rel,
+      f.noise_rel, f.noise_e, f.noise_fit, f.table_abs, f.table_abs / f.table_max, f.table_max,
+      f.shrink_margin);
+  EXPECT_GE(f.updates, min_updates);
+  EXPECT_GE(f.reflexes, min_reflexes);
   EXPECT_EQ(f.look_mismatch, 0);
   EXPECT_EQ(f.update_mismatch, 0);
+  EXPECT_LE(f.e_rel, kBudgetE);
+  EXPECT_LE(f.noise_fit, 1.0);
+  EXPECT_LE(f.table_abs, kBudgetTable * f.table_max);
 }
 
-TEST(HlsTuner, ReplayK2Plus1Relative) { replay_scenario(0.01, Measurement::Relative); }
-TEST(HlsTuner, ReplayK2Plus3Relative) { replay_scenario(0.03, Measurement::Relative); }
-TEST(HlsTuner, ReplayK2Plus1Absolute) { replay_scenario(0.01, Measurement::Absolute); }
-TEST(HlsTuner, ReplayK2Plus3Absolute) { replay_scenario(0.03, Measurement::Absolute); }
+TEST(HlsTuner, ReplayK2Plus1Relative) {
+  replay_scenario(rig({0.0, 0.01, 0.0, 1.0}, Measurement::Relative, 50.0), 8.0, "k2 +1 %", 3);
+}
+TEST(HlsTuner, ReplayK2Plus3Relative) {
+  replay_scenario(rig({0.0, 0.03, 0.0, 1.0}, Measurement::Relative, 50.0), 8.0, "k2 +3 %", 3);
+}
+TEST(HlsTuner, ReplayK2Plus1Absolute) {
+  replay_scenario(rig({0.0, 0.01, 0.0, 1.0}, Measurement::Absolute, 50.0), 8.0, "k2 +1 %", 3);
+}
+TEST(HlsTuner, ReplayK2Plus3Absolute) {
+  replay_scenario(rig({0.0, 0.03, 0.0, 1.0}, Measurement::Absolute, 50.0), 8.0, "k2 +3 %", 3);
+}
+TEST(HlsTuner, ReplayGrowthReflexPlant) {
+  // c2 x0.7, m2 -10 %, Kf +10 % at 52.5 Hz: the design set is unstable, the
+  // growth reflex acts twice (tuner_test.cpp: NoUpdateDestabilizesTheTrueLoop).
+  replay_scenario(rig({-0.1, 0.0, 0.1, 0.7}, Measurement::Relative, 52.5), 10.0,
+                  "m2 -10 %, Kf +10 %, c2 x0.7, 52.5 Hz", 1, 1);
+}
+TEST(HlsTuner, ReplayOverLimitPlant) {
+  // 45 Hz with k2 +10 %: the tuned state needs more than the current limit.
+  replay_scenario(rig({0.0, 0.1, 0.0, 1.0}, Measurement::Relative, 45.0), 12.0, "k2 +10 %, 45 Hz",
+                  1, 1);
+}
 
 }  // namespace
 }  // namespace atmd
