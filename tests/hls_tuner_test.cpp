@@ -13,6 +13,7 @@
 
 #include "analysis/robustness.hpp"
 #include "host/tuner_config.hpp"
+#include "io/errors.hpp"
 #include "sim/closed_loop.hpp"
 
 namespace atmd {
@@ -210,6 +211,251 @@ TEST(HlsTuner, ReplayOverLimitPlant) {
   // 45 Hz with k2 +10 %: the tuned state needs more than the current limit.
   replay_scenario(rig({0.0, 0.1, 0.0, 1.0}, Measurement::Relative, 45.0), 12.0, "k2 +10 %, 45 Hz",
                   1, 1);
+}
+
+// --- the table's operations on synthetic inputs --------------------------
+// Both tuners side by side on a stream whose E is known: a1 and a2 pure
+// phasors at fe (relative measurement, E = m2 we^2 A1 / (A2 - A1)).
+struct Pair {
+  explicit Pair(const ControllerConfig& c)
+      : cfg(c), u(atmd_hls::tuner_units(cfg)), ft(cfg), ht(atmd_hls::pack_tuner_config<Fmt>(cfg)) {}
+  ControllerConfig cfg;
+  atmd_hls::TunerUnits u;
+  Tuner ft;
+  atmd_hls::Tuner ht;
+  long n = 0;
+  double fe = 50.0;
+  std::complex<double> a1{0.0, 0.0}, a2{0.02, 0.0};  // [FS]
+  double a2_growth = 1.0;                            // absorber amplitude factor per sample
+  bool beta_clamped = false;
+
+  // The stream that measures E (N/m, complex) with the absorber at 0.02 FS.
+  void measure(std::complex<double> e) {
+    const double we = kTwoPi * fe;
+    const std::complex<double> d(0.02, 0.0);
+    a1 = e * d / (cfg.m2() * we * we);
+    a2 = a1 + d;
+  }
+  // Runs `samples` periods; returns the updates, asserting both agree.
+  long run(long samples) {
+    long updates = 0;
+    for (long k = 0; k < samples; ++k, ++n) {
+      const double ph = kTwoPi * fe * cfg.Ts * static_cast<double>(n);
+      const std::complex<double> rot = std::polar(1.0, ph);
+      a2 *= a2_growth;
+      TunerInputs in;
+      in.table_a = (a1 * rot).real() * u.A_fs;
+      in.absorber_a = (a2 * rot).real() * u.A_fs;
+      in.fe_hz = fe;
+      in.engaged = true;
+      in.beta_clamped = beta_clamped;
+      const bool uf = ft.step(atmd_hls::quantized_inputs<Fmt>(in, u));
+      const bool uh = ht.step(atmd_hls::tuner_sample<Fmt>(in, u));
+      EXPECT_EQ(uf, uh) << "sample " << n;
+      if (uf) ++updates;
+    }
+    EXPECT_EQ(static_cast<long>(ht.updates()), ft.updates());
+    EXPECT_EQ(static_cast<long>(ht.reflexes()), ft.reflexes());
+    expect_tables_agree();
+    return updates;
+  }
+  double s_of(const atmd_hls::TunerBinT<Fmt>& b) const {
+    return b.stiffness.to_double() / u.stiffness;
+  }
+  double b_of(const atmd_hls::TunerBinT<Fmt>& b) const { return b.beta.to_double() / u.beta; }
+  void expect_tables_agree() const {
+    ASSERT_EQ(static_cast<size_t>(ht.bins()), ft.table().size());
+    for (int i = 0; i < ht.bins(); ++i) {
+      const TunerCorrection& f = ft.table()[static_cast<size_t>(i)];
+      EXPECT_NEAR(s_of(ht.bin(i)), f.stiffness, 1e-9 * std::abs(f.stiffness) + 1e-9) << "bin " << i;
+      EXPECT_NEAR(b_of(ht.bin(i)), f.beta, 1e-9 * std::abs(f.beta) + 1e-11) << "bin " << i;
+    }
+  }
+  [[nodiscard]] std::complex<double> correction_fx(double f) const {
+    const atmd_hls::TunerBinT<Fmt> c = ht.correction_at(atmd_hls::DefaultFormats::freq_t(f));
+    return {s_of(c), b_of(c)};
+  }
+};
+
+ControllerConfig tuner_config() {
+  ControllerConfig c;
+  c.beta_poly = {-7.0, -0.3};
+  c.tuner_enable = true;
+  return c;
+}
+constexpr long kSecond = 50000;  // samples at 20 us
+
+TEST(HlsTuner, FrozenItLearnsNothingAndResumesWhenReleased) {
+  Pair p(tuner_config());
+  p.measure({100.0, 0.0});
+  p.ft.set_frozen(true);
+  p.ht.set_frozen(true);
+  EXPECT_TRUE(p.ht.frozen());
+  EXPECT_EQ(p.run(kSecond), 0);
+  EXPECT_EQ(p.ht.looks(), 0u);
+  for (int i = 0; i < p.ht.bins(); ++i) EXPECT_EQ(p.ht.bin(i).stiffness, 0);
+  p.ft.set_frozen(false);
+  p.ht.set_frozen(false);
+  // Settle 5 periods, look at 10: an update every 15 periods (0.3 s).
+  EXPECT_EQ(p.run(kSecond), 3);
+  // Each removes 0.8 of the (unchanging) E = 100 N/m at 50 Hz.
+  EXPECT_NEAR(p.correction_fx(50.0).real(), -240.0, 1e-6);
+}
+
+TEST(HlsTuner, ResetToDesignClearsTheTable) {
+  ControllerConfig c = tuner_config();
+  c.tuner_reflex_holdoff_s = 0.0;
+  Pair p(c);
+  p.measure({100.0, 50.0});
+  EXPECT_GE(p.run(kSecond), 1);
+  EXPECT_NE(p.ht.correction_at(Fmt::freq_t(50.0)).stiffness, 0);
+  p.ft.reset_to_design();
+  p.ht.reset_to_design();
+  for (int i = 0; i < p.ht.bins(); ++i) {
+    EXPECT_EQ(p.ht.bin(i).stiffness, 0) << i;
+    EXPECT_EQ(p.ht.bin(i).beta, 0) << i;
+  }
+  p.expect_tables_agree();
+}
+
+TEST(HlsTuner, SavedTableRestoresBitExactAndWrongSizesAreRefused) {
+  Pair p(tuner_config());
+  p.measure({300.0, -120.0});
+  EXPECT_GE(p.run(kSecond), 1);
+  const int n = p.ht.bins();
+  EXPECT_EQ(n, 21);  // 45..55 Hz in 0.5 Hz bins
+  std::vector<atmd_hls::TunerBinT<Fmt>> saved(static_cast<size_t>(n));
+  EXPECT_FALSE(p.ht.save_table(saved.data(), n - 1));
+  ASSERT_TRUE(p.ht.save_table(saved.data(), n));
+  const std::vector<TunerCorrection> saved_f = p.ft.table();
+  p.ht.reset_to_design();
+  p.ft.reset_to_design();
+  EXPECT_FALSE(p.ht.load_table(saved.data(), n + 1));
+  EXPECT_EQ(p.ht.bin(10).stiffness, 0);  // unchanged by the refusal
+  ASSERT_TRUE(p.ht.load_table(saved.data(), n));
+  p.ft.load_table(saved_f);
+  for (int i = 0; i < n; ++i) {
+    EXPECT_EQ(p.ht.bin(i).stiffness, saved[static_cast<size_t>(i)].stiffness) << i;
+    EXPECT_EQ(p.ht.bin(i).beta, saved[static_cast<size_t>(i)].beta) << i;
+  }
+  // Learning goes on from the restored table as the float's does.
+  p.run(kSecond);
+}
+
+TEST(HlsTuner, BinEdgesInterpolationAndTheLeastSquaresSplit) {
+  Pair p(tuner_config());
+  const int n = p.ht.bins();
+  std::vector<atmd_hls::TunerBinT<Fmt>> t(static_cast<size_t>(n));
+  std::vector<TunerCorrection> tf(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    tf[static_cast<size_t>(i)] = {10.0 * i, -0.01 * i};
+    t[static_cast<size_t>(i)].stiffness = Fmt::slow_t(10.0 * i * p.u.stiffness);
+    t[static_cast<size_t>(i)].beta = Fmt::slow_t(-0.01 * i * p.u.beta);
+  }
+  ASSERT_TRUE(p.ht.load_table(t.data(), n));
+  p.ft.load_table(tf);
+  // On a bin edge: that bin; between: linear; outside: the end bins.
+  const double lsb = std::ldexp(1.0, -44) / p.u.stiffness;
+  for (const double f : {45.0, 45.5, 47.0, 45.25, 50.1, 54.9, 55.0, 44.0, 56.0}) {
+    const std::complex<double> c = p.correction_fx(f);
+    const TunerCorrection cf = p.ft.correction_at(Fmt::freq_t(f).to_double());
+    EXPECT_NEAR(c.real(), cf.stiffness, 4 * lsb) << f << " Hz";
+    EXPECT_NEAR(c.imag(), cf.beta, 4 * lsb) << f << " Hz";
+  }
+  EXPECT_EQ(p.ht.correction_at(Fmt::freq_t(47.0)).stiffness, t[4].stiffness);
+  EXPECT_EQ(p.ht.correction_at(Fmt::freq_t(44.0)).stiffness, t[0].stiffness);
+  EXPECT_EQ(p.ht.correction_at(Fmt::freq_t(55.0)).stiffness, t[20].stiffness);
+  EXPECT_EQ(p.ht.correction_at(Fmt::freq_t(56.0)).stiffness, t[20].stiffness);
+  // An update on a bin edge moves that bin alone; between two bins it moves
+  // both, and the interpolated value at fe by exactly the step.
+  p.fe = 47.0;
+  p.measure({100.0, 0.0});
+  ASSERT_EQ(p.run(15 * 1064), 1);
+  const std::complex<double> after_edge = p.correction_fx(47.0);
+  EXPECT_NEAR(after_edge.real() - 40.0, -80.0, 1e-6);
+  EXPECT_EQ(p.ht.bin(3).stiffness, t[3].stiffness);
+  EXPECT_EQ(p.ht.bin(5).stiffness, t[5].stiffness);
+  p.fe = 47.25;
+  p.measure({100.0, 0.0});
+  const std::complex<double> before_mid = p.correction_fx(47.25);
+  const Fmt::slow_t b6 = p.ht.bin(6).stiffness;
+  const long k = p.run(kSecond / 2);
+  ASSERT_GE(k, 1);
+  EXPECT_NEAR(p.correction_fx(47.25).real() - before_mid.real(), -80.0 * static_cast<double>(k),
+              1e-6 * static_cast<double>(k));
+  EXPECT_EQ(p.ht.bin(6).stiffness, b6);
+}
+
+TEST(HlsTuner, MaxStepMaxCorrectionAndBetaBoundClamp) {
+  Pair p(tuner_config());
+  const double max_step = p.cfg.tuner_max_step_rel * p.cfg.k2;  // 2035.7 N/m
+  const double lsb = std::ldexp(1.0, -44) / p.u.stiffness;
+  // E = 20 000 N/m asks for 16 000 N/m: the step is clamped to max_step.
+  p.measure({20000.0, 0.0});
+  ASSERT_EQ(p.run(15 * 1000), 1);
+  // To the reciprocal's 2^-39 of the clamp factor max_step / |d|.
+  EXPECT_NEAR(p.correction_fx(50.0).real(), -max_step, max_step * std::ldexp(1.0, -39) + 8 * lsb);
+  // Near the bound: the next steps stop exactly on tuner_max_rel k2.
+  const double max_s = p.cfg.tuner_max_rel * p.cfg.k2;
+  EXPECT_EQ(p.run(15 * 1000 * 12), 12);
+  EXPECT_EQ(p.ht.bin(10).stiffness, Fmt::slow_t(-max_s * p.u.stiffness));
+  EXPECT_DOUBLE_EQ(p.ft.table()[10].stiffness, -max_s);
+  // Beta: an E that asks for more damping stops at the beta bound.
+  p.measure({0.0, -20000.0});
+  p.run(15 * 1000 * 40);
+  const double max_b = p.cfg.tuner_max_rel * p.cfg.k2 / (kTwoPi * p.cfg.window_hi_hz);
+  EXPECT_EQ(p.ht.bin(10).beta, Fmt::slow_t(max_b * p.u.beta));
+  EXPECT_DOUBLE_EQ(p.ft.table()[10].beta, max_b);
+}
+
+TEST(HlsTuner, GrowthReflexSetsABetaFloorThatNewtonStepsRespect) {
+  ControllerConfig c = tuner_config();
+  c.tuner_reflex_holdoff_s = 0.0;
+  Pair p(c);
+  // Table still (nothing to measure), absorber growing 14 % a block of 10
+  // periods (power x1.3 > tuner_growth 1.1): the reflex at the second block.
+  p.a1 = 0.0;
+  p.a2 = 0.02;
+  p.a2_growth = std::pow(1.14, 1.0 / 10000.0);
+  p.run(20 * 1000 + 1);
+  ASSERT_EQ(p.ht.reflexes(), 1u);
+  EXPECT_EQ(p.ht.updates(), 0u);
+  const double reflex = c.tuner_reflex_beta_rel * c.guard_c2;  // 0.7 Ns/m on bins 10, 11
+  EXPECT_NEAR(p.b_of(p.ht.bin(10)), reflex, 1e-12);
+  EXPECT_NEAR(p.b_of(p.ht.bin(11)), reflex, 1e-12);
+  // An E that asks for less damping: the stiffness moves, beta stays on the floor.
+  p.a2_growth = 1.0;
+  p.measure({50.0, 400.0});
+  EXPECT_GE(p.run(kSecond), 2);
+  EXPECT_NEAR(p.b_of(p.ht.bin(10)), reflex, 1e-12);
+  EXPECT_LT(p.s_of(p.ht.bin(10)), -10.0);
+  // Reset to design clears the floor: the same E now removes damping.
+  p.ft.reset_to_design();
+  p.ht.reset_to_design();
+  EXPECT_GE(p.run(kSecond), 2);
+  EXPECT_LT(p.b_of(p.ht.bin(10)), -0.1);
+  // Beta held by the guard: no negative beta step either.
+  p.ft.reset_to_design();
+  p.ht.reset_to_design();
+  p.beta_clamped = true;
+  EXPECT_GE(p.run(kSecond), 2);
+  EXPECT_EQ(p.ht.bin(10).beta, 0);
+}
+
+TEST(HlsTuner, ConverterRefusesWhatTheBlockCannotHold) {
+  ControllerConfig c = tuner_config();
+  EXPECT_NO_THROW(atmd_hls::pack_tuner_config<Fmt>(c));
+  c.tuner_max_periods = atmd_hls::kTunerMaxPeriods + 1;
+  EXPECT_THROW(atmd_hls::pack_tuner_config<Fmt>(c), InputError);
+  c = tuner_config();
+  c.window_lo_hz = 10.0;  // 5000-sample periods
+  c.f_valid_min_hz = 5.0;
+  EXPECT_THROW(atmd_hls::pack_tuner_config<Fmt>(c), InputError);
+  // The holdoff in samples is where the float's double test first passes.
+  c = tuner_config();
+  const atmd_hls::TunerConfig t = atmd_hls::pack_tuner_config<Fmt>(c);
+  EXPECT_GE(static_cast<double>(t.holdoff_samples) * c.Ts, c.tuner_reflex_holdoff_s);
+  EXPECT_LT(static_cast<double>(t.holdoff_samples - 1) * c.Ts, c.tuner_reflex_holdoff_s);
 }
 
 }  // namespace
