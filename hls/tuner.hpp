@@ -5,33 +5,48 @@
 // for step, in the core's units and formats. Not wired into the core yet.
 //
 // Hardware mapping. Three rates, three places:
-//  * Per sample (the fast path's one multiplier, 7 products a sample): the
-//    phase accumulator at fe (48-bit unsigned turns; its increment
-//    round(fe Ts 2^48) and the period round(fs / fe) are recomputed only when
-//    fe changes, one product and one reciprocal on the period meter's
-//    update), the sine/cosine source (quarter-wave table of 513 entries,
-//    linear interpolation: 2 small products), the four lock-in products
-//    a_f cos, a_f sin of the table and absorber accelerations (a_f in
-//    lpf_state_t, Q4.44, as the low-pass delivers it) and the absorber power
-//    a2^2 (1 product), each rounded once into its accumulator.
-//  * Per excitation period (2 wide products, rare: ~1 in 1000 samples): the
-//    period phasors added into the lock-in sums (exact) and the table
-//    phasor's |.|^2 into its sum; the growth reflex's block power test.
-//  * Per look (rarely, at doubling lock-in lengths; the coefficient engine's
-//    multiplier and reciprocal, ~30 products, 3 reciprocals, 2 square roots,
-//    well inside one period of engine clocks): the lock-in sums, wide
-//    accumulators, are normalized by a power of two each (leading-one
-//    detect and barrel shift: block floating point, exact up to one rounding
-//    into slow_t) so that every engine operand is ~1 whatever the signal
-//    level; then E = K S0 conj(D) / |D|^2 (cmul, cscale, one reciprocal as
+//  * Per sample, on the fast path's multiply-accumulate unit
+//    (rtl/atmd_fast_path.sv's 16 x 31 limb machine), after the DAC code is
+//    out (the tuner is off the 200-clock latency path; ~600 of the period's
+//    800 clocks are free): the sine/cosine source (quarter-wave table of 513
+//    entries, linear interpolation: 2 small 15 x 21-bit products), the four
+//    lock-in products a_f cos, a_f sin of the table and absorber
+//    accelerations (a_f in lpf_state_t, Q4.44, as the low-pass delivers
+//    it; 48 x 25 bits, 4 limb products each) and the absorber power a2^2
+//    (48 x 48, 8 limb products): ~26 micro-ops, each product rounded once
+//    into its accumulator. The phase accumulator at fe is 48-bit unsigned
+//    turns (an adder); its increment round(fe Ts 2^48) and the period
+//    round(fs / fe) depend on fe only and are recomputed when fe changes
+//    (on the period meter's update: one product, one reciprocal).
+//  * Per excitation period (~1 in 1000 samples; 2 wide products, 64 x 64):
+//    the period phasors added into the lock-in sums (exact) and the table
+//    phasor's |.|^2 into its sum; the growth reflex's block power test (one
+//    92 x 32 product and a compare) at the end of each block.
+//  * Per look (at doubling lock-in lengths, a few per second at most; the
+//    coefficient engine's 64 x 16 multiplier and its reciprocal, ~40
+//    products, 5 reciprocals and 2 square roots: ~650 engine clocks, less
+//    than one control period): the lock-in sums, wide accumulators, are
+//    first normalized by a power of two each (leading-one detect and barrel
+//    shift: block floating point, exact up to one rounding into slow_t) so
+//    that every engine operand is ~1 whatever the signal level; then
+//    E = K S0 conj(D) / |D|^2 (cmul, cscale and one reciprocal, as
 //    slow_math.hpp's cdiv), the noise ratio q = var(a1) / |a1|^2 =
-//    (m Q - |S0|^2) / ((m - 1) |S0|^2) (the scale K cancels: no tiny squared
-//    magnitudes are ever formed), the shrink 1 - c^2 q, the clamps and the
+//    (m Q - |S0|^2) / ((m - 1) |S0|^2) (the scale K cancels from
+//    noise^2 / |E|^2: no tiny squared magnitudes are ever formed; noise is
+//    reported as |E| sqrt(q)), the shrink 1 - c^2 q, the clamps and the
 //    least-squares table update, all in slow_t (Q20.44) with slow_math.hpp's
-//    operations. The square root (|E| for the step clamp and the limit
-//    logic, sqrt(q) for the reported noise) is a bit-serial digit-by-digit
-//    root (no multiplier, 64 clocks); the RTL engine needs a normalize and a
-//    square-root instruction for this (integration: not done here).
+//    operations. The square roots (|E| for the step clamp and the limit
+//    logic, sqrt(q) for the reported noise) are bit-serial digit-by-digit
+//    roots (no multiplier, 64 clocks). The RTL engine needs a normalize and
+//    a square-root instruction for this (integration, not done here).
+//
+// Accuracy against the float tuner on the same inputs (tests/
+// hls_tuner_test.cpp): the same looks and updates at the same samples;
+// E within 1.7e-7 relative, the noise within 2.3e-8 of itself where it
+// matters, the table within 6e-10 of the largest correction. The sine
+// source's 1.3e-6 dominates (an exact sine makes it E 5e-10): its
+// fundamental is a gain common to both channels and cancels in every ratio;
+// what remains mixes each channel's content away from fe into its phasor.
 //
 // Arithmetic identical to the float tuner except where the float divides:
 //  * "limited > samples / 100" is the exact integer test 100 limited > samples;
@@ -39,6 +54,15 @@
 //    exact for the default 0.5 Hz);
 //  * E, q, the step's clamp factor, Dbeta = Im(d) / w_n and the split's
 //    1 / (w0^2 + w1^2) use the engine's reciprocal (relative error < 2^-39).
+// Where a decision could differ, and by how much the float value must sit
+// at its threshold for it to: the shrink's c^2 q vs 1 (the noise budget
+// above; the replays never came closer than 1.5 %); the reflex's growth
+// (tuner_growth rounded to 2^-28); the window's edges, the quarter-bin
+// restart and the bin position (fe within 2^-32 Hz); the period round(fs /
+// fe) (fs / fe within 2^-39 of a half). Beyond the float: a look whose E
+// exceeds slow_t (|E| > 5e5 core units) restarts as the float's non-finite
+// E does; load_table() saturates entries to the table's bounds; "no
+// previous measurement" is a flag, not the float's 1e300.
 //
 // Static bounds (the converter, host/tuner_config.hpp, refuses more):
 // kTunerMaxBins bins, kTunerMaxPeriods periods per lock-in, kTunerMaxPeriodSamples

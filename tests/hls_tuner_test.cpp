@@ -79,10 +79,11 @@ std::vector<TunerInputs> record(const LoopSetup& s, double seconds) {
 // the accumulators ~1e-12; what remains is the sine source's 1.3e-6: its
 // fundamental is a gain common to both channels (cancels in E and q), the
 // rest mixes each channel's content away from fe (noise, transients) into
-// its phasors, relative to what is at fe. E: measured 0.7e-9 .. 1.7e-7,
-// budget 5e-7. The noise |E| sqrt(q) with q = var(a1) / |a1|^2 = (m Q -
-// |S0|^2) / ((m - 1) |S0|^2): where the table's phasor barely varies from
-// period to period, the difference cancels and q's error is absolute
+// its phasors, relative to what is at fe (with an exact sine in its place,
+// an experiment, E's error falls to <= 5e-10 and the table's to 1e-8 N/m).
+// E: measured 0.7e-9 .. 1.7e-7, budget 5e-7. The noise |E| sqrt(q) with q = var(a1) / |a1|^2 = (m Q
+// - |S0|^2) / ((m - 1) |S0|^2): where the table's phasor barely varies from period to period, the
+// difference cancels and q's error is absolute
 // (~1e-10), so the noise's error is budgeted as 5e-8 of itself plus 5e-9 of
 // |E| (measured: up to 2.3e-8 of itself where the noise matters; 2.3e-7 of
 // itself but 4e-10 of |E| where it is 1/55 of |E|, far from the shrink
