@@ -451,6 +451,7 @@ class TunerT {
   struct Debug {
     S q, shrink, magnitude;  // noise ratio var/|a1|^2, the step's shrink, |E|
     bool was_limited;
+    uint32_t periods;       // the lock-in's length at the last look
     long look_saturations;  // looks whose E saturated (treated as the float's non-finite)
   };
   const Debug& debug() const { return debug_; }
@@ -660,6 +661,7 @@ class TunerT {
     debug_.shrink = shrink;
     debug_.magnitude = mag;
     debug_.was_limited = was_limited;
+    debug_.periods = periods_;
 #endif
     if (shrink == 0) {
       if (was_limited) return add_damping(fe_start_, period);

@@ -81,21 +81,27 @@ std::vector<TunerInputs> record(const LoopSetup& s, double seconds) {
 // rest mixes each channel's content away from fe (noise, transients) into
 // its phasors, relative to what is at fe (with an exact sine in its place,
 // an experiment, E's error falls to <= 5e-10 and the table's to 1e-8 N/m).
-// E: measured 0.7e-9 .. 1.7e-7, budget 5e-7. The noise |E| sqrt(q) with q = var(a1) / |a1|^2 = (m Q
-// - |S0|^2) / ((m - 1) |S0|^2): where the table's phasor barely varies from period to period, the
-// difference cancels and q's error is absolute
-// (~1e-10), so the noise's error is budgeted as 5e-8 of itself plus 5e-9 of
-// |E| (measured: up to 2.3e-8 of itself where the noise matters; 2.3e-7 of
-// itself but 4e-10 of |E| where it is 1/55 of |E|, far from the shrink
-// threshold; at most 0.45 of the budget). The table
-// sums the steps, each with E's relative error; that error is largest near
-// the noise floor where the steps are small, so the table's error stays a
-// fixed small fraction of the correction learned: measured 0.4e-10 ..
-// 5.7e-10 of the largest |bin| (400 .. 4600 N/m); budget 1.5e-9 of it.
-constexpr double kBudgetE = 5e-7, kBudgetNoise = 5e-8, kBudgetNoiseE = 5e-9, kBudgetTable = 1.5e-9;
+//  * E: measured 0.7e-9 .. 2.0e-7 relative; budget 5e-7.
+//  * The noise |E| sqrt(q), q = var(a1) / |a1|^2 = (m Q - |S0|^2) /
+//    ((m - 1) |S0|^2): where the table's phasor barely varies from period
+//    to period the difference cancels and q's error is absolute (~1e-10),
+//    so the budget is 5e-8 of the noise plus 5e-9 of |E| (measured: up to
+//    2.3e-8 of itself where the noise matters; 2.3e-7 of itself but 4e-10
+//    of |E| where it is 1/55 of |E|, far from the shrink threshold; at most
+//    0.45 of the budget).
+//  * The table: an update moves the bins by the split of d = -step shrink
+//    E, so its error is E's relative error times the move plus the shrink's
+//    error c^2 dq times the unshrunk step (q's error dominates), plus the
+//    reciprocals' 3 x 2^-39 and 4 LSB of rounding. That budget, summed per
+//    bin over the updates from the errors measured at their looks, must
+//    cover the table's error with 25 % margin (measured 0.60 .. 0.96 of it;
+//    0.4e-10 .. 2.3e-9 of the largest correction): the update arithmetic
+//    adds no error beyond what the looks carry.
+constexpr double kBudgetE = 5e-7, kBudgetNoise = 5e-8, kBudgetNoiseE = 5e-9, kTableMargin = 1.25;
 
 struct ReplayFigures {
   long looks = 0, updates = 0, reflexes = 0;
+  long longest = 0;  // periods of the longest lock-in looked at
   long look_mismatch = 0, update_mismatch = 0;
   double e_rel = 0.0;      // worst |E_fx - E_fl| / |E_fl| at a look
   double noise_rel = 0.0;  // worst |noise_fx - noise_fl| / noise_fl
@@ -103,6 +109,7 @@ struct ReplayFigures {
   double noise_fit = 0.0;  // worst |noise_fx - noise_fl| / (budget rel noise + budget |E|)
   double table_abs = 0.0;  // worst |bin_fx - bin_fl| after an update, as stiffness [N/m]
   double table_max = 0.0;  // largest |bin| seen [N/m]
+  double table_fit = 0.0;  // worst |bin_fx - bin_fl| / its propagated budget
   // Closest approach of the float's shrink decision to its threshold:
   // min over looks of |c^2 noise^2 / |E|^2 - 1|.
   double shrink_margin = 1e300;
@@ -119,6 +126,9 @@ ReplayFigures replay(const ControllerConfig& cfg, const std::vector<TunerInputs>
   double prev_noise = ft.last_noise();
   uint32_t prev_looks = 0;
   const double fe_w = kTwoPi * 50.0;
+  const double lsb = std::ldexp(1.0, -44) / u.stiffness;  // slow_t's LSB [N/m]
+  std::vector<TunerCorrection> prev_table = ft.table();
+  std::vector<double> budget(prev_table.size(), 0.0);  // per bin [N/m]
   for (size_t k = 0; k < in.size(); ++k) {
     const bool uf = ft.step(atmd_hls::quantized_inputs<Fmt>(in[k], u));
     const bool uh = ht.step(atmd_hls::tuner_sample<Fmt>(in[k], u));
@@ -137,6 +147,7 @@ ReplayFigures replay(const ControllerConfig& cfg, const std::vector<TunerInputs>
     }
     if (look_f && look_h) {
       ++f.looks;
+      f.longest = std::max(f.longest, static_cast<long>(ht.debug().periods));
       const std::complex<double> ef = ft.last_error();
       const std::complex<double> eh(ht.last_error().re.to_double() / u.stiffness,
                                     ht.last_error().im.to_double() / u.stiffness);
@@ -152,15 +163,39 @@ ReplayFigures replay(const ControllerConfig& cfg, const std::vector<TunerInputs>
           f.shrink_margin, std::abs(c * c * std::norm(ft.last_noise()) / std::norm(ef) - 1.0));
     }
     if (uf && uh) {
+      // This update's errors carried onto the bins it moved: E's relative
+      // error times the move, plus the shrink's error c^2 dq times the
+      // unshrunk step (split factor <= 1.21), plus 4 LSB of rounding.
+      double e_rel = 0.0, dstep = 0.0;
+      if (look_f) {
+        const std::complex<double> ef = ft.last_error();
+        e_rel = std::abs(std::complex<double>(ht.last_error().re.to_double() / u.stiffness,
+                                              ht.last_error().im.to_double() / u.stiffness) -
+                         ef) /
+                std::abs(ef);
+        const double c2 = cfg.tuner_noise_sigmas * cfg.tuner_noise_sigmas;
+        const double dq =
+            std::abs(ht.debug().q.to_double() - std::norm(ft.last_noise()) / std::norm(ef));
+        dstep = 1.21 * cfg.tuner_step * std::abs(ef) * c2 * dq * 50.0 / std::min(50.0, in[k].fe_hz);
+      }
       for (int i = 0; i < ht.bins(); ++i) {
         const TunerCorrection& b = ft.table()[static_cast<size_t>(i)];
+        const TunerCorrection& a = prev_table[static_cast<size_t>(i)];
+        const double moved =
+            std::max(std::abs(b.stiffness - a.stiffness), std::abs(b.beta - a.beta) * fe_w);
+        if (moved > 0.0)
+          budget[static_cast<size_t>(i)] +=
+              moved * (e_rel + 3.0 * std::ldexp(1.0, -39)) + dstep + 4.0 * lsb;
         const atmd_hls::TunerBinT<Fmt> h = ht.bin(i);
         const double ds = h.stiffness.to_double() / u.stiffness - b.stiffness;
         const double db = (h.beta.to_double() / u.beta - b.beta) * fe_w;
-        f.table_abs = std::max(f.table_abs, std::max(std::abs(ds), std::abs(db)));
+        const double err = std::max(std::abs(ds), std::abs(db));
+        f.table_abs = std::max(f.table_abs, err);
         f.table_max =
             std::max(f.table_max, std::max(std::abs(b.stiffness), std::abs(b.beta) * fe_w));
+        if (err > 0.0) f.table_fit = std::max(f.table_fit, err / budget[static_cast<size_t>(i)]);
       }
+      prev_table = ft.table();
     }
   }
   f.updates = ft.updates();
@@ -175,19 +210,21 @@ void replay_scenario(const LoopSetup& s, double seconds, const char* label, long
   const std::vector<TunerInputs> in = record(s, seconds);
   const ReplayFigures f = replay(s.controller, in);
   std::printf(
-      "%s, %s: %ld looks, %ld updates, %ld reflexes; worst E error %.3g rel, noise %.3g rel "
-      "(%.3g of |E|, %.2f of its budget), table %.3g N/m (%.2g of the largest bin, %.1f N/m); "
+      "%s, %s: %ld looks (longest %ld periods), %ld updates, %ld reflexes; worst E error %.3g rel, "
+      "noise %.3g rel "
+      "(%.3g of |E|, %.2f of its budget), table %.3g N/m (%.2g of the largest bin, %.1f N/m; "
+      "%.2f of the propagated budget); "
       "shrink decision margin %.3g\n",
-      label, to_string(s.controller.measurement), f.looks, f.updates, f.reflexes, f.e_rel,
-      f.noise_rel, f.noise_e, f.noise_fit, f.table_abs, f.table_abs / f.table_max, f.table_max,
-      f.shrink_margin);
+      label, to_string(s.controller.measurement), f.looks, f.longest, f.updates, f.reflexes,
+      f.e_rel, f.noise_rel, f.noise_e, f.noise_fit, f.table_abs, f.table_abs / f.table_max,
+      f.table_max, f.table_fit, f.shrink_margin);
   EXPECT_GE(f.updates, min_updates);
   EXPECT_GE(f.reflexes, min_reflexes);
   EXPECT_EQ(f.look_mismatch, 0);
   EXPECT_EQ(f.update_mismatch, 0);
   EXPECT_LE(f.e_rel, kBudgetE);
   EXPECT_LE(f.noise_fit, 1.0);
-  EXPECT_LE(f.table_abs, kBudgetTable * f.table_max);
+  EXPECT_LE(f.table_fit, kTableMargin);
 }
 
 TEST(HlsTuner, ReplayK2Plus1Relative) {
@@ -201,6 +238,19 @@ TEST(HlsTuner, ReplayK2Plus1Absolute) {
 }
 TEST(HlsTuner, ReplayK2Plus3Absolute) {
   replay_scenario(rig({0.0, 0.03, 0.0, 1.0}, Measurement::Absolute, 50.0), 8.0, "k2 +3 %", 3);
+}
+TEST(HlsTuner, ReplayLongLockInsNearTheOptimum) {
+  // 30 s: after convergence the lock-in doubles up to tuner_max_periods
+  // (640) and starts over, E within its noise (the shrink's threshold).
+  replay_scenario(rig({0.0, 0.01, 0.0, 1.0}, Measurement::Relative, 50.0), 30.0, "k2 +1 %, 30 s",
+                  3);
+}
+TEST(HlsTuner, ReplayFrequencySteps) {
+  // k2 +3 %, 50 -> 47.3 -> 52.8 Hz, 6 s each: lock-ins restarted by the
+  // step, the window's ramp, updates split between two bins.
+  LoopSetup s = rig({0.0, 0.03, 0.0, 1.0}, Measurement::Relative, 50.0);
+  s.fe_of_t = [](double t) { return t < 6.0 ? 50.0 : (t < 12.0 ? 47.3 : 52.8); };
+  replay_scenario(s, 18.0, "k2 +3 %, 50 / 47.3 / 52.8 Hz", 6);
 }
 TEST(HlsTuner, ReplayGrowthReflexPlant) {
   // c2 x0.7, m2 -10 %, Kf +10 % at 52.5 Hz: the design set is unstable, the
