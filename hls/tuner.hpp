@@ -104,9 +104,9 @@ struct TunerFormats {
   // them, < 2^27; same fraction bits as acc_t, so the sum is exact.
   typedef ap_fixed<76, 29, AP_RND, AP_SAT> sum_t;
   // Sum of |table phasor|^2, UQ46.78: < 2^33 per period times 2^12 periods;
-  // each square rounded to 2^-78 (relative 1e-16 at the smallest phasors the
-  // rig shows, ~1e-4 FS samples): the variance's cancellation m Q - |S0|^2
-  // keeps its digits.
+  // each square rounded to 2^-78, so even a period phasor of 1e-6 (a table
+  // signal of 2e-9 FS) keeps its square to 3e-12: the variance's
+  // cancellation m Q - |S0|^2 keeps its digits.
   typedef ap_ufixed<124, 46, AP_RND, AP_SAT> sq_t;
   // Absorber power sum a_f^2 over a block (tuner_periods periods), UQ28.64:
   // < 64 per sample times 1000 x 4096 samples < 2^28; a power below 2^-65
@@ -160,7 +160,9 @@ struct TunerSampleT {
 };
 
 // One table entry: the correction added to the design stiffness (gamma_n
-// units) and to beta (beta_n units).
+// units) and to beta (beta_n units), both slow_t (Q20.44, +-524288: the
+// engine adds them in its own format; the rig's bound 0.4 k2 is 14.4 core
+// units, resolved to 6e-14, i.e. 6e-11 N/m).
 template <class F>
 struct TunerBinT {
   typename F::slow_t stiffness, beta;
