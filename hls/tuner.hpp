@@ -453,8 +453,9 @@ class TunerT {
   struct Debug {
     S q, shrink, magnitude;  // noise ratio var/|a1|^2, the step's shrink, |E|
     bool was_limited;
-    uint32_t periods;       // the lock-in's length at the last look
-    long look_saturations;  // looks whose E saturated (treated as the float's non-finite)
+    uint32_t periods;              // the lock-in's length at the last look
+    long look_saturations;         // looks whose E saturated (treated as the float's non-finite)
+    long accumulator_saturations;  // periods that ended with an accumulator or sum at its bound
   };
   const Debug& debug() const { return debug_; }
 #endif
@@ -505,6 +506,13 @@ class TunerT {
       sum_[k].im = sum_[k].im + acc_[k].im;
     }
     table_sq_ = table_sq_ + sq_t(sq_t(acc_[0].re * acc_[0].re) + sq_t(acc_[0].im * acc_[0].im));
+#ifndef __SYNTHESIS__
+    if (at_bound(acc_[0].re) || at_bound(acc_[0].im) || at_bound(acc_[1].re) ||
+        at_bound(acc_[1].im) || at_bound(sum_[0].re) || at_bound(sum_[0].im) ||
+        at_bound(sum_[1].re) || at_bound(sum_[1].im) || at_bound(table_sq_) ||
+        at_bound(block_power_))
+      ++debug_.accumulator_saturations;
+#endif
     acc_[0].re = acc_[0].im = acc_[1].re = acc_[1].im = 0;
     n_ = 0;
     ++periods_;
@@ -522,6 +530,17 @@ class TunerT {
   }
 
  private:
+#ifndef __SYNTHESIS__
+  // A value on its format's largest or smallest code (saturated, host check).
+  template <class X>
+  static bool at_bound(const X& x) {
+    typedef decltype(atmd_raw(x)) raw_t;
+    const bool sgn = static_cast<raw_t>(-1) < static_cast<raw_t>(0);
+    const tuner_detail::wide_t r = static_cast<tuner_detail::wide_t>(atmd_raw(x));
+    const tuner_detail::wide_t max = (tuner_detail::wide_t(1) << (X::width - (sgn ? 1 : 0))) - 1;
+    return r == max || (sgn && r == -max - 1);
+  }
+#endif
   static int bins_of(const TunerConfigT<F>& c) {
     return c.bins < 2 ? 2 : (c.bins > kTunerMaxBins ? kTunerMaxBins : c.bins);
   }

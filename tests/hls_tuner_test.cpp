@@ -202,6 +202,9 @@ ReplayFigures replay(const ControllerConfig& cfg, const std::vector<TunerInputs>
   f.reflexes = ft.reflexes();
   EXPECT_EQ(static_cast<long>(ht.updates()), ft.updates());
   EXPECT_EQ(static_cast<long>(ht.reflexes()), ft.reflexes());
+  // No accumulator, sum or look ever reached its format's bound.
+  EXPECT_EQ(ht.debug().accumulator_saturations, 0);
+  EXPECT_EQ(ht.debug().look_saturations, 0);
   return f;
 }
 
