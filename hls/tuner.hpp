@@ -66,7 +66,9 @@
 //
 // Static bounds (the converter, host/tuner_config.hpp, refuses more):
 // kTunerMaxBins bins, kTunerMaxPeriods periods per lock-in, kTunerMaxPeriodSamples
-// samples per excitation period. Saturation everywhere, never wrap. Debug
+// samples per excitation period. Saturation everywhere, never wrap (the
+// phase accumulator's modulo 2^48 is the turn itself; counters stop at
+// their largest value). Debug
 // state (saturation counts, the last look's intermediate values) only
 // outside synthesis.
 #include <stdint.h>
@@ -541,6 +543,9 @@ class TunerT {
     return r == max || (sgn && r == -max - 1);
   }
 #endif
+  static void count(uint32_t* c) {  // event counters saturate (status registers)
+    if (*c != 0xffffffffu) ++*c;
+  }
   static int bins_of(const TunerConfigT<F>& c) {
     return c.bins < 2 ? 2 : (c.bins > kTunerMaxBins ? kTunerMaxBins : c.bins);
   }
@@ -608,7 +613,7 @@ class TunerT {
       beta_[i] = b;
       if (b > floor_[i]) floor_[i] = b;
     }
-    if (moved) ++reflexes_;
+    if (moved) count(&reflexes_);
     return moved;
   }
 
@@ -670,7 +675,7 @@ class TunerT {
     }
     last_error_ = e;
     last_noise_ = mag * sqrt_fixed(q);
-    ++looks_;
+    count(&looks_);
     S shrink = 0;
     if (table_moves) {
       const S x = cfg_.noise_c2 * q;
@@ -728,7 +733,7 @@ class TunerT {
       if (b < floor_[i]) b = floor_[i];
       beta_[i] = b;
     }
-    ++updates_;
+    count(&updates_);
     return true;
   }
 

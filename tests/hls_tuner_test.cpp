@@ -46,6 +46,12 @@ TEST(HlsTuner, SineCosineSourceWithinItsStatedBound) {
   }
   for (uint32_t q = 0; q < 4; ++q)
     for (int d = -2; d <= 2; ++d) check((q << 30) + static_cast<uint32_t>(d));
+  // And every phase, to the last bit, of the intervals at the quarter's
+  // ends and middle (steepest, most curved, between) in all four quadrants.
+  for (uint32_t q = 0; q < 4; ++q)
+    for (const uint32_t idx : {0u, 256u, 511u})
+      for (uint32_t fr = 0; fr < (1u << atmd_hls::kSineFracBits); ++fr)
+        check((q << 30) | (idx << atmd_hls::kSineFracBits) | fr);
   std::printf("sine source: worst error sin %.3g (%.2f LSB), cos %.3g (%.2f LSB), bound %d LSB\n",
               worst_s, worst_s / lsb, worst_c, worst_c / lsb, atmd_hls::kSineErrorBoundLsb);
   EXPECT_LE(worst_s, atmd_hls::kSineErrorBoundLsb * lsb);
