@@ -1,21 +1,32 @@
 // SPDX-License-Identifier: Apache-2.0
 // The configuration between the shadow and the datapath: a check pass over
-// the shadow, the staged configuration it fills, and the configuration in
-// force, applied whole at a valid COMMIT or LOAD.
+// the shadow, and a copy pass that puts it in force.
 //
 //   shadow writes (atmd_axil_regs) -> shadow copy (RAM, 4 lanes x CfgWords x 8)
-//   pass_start_i: words 0 .. CfgWords-1 read one per clock (CfgWords + 2
-//     clocks); each word
+//   pass_start_i, the check: words 0 .. CfgWords-1 read one per clock
+//     (CfgWords + 2 clocks); each word
 //       -> eng_*_o: the coefficient engine's staged input bank
-//       -> staged_q (the CfgCoreMask bits: what the rest of the core reads)
+//       -> staged_q: only the bits needed at the apply itself (fa_hz, for
+//          a LOAD's first run, and the engine's four branch bits)
 //       -> at a field's last word, its rules (atmd_config_rules.svh, from
 //          hls/config_rules.hpp): two 65-bit comparators, the lowest
 //          failing rule kept as the reason
-//   apply_i: cfg_q <= staged_q (the engine swaps its bank at the same edge)
+//   apply_i: the engine's branch bits in force (in eng_cfg_o; the engine
+//     swaps its bank at the same edge)
+//   copy_start_i, the copy: the same reads again, each word's CfgCoreMask
+//     bits into cfg_q (CfgWords + 2 clocks), copy_done_o
 //
-// The shadow does not change during a pass: atmd_axil_regs takes no write
-// while pass_busy is high. A configuration is never applied in part: the
-// core applies a pass's result only after its done.
+// The staged configuration is the shadow itself: it does not change from
+// a check pass to its apply. atmd_axil_regs takes no write while busy_o is
+// high (either pass), refuses shadow writes while a COMMIT is pending, and
+// holds a LOAD's response until its restart. So the in-force copy needs no
+// second one in flops beside it: at a COMMIT (applied at an update) the
+// copy runs in the clocks after the update, when no consumer reads cfg_o
+// (each takes its fields at the update or at a sample, and the next sample
+// is at least 200 clocks later); at a LOAD and after reset the copy runs
+// first and the restart (or the engine's first run) follows its done. A
+// configuration is never applied in part: the core starts a copy only
+// after a check pass found the shadow valid.
 `default_nettype none
 `include "atmd_regmap_defines.svh"
 `include "atmd_assert.svh"
@@ -35,9 +46,12 @@ module atmd_config_store (
   output logic                      ok_o,       // every rule holds (the last pass)
   output logic [5:0]                reason_o,   // 0, or 1 + the lowest failing rule
   // Configurations
-  input  logic                      apply_i,    // the staged one in force
+  input  logic                      apply_i,    // the checked one in force (its branch bits)
+  input  logic                      copy_start_i,  // the shadow into cfg_o (after a valid check)
+  output logic                      copy_done_o,   // one clock; cfg_o complete from here
   output logic [`ATMD_CFG_BITS-1:0] cfg_o,      // in force (CfgCoreMask bits; the rest 0)
-  output logic signed [39:0]        staged_fa_o,  // the last pass's fa_hz (a LOAD's first run)
+  output logic [`ATMD_CFG_BITS-1:0] eng_cfg_o,  // cfg_o with the engine's branch bits as applied
+  output logic signed [39:0]        staged_fa_o,  // the last check's fa_hz (a LOAD's first run)
   // The pass's words, for the engine's staged input bank
   output logic                      eng_we_o,
   output logic [6:0]                eng_word_o,
@@ -48,11 +62,21 @@ module atmd_config_store (
 
   localparam int Words = atmd_pkg::CfgWords;
   localparam logic [6:0] LastWord = 7'(Words - 1);
+  // The bits taken by the check pass: what the core and the engine need at
+  // the apply's own edge, before a copy (fa_hz; the engine's branch bits,
+  // engine_cfg_bit in atmd_coefficient_program.svh).
+  localparam logic [atmd_pkg::CfgBits-1:0] EngBitsMask =
+      (atmd_pkg::CfgBits'(1) << atmd_pkg::CfgPositionFeedbackLsb) |
+      (atmd_pkg::CfgBits'(1) << atmd_pkg::CfgRelativeLsb) |
+      (atmd_pkg::CfgBits'(1) << atmd_pkg::CfgVcmLsb) |
+      (atmd_pkg::CfgBits'(1) << atmd_pkg::CfgChainCompensationLsb);
+  localparam logic [atmd_pkg::CfgBits-1:0] StagedMask =
+      EngBitsMask | (atmd_pkg::CfgBits'(40'hff_ffff_ffff) << atmd_pkg::CfgFaHzLsb);
 
   // ---------------------------------------------------------------------------
   // The pass's copy of the shadow
   // ---------------------------------------------------------------------------
-  logic        pass_q, vld_q, done_q;
+  logic        pass_q, vld_q, done_q, copy_q, cdone_q;
   logic [6:0]  rd_q, wd_q;
   logic [31:0] d;
   for (genvar l = 0; l < 4; l++) begin : g_lane
@@ -105,6 +129,8 @@ module atmd_config_store (
       pass_q <= 1'b0;
       vld_q <= 1'b0;
       done_q <= 1'b0;
+      copy_q <= 1'b0;
+      cdone_q <= 1'b0;
       rd_q <= '0;
       wd_q <= '0;
       lo_q <= '0;
@@ -112,19 +138,23 @@ module atmd_config_store (
       ok_q <= 1'b0;
       reason_q <= '0;
     end else begin
-      done_q <= vld_q && wd_q == LastWord;
+      done_q <= vld_q && !copy_q && wd_q == LastWord;
+      cdone_q <= vld_q && copy_q && wd_q == LastWord;
       vld_q <= pass_q;
       wd_q <= rd_q;
-      if (pass_start_i) begin
+      if (pass_start_i || copy_start_i) begin
         pass_q <= 1'b1;
+        copy_q <= copy_start_i;
         rd_q <= '0;
-        ok_q <= 1'b1;
-        reason_q <= '0;
       end else if (pass_q) begin
         rd_q <= rd_q + 7'd1;
         if (rd_q == LastWord) pass_q <= 1'b0;
       end
-      if (vld_q) begin
+      if (pass_start_i) begin
+        ok_q <= 1'b1;
+        reason_q <= '0;
+      end
+      if (vld_q && !copy_q) begin
         lo_q <= d;
         if (chk[ChkLast]) prev_q <= value;
         if (cand != 6'd0) begin
@@ -135,30 +165,35 @@ module atmd_config_store (
     end
   end
 
-  // The staged and the in-force configuration: only the CfgCoreMask bits
-  // are stored (the rest are constant 0, no flops).
-  logic [atmd_pkg::CfgBits-1:0] staged_q, cfg_q;
+  // The staged bits (StagedMask), the engine's bits in force and the
+  // configuration in force (CfgCoreMask): the bits outside each mask are
+  // constant 0 (no flops).
+  logic [atmd_pkg::CfgBits-1:0] staged_q, bits_q, cfg_q;
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
-      staged_q <= atmd_pkg::CfgReset & atmd_pkg::CfgCoreMask;
+      staged_q <= atmd_pkg::CfgReset & StagedMask;
+      bits_q <= atmd_pkg::CfgReset & EngBitsMask;
       cfg_q <= atmd_pkg::CfgReset & atmd_pkg::CfgCoreMask;
     end else begin
-      if (vld_q) begin
-        for (int w = 0; w < Words; w++) begin
-          if (wd_q == 7'(w)) staged_q[32*w +: 32] <= d & atmd_pkg::CfgCoreMask[32*w +: 32];
+      for (int w = 0; w < Words; w++) begin
+        if (vld_q && wd_q == 7'(w)) begin
+          if (!copy_q) staged_q[32*w +: 32] <= d & StagedMask[32*w +: 32];
+          else cfg_q[32*w +: 32] <= d & atmd_pkg::CfgCoreMask[32*w +: 32];
         end
       end
-      if (apply_i) cfg_q <= staged_q;
+      if (apply_i) bits_q <= staged_q & EngBitsMask;
     end
   end
 
   assign busy_o      = pass_q || vld_q;
   assign done_o      = done_q;
+  assign copy_done_o = cdone_q;
   assign ok_o        = ok_q;
   assign reason_o    = reason_q;
   assign cfg_o       = cfg_q;
+  assign eng_cfg_o   = (cfg_q & ~EngBitsMask) | bits_q;
   assign staged_fa_o = staged_q[atmd_pkg::CfgFaHzLsb +: 40];
-  assign eng_we_o    = vld_q;
+  assign eng_we_o    = vld_q && !copy_q;
   assign eng_word_o  = wd_q;
   assign eng_wdata_o = d;
 
@@ -166,7 +201,10 @@ module atmd_config_store (
   // Assertions (simulation only: atmd_assert.svh)
   // ---------------------------------------------------------------------------
   // A pass is started only when none runs (the shadow is read once, in order).
-  `ATMD_ASSERT(StorePassStartIdle, pass_start_i |-> !busy_o, clk_i, rst_ni)
+  `ATMD_ASSERT(StorePassStartIdle, (pass_start_i || copy_start_i) |-> !busy_o, clk_i, rst_ni)
+  `ATMD_ASSERT(StoreOnePassAtATime, !(pass_start_i && copy_start_i), clk_i, rst_ni)
+  // The configuration in force changes only in a copy pass.
+  `ATMD_ASSERT(StoreCfgChangesInCopy, !$stable(cfg_q) |-> $past(vld_q && copy_q), clk_i, rst_ni)
   // The shadow is still while the pass reads it.
   `ATMD_ASSERT(StoreShadowStillInPass, busy_o |-> !shadow_we_i, clk_i, rst_ni)
   // A result is applied only when complete.

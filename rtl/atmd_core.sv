@@ -131,6 +131,8 @@ module atmd_core #(
   logic               commit, restart, load, shadow_valid;
   logic               ctrl_restart_cmd, ctrl_load_cmd, load_start, load_now, load_wait_q;
   logic               init_done, pass_start, pass_busy, pass_done, pass_ok, boot_wait_q, eng_boot;
+  logic               copy_start, copy_done, pass_answer;
+  logic [atmd_pkg::CfgBits-1:0] eng_cfg;  // cfg, its engine branch bits as applied
   logic               resolve, cfg_apply;
   logic               shadow_we;
   logic         [6:0] shadow_word;
@@ -178,7 +180,7 @@ module atmd_core #(
     .rvalid_o(s_axil_rvalid_o), .rready_i(s_axil_rready_i),
     .shadow_we_o(shadow_we), .shadow_word_o(shadow_word), .shadow_wdata_o(shadow_wdata),
     .shadow_wstrb_o(shadow_wstrb), .init_done_o(init_done), .pass_busy_i(pass_busy),
-    .pass_done_i(pass_done),
+    .pass_done_i(pass_answer),
     .commit_o(commit), .restart_o(ctrl_restart_cmd), .load_o(ctrl_load_cmd),
     .shadow_lock_i(commit || commit_pending_q), .status_i(status_word), .fe_i(tr_fe_q), .period_i(tr_period_q), .gp_i(tr_gp_q), .gv_i(tr_gv_q),
     .beta_i(tr_beta_q), .cycles_i(engine_cycles), .periods_i(periods_q), .overruns_i(overruns_q),
@@ -192,14 +194,22 @@ module atmd_core #(
   // write during a pass or while a COMMIT's or LOAD's response waits for it.
   assign load_start = ctrl_restart_cmd && ctrl_load_cmd;
   assign ctrl_restart = ctrl_restart_cmd && !ctrl_load_cmd;
+  // The copy pass puts a checked shadow in force: after reset and for a
+  // valid LOAD before the engine's first run or the restart (which wait for
+  // its done), for a COMMIT in the clocks after the update that applies it.
   assign pass_start = commit || load_start || init_done;
-  assign load_now = load_wait_q && pass_done;
-  assign eng_boot = boot_wait_q && pass_done;
+  assign copy_start = (boot_wait_q && pass_done) || (load_wait_q && pass_done && shadow_valid) ||
+                      apply_commit;
+  assign load_now = load_wait_q && ((pass_done && !shadow_valid) || copy_done);
+  assign eng_boot = boot_wait_q && copy_done;
+  // A LOAD's response waits for its restart; a COMMIT's for its check.
+  assign pass_answer = load_wait_q ? load_now : pass_done;
   atmd_config_store u_config_store (
     .clk_i, .rst_ni(rst_n), .shadow_we_i(shadow_we), .shadow_word_i(shadow_word),
     .shadow_wdata_i(shadow_wdata), .shadow_wstrb_i(shadow_wstrb), .pass_start_i(pass_start),
     .busy_o(pass_busy), .done_o(pass_done), .ok_o(pass_ok), .reason_o(pass_reason),
-    .apply_i(cfg_apply), .cfg_o(cfg), .staged_fa_o(staged_fa),
+    .apply_i(cfg_apply), .copy_start_i(copy_start), .copy_done_o(copy_done), .cfg_o(cfg),
+    .eng_cfg_o(eng_cfg), .staged_fa_o(staged_fa),
     .eng_we_o(eng_cfg_we), .eng_word_o(eng_cfg_word), .eng_wdata_o(eng_cfg_wdata)
   );
   assign shadow_rules_ok = pass_ok;
@@ -326,7 +336,7 @@ module atmd_core #(
   logic signed [63:0] eng_gamma, eng_alpha, eng_beta;
 
   atmd_coefficient_engine u_engine (
-    .clk_i, .rst_ni(rst_n), .start_i(eng_start), .fe_i(eng_fe_in), .cfg_i(cfg),
+    .clk_i, .rst_ni(rst_n), .start_i(eng_start), .fe_i(eng_fe_in), .cfg_i(eng_cfg),
     .cfg_we_i(eng_cfg_we), .cfg_word_i(eng_cfg_word), .cfg_wdata_i(eng_cfg_wdata),
     .cfg_swap_i(cfg_apply), .hold_i(mtr_grant), .op_wait_o(eng_op_wait),
     .unit_start_o(eng_unit_start), .unit_recip_o(eng_unit_recip), .unit_a_o(eng_unit_a),
@@ -690,7 +700,7 @@ module atmd_core #(
   // Idle (busy_o low, AXI quiet): clocks change no state; benches skip them.
   // Besides these, only the watchdog's clock count changes on an idle clock.
   assign busy_o = busy_q || update_q || eng_busy || boot_q || fp_busy || meter_busy ||
-                  boot_wait_q || load_wait_q || pass_busy || pass_done ||
+                  boot_wait_q || load_wait_q || pass_busy || pass_done || copy_done ||
                   (wd_trip_q && dac_o != 16'sd0);
 
   // The watchdog's step, from the code held when it trips.
@@ -737,8 +747,10 @@ module atmd_core #(
                          act_gv_q, act_gamma_q, act_alpha_q, act_beta_q, act_feasible_q,
                          act_clamped_q}) |-> $past(restart || (sample && !eng_busy)),
                clk_i, rst_n)
-  // The configuration in force changes only at a valid COMMIT's update or a RESTART with LOAD.
-  `ATMD_ASSERT(CoreCfgChangesAtApply, !$stable(cfg) |-> $past(cfg_apply), clk_i, rst_n)
+  // The configuration in force changes only in the copy after a valid COMMIT's
+  // update, or before a valid LOAD's restart or the engine's first run.
+  `ATMD_ASSERT(CoreCfgChangesInCopy, !$stable(cfg) |-> $past(pass_busy), clk_i, rst_n)
+  `ATMD_ASSERT(CoreCopyAfterValidCheck, copy_start |-> (boot_wait_q || shadow_valid), clk_i, rst_n)
   // A COMMIT or LOAD applies the result of a finished pass over the shadow as it is.
   `ATMD_ASSERT(CoreApplyAfterPass, cfg_apply |-> !pass_busy, clk_i, rst_n)
   // A sample starts the fast path only when it is idle (its program would restart mid-period).

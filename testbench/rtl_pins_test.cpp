@@ -148,9 +148,11 @@ int ctrl_response_clocks(RtlCore& core, std::uint32_t value) {
   return n;
 }
 
-// A COMMIT and a RESTART | LOAD answer once their configuration pass (one
-// shadow word per clock) is done, so a master holding the response knows the
-// command taken; a plain RESTART has no pass and answers at once.
+// A COMMIT answers once its check pass (one shadow word per clock) is done,
+// a RESTART | LOAD once its check and its copy into the configuration in
+// force are (two passes: the restart follows the copy), so a master holding
+// the response knows the command taken; a plain RESTART has no pass and
+// answers at once.
 TEST(RtlPins, ACommitIsAnsweredAfterItsConfigurationPass) {
   RtlCore core(RtlCore::Pacing::Fast);
   core.power_on(rig_config());
@@ -159,8 +161,8 @@ TEST(RtlPins, ACommitIsAnsweredAfterItsConfigurationPass) {
   EXPECT_GE(commit, words);
   EXPECT_LE(commit, words + 8);
   const int load = ctrl_response_clocks(core, atmd_hls::kCtrlRestart | atmd_hls::kCtrlLoad);
-  EXPECT_GE(load, words);
-  EXPECT_LE(load, words + 8);
+  EXPECT_GE(load, 2 * words);
+  EXPECT_LE(load, 2 * words + 12);
   EXPECT_LE(ctrl_response_clocks(core, atmd_hls::kCtrlRestart), 2);
   std::printf("CTRL response: COMMIT %d, RESTART | LOAD %d clocks (%d configuration words)\n",
               commit, load, words);
