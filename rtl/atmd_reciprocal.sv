@@ -179,19 +179,23 @@ module atmd_reciprocal (
   // thousands of LUTs and change no bit).
 
   // Mantissa to Q1.39, rounded half up when bits are dropped (k > 39: x
-  // shifted right by k - 39); a carry to 2.0 renormalizes.
-  logic [41:0]  m_down;  // x >> (k - 40), k in 40..62: below 2^42
-  logic [40:0]  m_up;    // x << (39 - k), k in 0..39: below 2^40
+  // shifted right by k - 39); a carry to 2.0 renormalizes. Both directions
+  // are one right shift of x 2^41 by k + 1 (1..63): t = x 2^(40 - k), the
+  // mantissa with one more bit, exact for k <= 39 (t even there) and
+  // floor(x / 2^(k - 40)) above; (t + (k > 39)) / 2 rounds it.
+  /* verilator lint_off UNUSEDSIGNAL */
+  logic [103:0] t_full;  // only the low 42 bits are the mantissa's (t < 2^41)
+  /* verilator lint_on UNUSEDSIGNAL */
+  logic [41:0]  t;
   logic [40:0]  m_r;
   logic [6:0]   k_adj;
   logic [39:0]  m;
-  logic [5:0]   down_sh, up_sh;
-  assign down_sh = 6'(k_q - 7'd40);
-  assign up_sh = 6'(7'd39 - k_q);
+  logic [5:0]   t_sh;
+  assign t_sh = 6'(k_q + 7'd1);
   always_comb begin
-    m_down = 42'(x_q[62:0] >> down_sh);
-    m_up = {1'b0, x_q[39:0]} << up_sh;
-    m_r = (k_q > 7'd39) ? 41'((m_down + 42'd1) >> 1) : m_up;
+    t_full = {x_q[62:0], 41'd0} >> t_sh;
+    t = t_full[41:0];
+    m_r = 41'((t + {41'd0, k_q > 7'd39}) >> 1);
     k_adj = k_q;
     m = m_r[39:0];
     if (m_r[40]) begin
