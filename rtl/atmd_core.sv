@@ -231,7 +231,7 @@ module atmd_core #(
   // The strobe: optionally synchronized, then its rising edge (a level
   // strobe held high starts one sample). An edge while a sample is in flight
   // is an overrun: counted (saturating) and flagged, the sample not taken.
-  logic strobe_s, strobe_q, strobe_edge, overrun, overrun_q;
+  logic strobe_s, strobe_q, strobe_edge, strobe_take, strobe_pend_q, overrun, overrun_q;
   logic [15:0] overruns_q;
   if (StrobeSync) begin : g_strobe_sync
     logic [1:0] sync_q;
@@ -244,6 +244,10 @@ module atmd_core #(
     assign strobe_s = strobe_i;
   end
   assign strobe_edge = strobe_s && !strobe_q;
+  // An edge in a RESTART's own clock (CTRL, or a LOAD's) is taken in the
+  // next clock, after the clear: neither dropped nor an overrun. (The edge
+  // that recovers from the watchdog is the restart itself, not a sample.)
+  assign strobe_take = strobe_edge || strobe_pend_q;
 
   // Strobe watchdog: armed by a sample, it trips when no sample has been
   // taken for WATCHDOG clocks (0: off). Tripped, it steps the DAC code to 0
@@ -389,11 +393,11 @@ module atmd_core #(
   // dropped (the window's admit_o; hls: window_admits).
   logic late, late_q, admit, fp_admit, ramp_nz_q, sample;
   // A sample starts: the strobe taken (the fast path starts in this clock).
-  assign sample = strobe_edge && !busy_q && !meter_busy && !restart;
+  assign sample = strobe_take && !busy_q && !meter_busy && !restart;
   assign admit = !ramp_nz_q || fp_admit;
   assign swap = sample && countdown_q == 4'd1 && !eng_busy && admit;
   assign late = sample && countdown_q == 4'd1 && eng_busy;  // flagged, admitted or not
-  assign overrun = strobe_edge && !sample && !restart;
+  assign overrun = strobe_take && !sample && !restart;
 
   // Requests: a new estimate, a valid COMMIT (latched after this period's
   // outputs, as the HLS core's config_write), a RESTART, and the boot.
@@ -458,6 +462,7 @@ module atmd_core #(
       busy_q <= 1'b0;
       update_q <= 1'b0;
       strobe_q <= 1'b1;  // a strobe high at reset release is no edge
+      strobe_pend_q <= 1'b0;
       overrun_q <= 1'b0;
       overruns_q <= '0;
       cancelled_q <= 1'b0;
@@ -485,6 +490,7 @@ module atmd_core #(
       if (load_start) load_wait_q <= 1'b1;
       if (load_now) load_wait_q <= 1'b0;
       strobe_q <= strobe_s;
+      strobe_pend_q <= strobe_take && restart && !wd_recover;
       if (overrun) begin
         overrun_q <= 1'b1;
         if (overruns_q != 16'hffff) overruns_q <= overruns_q + 16'd1;

@@ -307,6 +307,64 @@ TEST(RtlPins, AStrobeRightAfterARestartIsASample) {
   EXPECT_EQ(core.axi_read(reg("strobe_overruns")), overruns);
 }
 
+// A strobe edge in the very clock a RESTART takes effect is taken in the
+// next clock (valid_o one clock later than usual), not dropped and not an
+// overrun; one a clock earlier is a sample that the RESTART drops (as any
+// sample in flight); one a clock later is an ordinary sample.
+TEST(RtlPins, AStrobeInTheClockOfARestartIsTakenInTheNext) {
+  RtlCore core(RtlCore::Pacing::Fast);
+  core.power_on(rig_config());
+  Vatmd_core& m = core.model();
+  atmd_hls::VectorRow row{};
+  Drive d;
+  for (int n = 0; n < 40000 && row.v[atmd_hls::kDac] == 0; ++n) d.step(core, row);
+  for (int n = 0; n < 500; ++n) d.step(core, row);
+  // A CTRL RESTART written from an idle bus at clock 0, a one-clock strobe
+  // at clock `strobe_at` (< 0: none); returns the clock whose edge zeroed
+  // the DAC (the restart's) and the strobe-to-valid_o latency (0: none).
+  struct Outcome {
+    int restart_at = -1, latency = 0;
+  };
+  auto run = [&](int strobe_at) {
+    Outcome o;
+    for (int n = 0; n < 40000 && m.dac_o == 0; ++n) d.step(core, row);  // the output on again
+    // The sample done (valid_o); the meter's arithmetic too after 300
+    // clocks (the engine may run on for periods: not waited for, or the
+    // strobe watchdog would trip).
+    for (int k = 0; k < 300; ++k) core.tick();
+    EXPECT_NE(m.dac_o, 0);
+    m.s_axil_awaddr_i = kRegCtrl;
+    m.s_axil_wdata_i = atmd_hls::kCtrlRestart;
+    m.s_axil_wstrb_i = 0xF;
+    m.s_axil_awvalid_i = m.s_axil_wvalid_i = 1;
+    m.s_axil_bready_i = 1;
+    int strobe_edge_clock = -1;
+    for (int c = 0; c < 600; ++c) {
+      m.strobe_i = c == strobe_at;
+      m.eval();
+      const bool handshake = m.s_axil_awvalid_i && m.s_axil_awready_o && m.s_axil_wready_o;
+      const bool dac_on = m.dac_o != 0;
+      core.tick();
+      if (handshake) m.s_axil_awvalid_i = m.s_axil_wvalid_i = 0;
+      if (dac_on && m.dac_o == 0 && o.restart_at < 0) o.restart_at = c;
+      if (c == strobe_at) strobe_edge_clock = c;
+      if (m.valid_o && strobe_edge_clock >= 0 && o.latency == 0) o.latency = c - strobe_edge_clock + 1;
+    }
+    m.strobe_i = 0;
+    m.eval();
+    return o;
+  };
+  const std::uint32_t overruns = core.axi_read(reg("strobe_overruns"));
+  const int r = run(-1).restart_at;
+  ASSERT_GT(r, 0) << "the RESTART zeroes the DAC";
+  const Outcome before = run(r - 1), same = run(r), after = run(r + 1);
+  EXPECT_EQ(same.restart_at, r);
+  EXPECT_EQ(before.latency, 0) << "a sample the RESTART drops";
+  EXPECT_EQ(same.latency, 172) << "taken in the clock after the RESTART's";
+  EXPECT_EQ(after.latency, 171);
+  EXPECT_EQ(core.axi_read(reg("strobe_overruns")), overruns) << "none is an overrun";
+}
+
 TEST(RtlPins, EveryCtrlCombinationHasItsMeaning) {
   RtlCore core(RtlCore::Pacing::Fast);
   core.power_on(rig_config());
