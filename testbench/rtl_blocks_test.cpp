@@ -206,7 +206,11 @@ TEST(RtlBlocks, SensorMonitorMatchesHls) {
 }
 
 TEST(RtlBlocks, StrobeEvery800Clocks) {
-  Vatmd_strobe s;
+  // Its own context: without one, the model takes the thread's default,
+  // which after an earlier test's context was destroyed is left dangling
+  // (the whole binary run in one process hung here).
+  auto ctx = std::make_unique<VerilatedContext>();
+  Vatmd_strobe s(ctx.get());
   s.clk_i = 0;
   s.enable_i = 0;
   s.rst_ni = 1;
