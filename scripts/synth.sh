@@ -237,8 +237,9 @@ if [ $reuse = 1 ]; then
   params=$(cat "$out/params" 2>/dev/null || true)
 else
   echo "synth: top $tops, parameters: ${params:-(defaults)}"
-  run_flow "$out" "$tops"
+  mkdir -p "$out"
   echo "$params" > "$out/params"
+  run_flow "$out" "$tops"
 fi
 [ -n "$params" ] && echo "synth: $tops built with $params"
 

@@ -232,8 +232,8 @@ ScenarioResult rtl_resources_result() {
     throw InputError(path + ": " + e.what());
   }
   std::ostringstream t;
-  t << "Synthesis (the recorded baseline, " << path
-    << "; bash scripts/synth.sh runs it again, ~30 min)\n";
+  t << "Synthesis (the recorded baseline, scripts/synth/baseline.json; bash scripts/synth.sh "
+       "runs it again, ~20 min)\n";
   for (const auto& [top, v] : b.items()) {
     const ojson& c = v.at("counts");
     auto n = [&](const char* k) { return c.contains(k) ? c.at(k).dump() : std::string("-"); };
@@ -242,6 +242,12 @@ ScenarioResult rtl_resources_result() {
       << (v.value("fits_up5k", false) ? "fits" : "does not fit") << " ("
       << n("ice40.pnr.ICESTORM_LC") << " LCs of 5280, " << n("ice40.pnr.ICESTORM_DSP")
       << " MAC16 of 8)";
+    if (c.contains("xilinx.logic_levels"))
+      t << "; longest register-to-register path " << n("xilinx.logic_levels") << " logic levels";
+    if (v.contains("params") && !v.at("params").empty()) {
+      t << "; built with";
+      for (const auto& p : v.at("params")) t << " " << p.get<std::string>();
+    }
     if (v.contains("fmax_mhz") && !v.at("fmax_mhz").is_null())
       t << ", fmax " << v.at("fmax_mhz").dump() << " MHz";
     t << "\n";

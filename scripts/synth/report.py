@@ -103,6 +103,8 @@ def nextpnr_result(d):
 
 def collect(d, tops):
     res = {"tops": tops, "seconds": int(open(os.path.join(d, "seconds")).read())}
+    pf = os.path.join(d, "params")
+    res["params"] = open(pf).read().split() if os.path.exists(pf) else []
     if os.path.exists(os.path.join(d, "xilinx_stat.json")):
         stat = load(os.path.join(d, "xilinx_stat.json"))
         # Flattened into the top (several tops: into the pass-through wrapper).
@@ -242,7 +244,7 @@ def main():
     if a.update_baseline:
         base[key] = {"counts": now, "fmax_mhz": r.get("ice40", {}).get("pnr", {}).get("fmax_mhz"),
                      "fits_up5k": r.get("ice40", {}).get("pnr", {}).get("routed"),
-                     "seconds": r["seconds"]}
+                     "params": r.get("params", []), "seconds": r["seconds"]}
         with open(a.baseline, "w") as f:
             json.dump(base, f, indent=2, sort_keys=True)
             f.write("\n")
