@@ -103,6 +103,7 @@ typedef CoreTraceT<DefaultFormats> CoreTrace;
 // is written from (tests require the same bits from both).
 template <class F>
 CoefficientSet<F> compute_coefficients_structured(const typename F::freq_t& fe,
+                                                  const GainCorrectionT<F>& corr,
                                                   const CoreConfigT<F>& cfg) {
   typedef typename F::slow_t S;
   bool bad = false;
@@ -115,9 +116,14 @@ CoefficientSet<F> compute_coefficients_structured(const typename F::freq_t& fe,
   const S pole = exp_neg_small(cfg.hpf_x);
   s.pole = pole;
   s.gain = cfg.theta0;
-  s.gains = schedule_gains(fe, w_n, s.lpf, S(s.pole), cfg, &bad);
+  s.gains = schedule_gains(fe, w_n, s.lpf, S(s.pole), cfg, corr, &bad);
   s.math_error = bad;
   return s;
+}
+template <class F>
+CoefficientSet<F> compute_coefficients_structured(const typename F::freq_t& fe,
+                                                  const CoreConfigT<F>& cfg) {
+  return compute_coefficients_structured<F>(fe, no_correction<F>(), cfg);
 }
 
 template <class F>

@@ -81,12 +81,17 @@ S engine_constant(int k) {
 }
 
 template <class F>
-typename F::slow_t engine_input(int k, const typename F::freq_t& fe, const CoreConfigT<F>& c) {
+typename F::slow_t engine_input(int k, const typename F::freq_t& fe,
+                                const GainCorrectionT<F>& corr, const CoreConfigT<F>& c) {
 #pragma HLS INLINE
   typedef typename F::slow_t S;
   switch (k) {
     case engine::kFe:
       return S(fe);
+    case engine::kCorrStiff:
+      return corr.stiffness;
+    case engine::kCorrBeta:
+      return corr.beta;
     case engine::kTheta0:
       return c.theta0;
     case engine::kThetaLat:
@@ -167,8 +172,11 @@ struct EngineRun {
   long product_hi, product_lo, store_hi, store_lo, negated_min;
 };
 
+// One run for frequency fe with the tuner's correction corr (zero: the
+// design set).
 template <class F>
-CoefficientSet<F> run_coefficient_engine(const typename F::freq_t& fe, const CoreConfigT<F>& cfg,
+CoefficientSet<F> run_coefficient_engine(const typename F::freq_t& fe,
+                                         const GainCorrectionT<F>& corr, const CoreConfigT<F>& cfg,
                                          EngineRun* run = 0) {
   typedef typename F::slow_t S;
   // The accumulator: S's fraction bits, 8 more integer bits than S, so any
@@ -184,7 +192,7 @@ CoefficientSet<F> run_coefficient_engine(const typename F::freq_t& fe, const Cor
 #endif
 INIT:
   for (int k = 0; k < engine::kRegisters; ++k) {
-    r[k] = k < engine::kConstCount ? engine_constant<S>(k) : engine_input<F>(k, fe, cfg);
+    r[k] = k < engine::kConstCount ? engine_constant<S>(k) : engine_input<F>(k, fe, corr, cfg);
 #ifndef __SYNTHESIS__
     written[k] = k < engine::kInputEnd;
 #endif
@@ -330,6 +338,12 @@ EXECUTE:
 #endif
   }
   return s;
+}
+
+template <class F>
+CoefficientSet<F> run_coefficient_engine(const typename F::freq_t& fe, const CoreConfigT<F>& cfg,
+                                         EngineRun* run = 0) {
+  return run_coefficient_engine<F>(fe, no_correction<F>(), cfg, run);
 }
 
 }  // namespace atmd_hls

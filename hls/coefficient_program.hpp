@@ -76,7 +76,13 @@ const ConstDef kConstants[kConstCount] = {{0, 1},  {1, 1},  {2, 1}, {3, 1},  {4,
                                           {1, 2},  {1, 3},  {1, 6}, {1, 24}, {1, 120}, {1, 720},
                                           {2, 15}, {1, 50}, {0, 0}, {24, 1}};
 
-// Inputs: the frequency and the configuration's slow-format fields.
+// Inputs: the frequency, the configuration's slow-format fields
+// (kTheta0..kSigma, in the RTL's input banks) and the tuner's learned
+// correction at fe (kCorrStiff, kCorrBeta: hls/tuner.hpp's table interpolated
+// at fe and slewed by the core, atmd_core.hpp). The correction is Q20.44 like
+// every operand: the stiffness added to the design stiffness in gamma_n
+// units ([N/m] Cx), the beta added to eq. 9 in beta_n units ([Ns/m] w0 Cx).
+// Zero leaves every bit of the design set as without it.
 enum Input {
   kFe = 16,
   kTheta0,
@@ -103,8 +109,12 @@ enum Input {
   kK1,
   kC2,
   kSigma,
+  kCorrStiff,  // tuner correction: stiffness [gamma_n units]
+  kCorrBeta,   // tuner correction: beta [beta_n units]
   kInputEnd
 };
+// The configuration inputs are kFe + 1 .. kCfgInputEnd - 1 (the RTL's banks).
+const int kCfgInputEnd = kCorrStiff;
 
 // Scratch registers; the first ones hold the results.
 enum Reg {
@@ -171,6 +181,7 @@ enum Reg {
   kH3,
   kHurwitz,  // 0 or 1
   kStiff,
+  kGc2,  // the guard's c2: c2_n, less a negative learned beta
   // complex pairs (re, im)
   kZre,
   kZim,
@@ -190,8 +201,9 @@ enum Reg {
 };
 
 const int kRegisters = 128;
+static_assert(int(kInputEnd) <= int(kOutK) && int(kRegEnd) <= kRegisters, "operand space");
 const int kProgramMax = 512;
-const int kLabelsMax = 32;
+const int kLabelsMax = 64;
 
 struct Instr {
   uint8_t op, mode, neg, dst, a, b;
@@ -312,7 +324,7 @@ constexpr void emit_denominator(Asm& s, int beta) {
   const int fin = s.label(), abs_ = s.label();
   s.load(kM2);
   s.store_add(kMa, kOutAlpha);
-  s.load(kC2);
+  s.load(kGc2);
   s.store_add(kCb, beta);
   s.load(kK2);
   s.store_add(kKg, kOutGamma);
@@ -337,7 +349,7 @@ constexpr void emit_denominator(Asm& s, int beta) {
   s.store_add(kA2g, kM2, kK2);
   s.load(kM1, kCb);
   s.add(kC1, kMa);
-  s.store_add(kA3g, kM2, kC2);
+  s.store_add(kA3g, kM2, kGc2);
   s.mul(kA4g, kM1, kMa);
   s.bind(fin);
 }
@@ -454,11 +466,14 @@ constexpr Program build_program() {
     s.mul(kT0, kT0, kFaInv2);
     s.load(kT0);
     s.store_sub(kT0, kOne);
-    s.mul(kOutGamma, kK2, kT0);
+    s.load(kK2, kT0);
+    s.store_add(kOutGamma, kCorrStiff);  // + the learned stiffness
     s.jump(done);
     s.bind(accel);
     s.recip(kT0, kW2);
-    s.load(kK2, kT0);
+    s.load(kK2);
+    s.store_sub(kT2, kCorrStiff);  // (k2 - learned stiffness) / w^2
+    s.load(kT2, kT0);
     s.store_sub(kOutAlpha, kM2);
     s.bind(done);
   }
@@ -470,6 +485,7 @@ constexpr Program build_program() {
   s.load(kT0, kT1);
   s.store_add(kT0, kBeta1);
   s.load(kT0, kT1);
+  s.add(kCorrBeta);  // + the learned beta, in the same rounding
   s.store_add(kOutBetaReq, kBeta0);
   // --- stability guard (stability_guard.hpp) ---
   {
@@ -477,17 +493,25 @@ constexpr Program build_program() {
               next = s.label();
     s.mov(kOutBetaMin, kZero);
     s.mov(kOutFeasible, kZero);
+    // A negative learned beta counts as absorber damping in the guard
+    // (golden_model/controller/scheduler.cpp): c2 - beta for every c2 below.
+    const int model_c2 = s.label();
+    s.mov(kGc2, kC2);
+    s.branch_le(kZero, kCorrBeta, model_c2);
+    s.load(kC2);
+    s.store_sub(kGc2, kCorrBeta);
+    s.bind(model_c2);
     // (-sigma)^k, each step rounded and then negated (saturating)
     s.neg(kPw1, kSigma);
     s.mul_neg(kPw2, kPw1, kSigma);
     s.mul_neg(kPw3, kPw2, kSigma);
     s.mul_neg(kPw4, kPw3, kSigma);
     s.load(kC1);
-    s.store_add(kT0, kC2);
+    s.store_add(kT0, kGc2);
     s.mul(kSpan, kFour, kT0);
-    s.load(kC2);
+    s.load(kGc2);
     s.store_add(kHi, kSpan);
-    s.neg(kT0, kC2);
+    s.neg(kT0, kGc2);
     s.load(kT0);
     s.store_sub(kLo, kSpan);
     emit_denominator(s, kHi);

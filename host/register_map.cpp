@@ -292,6 +292,12 @@ const EngineInputField kEngineInputs[] = {{engine::kTheta0, "theta0"},
                                           {engine::kK1, "k1_n"},
                                           {engine::kC2, "c2_n"},
                                           {engine::kSigma, "sigma_n"}};
+// The RTL tells the port operands (fe, the tuner's correction) apart by
+// their low four bits (atmd_coefficient_engine's operand mux).
+static_assert((engine::kCorrStiff & 15) != (engine::kFe & 15) &&
+                  (engine::kCorrBeta & 15) != (engine::kFe & 15) &&
+                  (engine::kCorrStiff & 15) != (engine::kCorrBeta & 15),
+              "engine port operands: distinct low bits");
 const char* kCfgBitFields[] = {"position_feedback", "relative", "vcm", "chain_compensation"};
 
 // The fields the RTL keeps in flops, in the configuration vector in force:
@@ -379,6 +385,10 @@ std::string rtl_package_sv() {
     << "  // Operand space: constants, then inputs, then scratch\n"
     << "  localparam int EngineFirstInput = " << engine::kFe << ";\n"
     << "  localparam int EngineFirstScratch = " << engine::kOutK << ";\n"
+    << "  // The tuner's correction inputs (ports, not banks); their low four bits\n"
+    << "  // tell them from the frequency's in the port source's mux\n"
+    << "  localparam int EngineCorrStiff = " << engine::kCorrStiff << ";\n"
+    << "  localparam int EngineCorrBeta = " << engine::kCorrBeta << ";\n"
     << "  localparam int EngineScratch = " << engine::kRegisters - engine::kOutK << ";\n";
   const struct {
     const char* name;
@@ -681,9 +691,11 @@ std::string coefficient_rom_sv() {
       << hex(static_cast<std::uint64_t>(atmd_raw(engine_constant<S>(k))), 16) << ";\n";
   o << "    default: engine_constant = 64'h0;\n  endcase\nendfunction\n\n";
   o << "// Inputs " << engine::kFe << ".." << engine::kInputEnd - 1 << ": the frequency ("
-    << engine::kFe << ", Q8.32 widened exactly) and the\n"
-    << "// configuration fields, in the engine's input banks at slot = index - " << engine::kFe + 1
-    << ".\n"
+    << engine::kFe << ", Q8.32 widened exactly), the\n"
+    << "// configuration fields (" << engine::kFe + 1 << ".." << engine::kCfgInputEnd - 1
+    << "), in the engine's input banks at slot = index - " << engine::kFe + 1 << ",\n"
+    << "// and the tuner's correction (" << engine::kCorrStiff << ", " << engine::kCorrBeta
+    << ": ports, Q20.44).\n"
     << "// engine_word_slot(w): where configuration word w goes, {in a bank, high\n"
     << "// half, slot[4:0]}; 0 for words the engine does not read.\n"
     << "function automatic logic [6:0] engine_word_slot(input logic [6:0] w);\n  case (w)\n";
@@ -701,7 +713,7 @@ std::string coefficient_rom_sv() {
         << slot << "};  // " << e.field << (half ? " high" : " low") << "\n";
     ++slot;
   }
-  if (slot != engine::kInputEnd - engine::kFe - 1)
+  if (slot != engine::kCfgInputEnd - engine::kFe - 1)
     throw std::logic_error("engine inputs: a configuration input without its field");
   o << "    default: engine_word_slot = 7'd0;\n  endcase\nendfunction\n\n";
   o << "function automatic logic engine_cfg_bit(input logic [1:0] k,\n"

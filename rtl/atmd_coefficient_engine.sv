@@ -29,6 +29,10 @@
 //   1/A (atmd_wide_unit's reciprocal over RecipClocks clocks, the engine
 //   stalled; 64 b Q20.44), quantize A * B to Q2.38 or Q1.47,
 //   compare A, B (two 32-bit compares) or a configuration bit -> pc
+//   The tuner's correction (corr_stiff_i, corr_beta_i: operands
+//   EngineCorrStiff, EngineCorrBeta, Q20.44 in gamma_n and beta_n units;
+//   zero gives the design set) is taken with fe_i at a start and read
+//   through the frequency's source, told apart by the operand's low bits.
 // start_i (re)starts a run with fe_i; the results hold until the next start
 // (the output formats converted a clock after their words are written).
 // Every instruction takes the clocks it took before (cycles_o is the HLS
@@ -42,6 +46,8 @@ module atmd_coefficient_engine (
   input  logic                      rst_ni,
   input  logic                      start_i,
   input  logic signed [39:0]        fe_i,       // Q8.32 Hz
+  input  logic signed [63:0]        corr_stiff_i,  // tuner correction, Q20.44 [gamma_n units]
+  input  logic signed [63:0]        corr_beta_i,   // tuner correction, Q20.44 [beta_n units]
   input  logic [`ATMD_CFG_BITS-1:0] cfg_i,      // configuration in force (its bits and theta0)
   input  logic                      cfg_we_i,   // a configuration word for the staged bank
   input  logic [6:0]                cfg_word_i,
@@ -108,6 +114,7 @@ module atmd_coefficient_engine (
   logic [15:0]          cycle_q, cycles_q;
   logic signed [71:0]   acc_q;
   logic signed [39:0]   fe_q;
+  logic signed [63:0]   corr_stiff_q, corr_beta_q;
   logic                 bad_q;
   logic                 wait_q;  // a product or reciprocal in flight: started, not done
 
@@ -139,16 +146,22 @@ module atmd_coefficient_engine (
   function automatic logic [2:0] src_decode(input logic [6:0] k);
     src_decode[2] = k == atmd_pkg::EngineConstOne;
     if (k < FirstInput) src_decode[1:0] = SrcConst;
-    else if (k == FirstInput) src_decode[1:0] = SrcFe;
+    else if (k == FirstInput || k == 7'(atmd_pkg::EngineCorrStiff) ||
+             k == 7'(atmd_pkg::EngineCorrBeta))
+      src_decode[1:0] = SrcFe;  // the ports: fe and the tuner's correction
     else if (k < FirstScratch) src_decode[1:0] = SrcCfg;
     else src_decode[1:0] = SrcScratch;
   endfunction
   function automatic logic signed [63:0] operand(input logic [1:0] src, input logic [3:0] k,
                                                  input logic [63:0] scratch,
-                                                 input logic [63:0] cfg, input logic [39:0] fe);
+                                                 input logic [63:0] cfg, input logic [39:0] fe,
+                                                 input logic [63:0] cs, input logic [63:0] cb);
     case (src)
       SrcConst: operand = engine_constant(k);
-      SrcFe: operand = {{12{fe[39]}}, fe, 12'd0};  // Q8.32 -> Q20.44, exact
+      SrcFe:
+        if (k == 4'(atmd_pkg::EngineCorrStiff)) operand = cs;
+        else if (k == 4'(atmd_pkg::EngineCorrBeta)) operand = cb;
+        else operand = {{12{fe[39]}}, fe, 12'd0};  // Q8.32 -> Q20.44, exact
       SrcCfg: operand = cfg;
       default: operand = scratch;
     endcase
@@ -289,11 +302,16 @@ module atmd_coefficient_engine (
 
   logic signed [63:0] a, b;
   logic               a_min, b_min;  // a == Min64, b == Min64: from each source, beside the mux
-  assign a = operand(src_a_q[1:0], ia[3:0], fwd_a_q ? fwd_q : scr_a, {a_hi, a_lo}, fe_q);
-  assign b = operand(src_b_q[1:0], ib[3:0], fwd_b_q ? fwd_q : scr_b, {b_hi, b_lo}, fe_q);
+  assign a = operand(src_a_q[1:0], ia[3:0], fwd_a_q ? fwd_q : scr_a, {a_hi, a_lo}, fe_q,
+                     corr_stiff_q, corr_beta_q);
+  assign b = operand(src_b_q[1:0], ib[3:0], fwd_b_q ? fwd_q : scr_b, {b_hi, b_lo}, fe_q,
+                     corr_stiff_q, corr_beta_q);
   // The constants that are Min64 (none in the generated table; a mask
   // fixed at elaboration, not a compare on the table's output). The
-  // frequency never is: its bits 63 and 62 are both its sign.
+  // frequency never is: its bits 63 and 62 are both its sign. Nor is the
+  // tuner's correction taken as Min64: the program never negates it
+  // (tests/hls_coefficient_engine_test.cpp) and the tuner bounds it far
+  // below (hls/tuner.hpp: tuner_max_rel k2).
   localparam logic [15:0] ConstMin = {
       engine_constant(4'd15) == Min64, engine_constant(4'd14) == Min64,
       engine_constant(4'd13) == Min64, engine_constant(4'd12) == Min64,
@@ -495,6 +513,8 @@ module atmd_coefficient_engine (
       cycles_q <= '0;
       acc_q <= '0;
       fe_q <= '0;
+      corr_stiff_q <= '0;
+      corr_beta_q <= '0;
       bad_q <= 1'b0;
       wait_q <= 1'b0;
     end else if (start_i) begin
@@ -504,6 +524,8 @@ module atmd_coefficient_engine (
       cycle_q <= '0;
       acc_q <= '0;
       fe_q <= fe_i;
+      corr_stiff_q <= corr_stiff_i;
+      corr_beta_q <= corr_beta_i;
       bad_q <= 1'b0;
     end else if (hold_i) begin
       // lent to the meter: everything stands still

@@ -14,6 +14,8 @@ module atmd_coefficient_engine_bench (
   input  logic                      rst_ni,
   input  logic                      start_i,
   input  logic signed [39:0]        fe_i,
+  input  logic signed [63:0]        corr_stiff_i,
+  input  logic signed [63:0]        corr_beta_i,
   input  logic [`ATMD_CFG_BITS-1:0] cfg_i,
   input  logic                      cfg_we_i,
   input  logic [6:0]                cfg_word_i,
@@ -58,7 +60,8 @@ module atmd_coefficient_engine_bench (
   assign held_o = grant;
 
   atmd_coefficient_engine u_engine (
-    .clk_i, .rst_ni, .start_i, .fe_i, .cfg_i, .cfg_we_i, .cfg_word_i, .cfg_wdata_i, .cfg_swap_i,
+    .clk_i, .rst_ni, .start_i, .fe_i, .corr_stiff_i, .corr_beta_i, .cfg_i, .cfg_we_i,
+    .cfg_word_i, .cfg_wdata_i, .cfg_swap_i,
     .hold_i(grant), .op_wait_o(op_wait), .unit_start_o(e_start), .unit_recip_o(e_recip),
     .unit_a_o(e_a), .unit_b_o(e_b), .unit_bias_o(e_bias), .unit_f_o(e_f), .unit_done_i(done),
     .unit_p_i(p), .unit_y_i(y), .unit_bad_i(bad), .busy_o, .cycles_o, .fe_o, .b0_o, .a1_o,

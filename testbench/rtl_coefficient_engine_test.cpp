@@ -55,6 +55,8 @@ class EngineBench {
     m_->cfg_we_i = 0;
     for (size_t k = 0; k < w.size(); ++k) m_->cfg_i[k] = w[k];
     m_->fe_i = bits(fe) & ((std::uint64_t(1) << 40) - 1);
+    m_->corr_stiff_i = static_cast<std::uint64_t>(atmd_raw(corr.stiffness));
+    m_->corr_beta_i = static_cast<std::uint64_t>(atmd_raw(corr.beta));
   }
   // A start; with swap the staged bank goes in force.
   void start(bool swap) {
@@ -97,6 +99,7 @@ class EngineBench {
     return n;
   }
   long held_clocks = 0;
+  GainCorrectionT<F> corr = no_correction<F>();  // the tuner's correction ports
   Vatmd_coefficient_engine& m() { return *m_; }
 
  private:
@@ -108,7 +111,7 @@ long g_mismatches = 0;
 void expect_same(EngineBench& b, const F::freq_t& fe, const CoreConfig& cfg, int clocks,
                  const char* what) {
   EngineRun run{};
-  const CoefficientSet<F> e = run_coefficient_engine<F>(fe, cfg, &run);
+  const CoefficientSet<F> e = run_coefficient_engine<F>(fe, b.corr, cfg, &run);
   Vatmd_coefficient_engine& m = b.m();
   const long before =
       ::testing::UnitTest::GetInstance()->current_test_info()->result()->total_part_count();
@@ -179,6 +182,28 @@ TEST(RtlCoefficientEngine, SameBitsOnPerturbedConfigurations) {
   }
   EXPECT_GT(flagged, 10);
   std::printf("engine RTL vs HLS: %d perturbed runs (%d flagged), %ld mismatching\n", runs, flagged,
+              g_mismatches);
+}
+
+// The tuner's correction on the engine's ports (atmd_core ties them to 0
+// until the RTL tuner): the HLS engine's bits and clocks for random
+// corrections of both signs of beta (the guard's learned c2).
+TEST(RtlCoefficientEngine, SameBitsWithTheTunersCorrection) {
+  EngineBench b;
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), freq(40.0, 60.0);
+  int runs = 0;
+  for (const auto& c : variants()) {
+    const CoreConfig cfg = pack_config<F>(c);
+    for (int it = 0; it < 40; ++it, ++runs) {
+      const F::freq_t fe(freq(rng));
+      b.corr.stiffness = F::slow_t(0.4 * cfg.k2_n.to_double() * u(rng));
+      b.corr.beta = F::slow_t(2.0 * cfg.c2_n.to_double() * u(rng));
+      expect_same(b, fe, cfg, b.run(fe, cfg), "corrected");
+    }
+  }
+  b.corr = no_correction<F>();
+  std::printf("engine RTL vs HLS: %d runs with a correction, %ld mismatching\n", runs,
               g_mismatches);
 }
 

@@ -117,5 +117,61 @@ TEST(CoefficientEngine, SameBitsOnPerturbedConfigurations) {
               infeasible, bad, g_max_cycles);
 }
 
+// The tuner's correction as the engine's inputs: the same bits as the
+// structured schedule_gains for random corrections (both signs of the learned
+// beta: the guard's learned c2), over the variants and frequency; a zero
+// correction is the design set itself.
+TEST(CoefficientEngine, SameBitsWithTheTunersCorrection) {
+  std::mt19937_64 rng(20261217);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), freq(40.0, 60.0);
+  int runs = 0, learned_c2 = 0, differ = 0;
+  for (const auto& c : variants()) {
+    const CoreConfigT<F> cfg = pack_config<F>(c);
+    const double k2 = cfg.k2_n.to_double(), b_scale = cfg.c2_n.to_double();
+    for (int it = 0; it < 300; ++it, ++runs) {
+      const F::freq_t fe = F::freq_t(freq(rng));
+      GainCorrectionT<F> corr;
+      corr.stiffness = S(0.4 * k2 * u(rng));  // the default tuner_max_rel bound
+      corr.beta = S(2.0 * b_scale * u(rng));
+      if (it % 10 == 0) corr.beta = 0;
+      learned_c2 += corr.beta < 0;
+      EngineRun run{};
+      const CoefficientSet<F> e = run_coefficient_engine<F>(fe, corr, cfg, &run);
+      const CoefficientSet<F> r = compute_coefficients_structured<F>(fe, corr, cfg);
+      EXPECT_TRUE(run.halted);
+      EXPECT_FALSE(run.read_unwritten);
+      EXPECT_LE(run.cycles, kEngineMaxCycles);
+      g_max_cycles = std::max(g_max_cycles, run.cycles);
+      expect_same(e, r, "corrected");
+      const CoefficientSet<F> d = run_coefficient_engine<F>(fe, cfg);
+      differ += atmd_raw(d.gains.g_p) != atmd_raw(e.gains.g_p);
+      // Zero correction: the design set, bit for bit.
+      expect_same(run_coefficient_engine<F>(fe, no_correction<F>(), cfg), d, "zero correction");
+    }
+  }
+  EXPECT_GT(learned_c2, runs / 3);
+  EXPECT_GT(differ, runs / 2);  // the correction reaches the gains
+  std::printf("corrected: %d runs, %d with a learned c2; at most %d clocks\n", runs, learned_c2,
+              g_max_cycles);
+}
+
+// The RTL takes the correction ports as never Min64 (no negation check on
+// them): the program only adds and subtracts them, never negates them.
+TEST(CoefficientEngine, CorrectionInputsAreNeverNegated) {
+  int reads = 0;
+  for (int k = 0; k < engine::kProgram.size; ++k) {
+    const engine::Instr& in = engine::kProgram.code[k];
+    const bool reads_corr = in.op != engine::kOpBranchCfg && in.op != engine::kOpJump &&
+                            in.op != engine::kOpHalt &&
+                            (in.a == engine::kCorrStiff || in.a == engine::kCorrBeta ||
+                             in.b == engine::kCorrStiff || in.b == engine::kCorrBeta);
+    if (!reads_corr) continue;
+    ++reads;
+    EXPECT_FALSE(in.op == engine::kOpMul && in.neg) << "instruction " << k;
+    EXPECT_NE(static_cast<int>(in.op), static_cast<int>(engine::kOpRecipSigned)) << k;
+  }
+  EXPECT_GE(reads, 4);
+}
+
 }  // namespace
 }  // namespace atmd_hls

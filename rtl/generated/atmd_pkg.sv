@@ -359,6 +359,10 @@ package atmd_pkg;
   // Operand space: constants, then inputs, then scratch
   localparam int EngineFirstInput = 16;
   localparam int EngineFirstScratch = 48;
+  // The tuner's correction inputs (ports, not banks); their low four bits
+  // tell them from the frequency's in the port source's mux
+  localparam int EngineCorrStiff = 41;
+  localparam int EngineCorrBeta = 42;
   localparam int EngineScratch = 80;
   localparam logic [3:0] EngineOpMul = 4'd0;
   localparam logic [3:0] EngineOpRecip = 4'd1;
