@@ -15,6 +15,11 @@
 //            budget). After a reset the safe set (zero gains, window off) is
 //            in force until the first computed set lands.
 //   feedback_law -> output_stage (limit, window ramp) -> dac (16 bit)
+//   self-tuner (tuner.hpp, cfg.tuner.enable): every sample, after the DAC
+//            code, with the low-pass outputs and the estimate in force; its
+//            learned correction at fe goes, slewed, into each new set (the
+//            engine's correction inputs), as the float controller does it
+//            (golden_model/controller/controller.cpp).
 #include <stdint.h>
 
 #include "coefficient_engine.hpp"
@@ -30,6 +35,7 @@
 #include "reference_prefilter.hpp"
 #include "scheduler.hpp"
 #include "sensor_monitor.hpp"
+#include "tuner.hpp"
 
 namespace atmd_hls {
 
@@ -60,6 +66,11 @@ struct CoreTraceT {
   typename F::force_t command;    // after limit and ramp: i_ref [DAC FS]
   typename F::ramp_t ramp;
   bool window_on;
+  // Self-tuner: it may measure this period (the float's engagement rules,
+  // before the settled test), it changed its table this period, and the
+  // correction in the newest set (gamma_n and beta_n units).
+  bool tuner_engaged, tuner_updated;
+  GainCorrectionT<F> correction;
 };
 
 // The sample port: what the DAC gets every period.
@@ -94,6 +105,10 @@ struct CoreStateT {
   CoefficientSet<F> active, pending;
   int countdown;
   bool config_rejected;
+  // Self-tuner: its table survives core_reset() (a RESTART), as the float's.
+  TunerT<F> tuner;
+  GainCorrectionT<F> applied;  // the correction in the newest set
+  uint32_t slew_periods;       // periods since that set was computed (saturating)
 };
 
 typedef CoreStateT<DefaultFormats> CoreState;
@@ -127,9 +142,87 @@ CoefficientSet<F> compute_coefficients_structured(const typename F::freq_t& fe,
 }
 
 template <class F>
-CoefficientSet<F> compute_coefficients(const typename F::freq_t& fe, const CoreConfigT<F>& cfg) {
+CoefficientSet<F> compute_coefficients(const typename F::freq_t& fe,
+                                       const GainCorrectionT<F>& corr,
+                                       const CoreConfigT<F>& cfg) {
 #pragma HLS INLINE
-  return run_coefficient_engine<F>(fe, cfg);
+  return run_coefficient_engine<F>(fe, corr, cfg);
+}
+
+// The tuner configuration's own checks (beyond hls/tuner.hpp's clamps): a
+// write that fails them is rejected with the rest of the configuration.
+template <class F>
+bool tuner_config_valid(const TunerConfigT<F>& t) {
+  if (!t.enable) return true;
+  return t.bins >= 2 && t.bins <= kTunerMaxBins && t.periods >= 2 &&
+         t.max_periods >= t.periods && t.max_periods <= kTunerMaxPeriods &&
+         t.settle_periods <= 1000 && t.step > 0 && t.step <= 1 && t.slew_step > 0 &&
+         t.max_step > 0 && t.max_s > 0 && t.max_b > 0 && t.k2_n > 0 && t.m2_n > 0;
+}
+
+// The correction distance of the float's correction_distance(),
+// |Ds + j w_n Dbeta_n| in gamma_n units (w_n = fe / 50 Hz: the beta_n units
+// carry w0 already), and the slew budget over `periods` periods.
+template <class F>
+typename F::slow_t correction_distance(const GainCorrectionT<F>& a, const GainCorrectionT<F>& b,
+                                       const typename F::freq_t& fe, bool* sat) {
+#pragma HLS INLINE
+  typedef typename F::slow_t S;
+  cplx<S> d;
+  d.re = b.stiffness - a.stiffness;
+  d.im = S(S(fe) * ratio<S>(1, 50)) * S(b.beta - a.beta);
+  return tuner_detail::cmag(d, sat);
+}
+template <class F>
+typename F::slow_t slew_budget(const CoreConfigT<F>& cfg, uint32_t periods) {
+#pragma HLS INLINE
+  typedef typename F::slow_t S;
+  const uint32_t n = periods < uint32_t(kCoefficientLatency + 1) ? periods
+                                                                  : uint32_t(kCoefficientLatency + 1);
+  return cfg.tuner.slew_step * S(n);
+}
+
+// The correction for a new set (the float's slewed_correction): toward what
+// the tuner has learned at fe, by at most the slew budget since the last
+// set; the periods count restarts. Fixed point (slow_t, Q20.44): one
+// magnitude (the tuner's cmag: normalize, square root), one reciprocal and
+// three products, once per set request (in the RTL, the next step: on the
+// engine's multiplier and reciprocal before its program runs, ~130 clocks
+// with the bit-serial root). A saturated magnitude or bad reciprocal keeps
+// the applied correction (no step) and flags the set's math_error.
+template <class F>
+GainCorrectionT<F> slewed_correction(const typename F::freq_t& fe, CoreStateT<F>& st, bool* bad) {
+#pragma HLS INLINE
+  typedef typename F::slow_t S;
+  const TunerBinT<F> t = st.tuner.correction_at(fe);
+  GainCorrectionT<F> target;
+  target.stiffness = t.stiffness;
+  target.beta = t.beta;
+  bool sat = false;
+  const S dist = correction_distance(st.applied, target, fe, &sat);
+  const S budget = slew_budget(st.cfg, st.slew_periods);
+  if (sat) {
+    *bad = true;
+  } else if (dist <= budget) {
+    st.applied = target;
+  } else {
+    const S k = budget * reciprocal(dist, bad);  // in (0, 1)
+    st.applied.stiffness = st.applied.stiffness + S(S(target.stiffness - st.applied.stiffness) * k);
+    st.applied.beta = st.applied.beta + S(S(target.beta - st.applied.beta) * k);
+  }
+  st.slew_periods = 0;
+  return st.applied;
+}
+
+// A new set for fe with the slewed correction.
+template <class F>
+void request_coefficients(const typename F::freq_t& fe, CoreStateT<F>& st) {
+#pragma HLS INLINE
+  bool bad = false;
+  const GainCorrectionT<F> corr = slewed_correction(fe, st, &bad);
+  st.pending = compute_coefficients(fe, corr, st.cfg);
+  st.pending.math_error = st.pending.math_error || bad;
+  st.countdown = kCoefficientLatency;
 }
 
 template <class F>
@@ -146,9 +239,38 @@ void core_reset(const CoreConfigT<F>& cfg, CoreStateT<F>& st) {
   st.window_on = false;
   st.ramp = 0;
   st.active = safe_coefficients<F>(cfg.fa_hz);
-  st.pending = compute_coefficients(cfg.fa_hz, cfg);
+  // The table is kept (if its bins still fit); the measurement restarts.
+  st.tuner.configure(cfg.tuner);
+  // The output is off until the first set lands: the learned correction
+  // applies at once.
+  const TunerBinT<F> t = st.tuner.correction_at(cfg.fa_hz);
+  st.applied.stiffness = t.stiffness;
+  st.applied.beta = t.beta;
+  st.slew_periods = 0;
+  st.pending = compute_coefficients(cfg.fa_hz, st.applied, cfg);
   st.countdown = kCoefficientLatency;
   st.config_rejected = false;
+}
+
+// Host API of the tuner (AXI access is the RTL step's): freeze, reset to
+// design, save and load of the table (n entries: false, nothing done, unless
+// n is the table's bin count). Each acts at once; the next set request (a
+// new estimate, the tuner's own slew) carries the result.
+template <class F>
+void core_tuner_freeze(CoreStateT<F>& st, bool frozen) {
+  st.tuner.set_frozen(frozen);
+}
+template <class F>
+void core_tuner_reset_to_design(CoreStateT<F>& st) {
+  st.tuner.reset_to_design();
+}
+template <class F>
+bool core_tuner_save(const CoreStateT<F>& st, TunerBinT<F>* out, int n) {
+  return st.tuner.save_table(out, n);
+}
+template <class F>
+bool core_tuner_load(CoreStateT<F>& st, const TunerBinT<F>* in, int n) {
+  return st.tuner.load_table(in, n);
 }
 
 template <class F>
@@ -185,10 +307,7 @@ CHANNELS:
   // takes a period for a crossing's arithmetic), then this sample's step.
   const PeriodEstimateT<F> est = period_meter_estimate(st.meter);
   period_meter(reference_prefilter<F>(r, cfg.ref_prefilter_shift, st.prefilter), cfg, st.meter);
-  if (est.updated) {
-    st.pending = compute_coefficients(est.fe, cfg);
-    st.countdown = kCoefficientLatency;
-  }
+  if (est.updated) request_coefficients(est.fe, st);
   tr.fe = est.fe;
   tr.period = est.period;
   tr.fe_valid = est.valid;
@@ -214,14 +333,49 @@ CHANNELS:
   status.ref_lost = est.ref_lost;
   status.fe_valid = est.valid;
   status.math_error = c.math_error || est.math_error;
+
+  // The self-tuner learns only from the steady response of a set in force at
+  // full output (the float controller's rules): never while the window
+  // fades or the reference or a sensor is missing, and only once the set in
+  // force carries what it has learned at fe (to within one slew step).
+  tr.tuner_engaged = on && st.ramp >= 1 && est.valid && !est.ref_lost && !sensor.fault &&
+                     c.gains.feasible;
+  tr.tuner_updated = false;
+  if (st.slew_periods < 0xffffffffu) ++st.slew_periods;
+  if (cfg.tuner.enable) {
+    const TunerBinT<F> t = st.tuner.correction_at(est.fe);
+    GainCorrectionT<F> target;
+    target.stiffness = t.stiffness;
+    target.beta = t.beta;
+    bool sat = false;
+    const bool settled =
+        correction_distance(st.applied, target, est.fe, &sat) <=
+            slew_budget(cfg, kCoefficientLatency + 1) &&
+        !sat;
+    TunerSampleT<F> ts;
+    ts.table_a = tr.table.a;
+    ts.absorber_a = tr.absorber.a;
+    ts.fe = est.fe;
+    ts.engaged = tr.tuner_engaged && settled;
+    ts.limited = o.limited;
+    ts.beta_clamped = c.gains.clamped;
+    tr.tuner_updated = st.tuner.step(ts);
+    // Slew towards the learned value one set at a time.
+    if (st.countdown == 0 && est.valid &&
+        (target.stiffness != st.applied.stiffness || target.beta != st.applied.beta ||
+         tr.tuner_updated))
+      request_coefficients(est.fe, st);
+  }
+  tr.correction = st.applied;
+
   // A configuration write is latched after this period's outputs: it acts
   // from the next period on, and never half-way through one.
   if (in.config_write) {
-    if (config_valid(cfg_in)) {
+    if (config_valid(cfg_in) && tuner_config_valid(cfg_in.tuner)) {
       st.cfg = cfg_in;
+      st.tuner.configure(st.cfg.tuner);  // the table kept if its bins still fit
       const typename F::freq_t fe = est.valid ? est.fe : st.active.fe;
-      st.pending = compute_coefficients(fe, st.cfg);
-      st.countdown = kCoefficientLatency;
+      request_coefficients(fe, st);
       st.config_rejected = false;
     } else {
       st.config_rejected = true;

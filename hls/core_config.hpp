@@ -10,6 +10,7 @@
 #include <stdint.h>
 
 #include "atmd_formats.hpp"
+#include "tuner.hpp"
 
 namespace atmd_hls {
 
@@ -61,6 +62,11 @@ struct CoreConfigT {
   // Sensor monitor [periods]
   uint16_t sensor_stuck_periods;  // a code unchanged this long: stuck, >= 16
   uint16_t sensor_hold_periods;   // fault held after the last faulty period, >= 1
+  // The self-tuner (hls/tuner.hpp; its formats and units there, computed by
+  // host/tuner_config.hpp). Not in the register map yet: the RTL core has no
+  // tuner, and host/register_map.cpp's config_words() refuses tuner.enable.
+  // Disabled (all zero), the core computes exactly the design sets.
+  TunerConfigT<F> tuner;
 };
 
 typedef CoreConfigT<DefaultFormats> CoreConfig;

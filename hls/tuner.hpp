@@ -2,7 +2,9 @@
 #pragma once
 // The self-tuner in fixed point (C++14, synthesizable style): the algorithm
 // of golden_model/controller/tuner.hpp (read its header for the why), step
-// for step, in the core's units and formats. Not wired into the core yet.
+// for step, in the core's units and formats. The HLS core runs it every
+// sample (atmd_core.hpp: engagement, freeze, table load and save, and the
+// slewed correction into each new set); the RTL has no tuner yet.
 //
 // Hardware mapping. Three rates, three places:
 //  * Per sample, on the fast path's multiply-accumulate unit
@@ -148,6 +150,11 @@ struct TunerConfigT {
   slow_t reflex_beta;             // tuner_reflex_beta_rel guard_c2 w0 Cx
   TunerFormats::growth_t growth;  // tuner_growth
   slow_t k2_n, m2_n, c2_n;        // as core_config.hpp (c2_n: the guard's c2)
+  // The core's slew of the correction in force (atmd_core.hpp, as the float
+  // controller's slew_budget): tuner_slew_rel_per_s k2 Ts Cx, the distance
+  // |Ds + j w_n Dbeta_n| the correction may move per control period
+  // [gamma_n units], Q20.44 (7.2e-5 on the rig: 1.3e9 LSB).
+  slow_t slew_step;
 };
 typedef TunerConfigT<DefaultFormats> TunerConfig;
 
@@ -354,6 +361,8 @@ class TunerT {
   typedef TunerFormats::sq_t sq_t;
   typedef TunerFormats::power_t power_t;
 
+  // Disabled, two empty bins: a core state before its first configure().
+  TunerT() : TunerT(disabled_config()) {}
   explicit TunerT(const TunerConfigT<F>& cfg) : cfg_(cfg), bins_(bins_of(cfg)) {
     clear_bins();
     frozen_ = false;
@@ -545,6 +554,12 @@ class TunerT {
 #endif
   static void count(uint32_t* c) {  // event counters saturate (status registers)
     if (*c != 0xffffffffu) ++*c;
+  }
+  static TunerConfigT<F> disabled_config() {
+    TunerConfigT<F> c = TunerConfigT<F>();
+    c.enable = false;
+    c.bins = 2;
+    return c;
   }
   static int bins_of(const TunerConfigT<F>& c) {
     return c.bins < 2 ? 2 : (c.bins > kTunerMaxBins ? kTunerMaxBins : c.bins);

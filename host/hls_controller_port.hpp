@@ -55,6 +55,8 @@ class HlsControllerPortT final : public atmd::ControllerPort {
     t.sensor.stuck = status_.sensor_stuck;
     t.sensor.fault = status_.sensor_fault;
     t.force_cmd = trace_.force_cmd.to_double();
+    t.tuner_engaged = trace_.tuner_engaged;
+    t.tuner_updated = trace_.tuner_updated;
     return o;
   }
   // One raw core call (benchmarks, vectors).
@@ -63,6 +65,9 @@ class HlsControllerPortT final : public atmd::ControllerPort {
   [[nodiscard]] const CoreStatus& status() const { return status_; }
   [[nodiscard]] const CoreTraceT<F>& trace() const { return trace_; }
   [[nodiscard]] const CoreStateT<F>& state() const { return *state_; }
+  // The core state for the host API's calls on it (the tuner's freeze,
+  // reset to design, table load and save: atmd_core.hpp's core_tuner_*).
+  [[nodiscard]] CoreStateT<F>& state() { return *state_; }
 
  private:
   std::unique_ptr<CoreStateT<F> > state_;

@@ -18,6 +18,11 @@
 
 namespace atmd_hls {
 
+// host/tuner_config.hpp (included at the end of this file): the tuner's
+// configuration from the float one and the core's packing of it.
+template <class F>
+TunerConfigT<F> pack_tuner_config(const atmd::ControllerConfig& c, const CoreConfigT<F>& core);
+
 // Throws atmd::InputError if a value cannot be represented (e.g. a timeout
 // beyond the period format). Templated on the formats for the word-length study.
 template <class F>
@@ -25,11 +30,6 @@ CoreConfigT<F> pack_config(const atmd::ControllerConfig& c, bool enable = true) 
   c.validate();
   if (c.accel_adc_bits != 24 || c.ref_adc_bits != 24 || c.dac_bits != 16)
     throw atmd::InputError("controller: the HLS core is built for 24-bit ADCs and a 16-bit DAC");
-  // The self-tuner exists in the float model only so far: refusing it beats
-  // a fixed-point run that silently differs from its float reference.
-  if (c.tuner_enable)
-    throw atmd::InputError(
-        "controller.tuner_enable: the self-tuner is not in the fixed-point core yet (float only)");
   // The one conversion to the core's units, shared with the C driver.
   atmd_core_values v;
   atmd_units_error err{};
@@ -84,7 +84,18 @@ CoreConfigT<F> pack_config(const atmd::ControllerConfig& c, bool enable = true) 
   r.sensor_stuck_periods = static_cast<uint16_t>(v.sensor_stuck_periods);
   r.sensor_hold_periods = static_cast<uint16_t>(v.sensor_hold_periods);
   if (!config_valid(r)) throw atmd::InputError("controller: values out of the HLS core's ranges");
+  // The self-tuner (hls/tuner.hpp) runs in the HLS core; off, its fields stay
+  // zero and the core computes the design sets bit for bit. The RTL core has
+  // no tuner yet: config_words() (host/register_map.hpp) refuses it.
+  r.tuner = TunerConfigT<F>();
+  if (c.tuner_enable) {
+    r.tuner = pack_tuner_config<F>(c, r);
+    if (!tuner_config_valid(r.tuner))
+      throw atmd::InputError("controller: tuner values out of the HLS core's ranges");
+  }
   return r;
 }
 
 }  // namespace atmd_hls
+
+#include "host/tuner_config.hpp"

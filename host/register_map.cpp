@@ -184,6 +184,7 @@ int config_word_count() {
 }
 
 std::vector<std::uint32_t> config_words(const CoreConfig& c) {
+  if (c.tuner.enable) throw atmd::InputError(kRtlNoTuner);
   std::vector<std::uint32_t> w(static_cast<size_t>(config_word_count()), 0);
   for (const ConfigField& f : config_fields()) {
     const std::uint64_t v = f.get(c);

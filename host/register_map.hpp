@@ -76,7 +76,13 @@ const std::vector<ConfigField>& config_fields();
 int config_word_count();
 
 // The register words of a configuration (word k at kRegConfigBase + 4 k).
+// Throws atmd::InputError (kRtlNoTuner) for tuner.enable: the register map
+// and the RTL core have no tuner yet, and a configuration without it would
+// run differently from the HLS core's.
 std::vector<std::uint32_t> config_words(const CoreConfig& c);
+inline constexpr const char* kRtlNoTuner =
+    "tuner_enable: the RTL core has no tuner yet (only the HLS core runs it); "
+    "turn tuner_enable off for the register map, the RTL and its vectors";
 
 // The packed default rig configuration with the output off (ENABLE = 0):
 // the RTL's reset values. Software enables the output.

@@ -42,16 +42,14 @@ inline int tuner_bins_for(const atmd::ControllerConfig& c) {
 }
 
 // Throws atmd::InputError where the configuration exceeds the block's static
-// bounds (bins, lock-in length, period length) or the core's formats.
+// bounds (bins, lock-in length, period length) or the core's formats. `core`
+// is the core's own packing of c (pack_config.hpp calls this with it): the
+// values the tuner shares with the engine are the core's bits.
 template <class F>
-TunerConfigT<F> pack_tuner_config(const atmd::ControllerConfig& c) {
+TunerConfigT<F> pack_tuner_config(const atmd::ControllerConfig& c, const CoreConfigT<F>& core) {
   c.validate();
   typedef typename F::slow_t S;
   typedef typename F::freq_t Fq;
-  // The core's own values for what the tuner shares with the engine.
-  atmd::ControllerConfig core_cfg = c;
-  core_cfg.tuner_enable = false;
-  const CoreConfigT<F> core = pack_config<F>(core_cfg);
   const TunerUnits u = tuner_units(c);
   const int bins = tuner_bins_for(c);
   if (bins > kTunerMaxBins)
@@ -95,7 +93,18 @@ TunerConfigT<F> pack_tuner_config(const atmd::ControllerConfig& c) {
   t.k2_n = core.k2_n;
   t.m2_n = core.m2_n;
   t.c2_n = core.c2_n;
+  t.slew_step = S(c.tuner_slew_rel_per_s * c.k2 * c.Ts * u.stiffness);
+  if (c.tuner_enable && !(t.slew_step > 0))
+    throw atmd::InputError("controller.tuner_slew_rel_per_s: below the core's resolution");
   return t;
+}
+
+// The same from the float configuration alone (the tuner's own tests).
+template <class F>
+TunerConfigT<F> pack_tuner_config(const atmd::ControllerConfig& c) {
+  atmd::ControllerConfig core_cfg = c;
+  core_cfg.tuner_enable = false;
+  return pack_tuner_config<F>(c, pack_config<F>(core_cfg));
 }
 
 // The float tuner's inputs in the core's formats.

@@ -7,6 +7,7 @@
 
 #include "config/project_config.hpp"
 #include "host/pack_config.hpp"
+#include "host/register_map.hpp"
 #include "io/atomic_file.hpp"
 #include "io/errors.hpp"
 
@@ -165,6 +166,8 @@ VectorSet parse_vectors(const std::string& text, const std::string& src) {
     // replay would fail on it later without naming the line.
     try {
       pack_config<DefaultFormats>(s.configs.back());
+      // Vectors are the RTL's references: the RTL core has no tuner yet.
+      if (s.configs.back().tuner_enable) throw atmd::InputError(kRtlNoTuner);
     } catch (const atmd::InputError& e) {
       throw atmd::InputError(where + ": config " + std::to_string(s.configs.size() - 1) + ": " +
                              e.what());

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "host/hls_controller_port.hpp"
+#include "host/register_map.hpp"
 #include "io/errors.hpp"
 #include "sim/closed_loop.hpp"
 
@@ -363,6 +364,9 @@ VectorSet generate_vectors(const std::string& name, std::uint64_t seed, long per
   set.seed = seed;
   set.generator = kGenerator;
   set.configs = p.configs;
+  // Vectors are the RTL's references: the RTL core has no tuner yet.
+  for (const atmd::ControllerConfig& c : p.configs)
+    if (c.tuner_enable) throw atmd::InputError(std::string("vectors ") + name + ": " + kRtlNoTuner);
   set.rows.resize(static_cast<size_t>(n));
   HlsControllerPort hls(p.configs[0]);
   atmd::ClosedLoop loop(p.setup, std::make_unique<atmd::FloatControllerPort>(p.configs[0]));

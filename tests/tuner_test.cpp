@@ -15,6 +15,7 @@
 #include "analysis/sine_fit.hpp"
 #include "analysis/steady_state.hpp"
 #include "host/pack_config.hpp"
+#include "host/register_map.hpp"
 #include "io/errors.hpp"
 #include "sim/closed_loop.hpp"
 
@@ -333,15 +334,24 @@ TEST(Tuner, PerfectlyTunedCurrentMatchesTheConvergedLoop) {
   }
 }
 
-TEST(Tuner, FixedPointCoreRefusesItUntilItIsPorted) {
-  // The HLS core and the RTL have no tuner yet: a configuration asking for
-  // one must fail loudly, not run a fixed-point core that differs from its
-  // float reference.
+TEST(Tuner, HlsCoreAcceptsItAndTheRtlPathRefusesIt) {
+  // The HLS core runs the tuner (tests/hls_tuner_core_test.cpp); the RTL has
+  // none yet: its register words and vectors refuse a configuration asking
+  // for one, rather than run an RTL core that differs from the HLS core.
   ControllerConfig c;
   c.tuner_enable = true;
-  EXPECT_THROW(atmd_hls::pack_config<atmd_hls::DefaultFormats>(c), InputError);
+  const auto packed = atmd_hls::pack_config<atmd_hls::DefaultFormats>(c);
+  EXPECT_TRUE(packed.tuner.enable);
+  try {
+    atmd_hls::config_words(packed);
+    ADD_FAILURE() << "config_words accepted tuner_enable";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("the RTL core has no tuner yet"), std::string::npos);
+  }
   c.tuner_enable = false;
-  EXPECT_NO_THROW(atmd_hls::pack_config<atmd_hls::DefaultFormats>(c));
+  const auto off = atmd_hls::pack_config<atmd_hls::DefaultFormats>(c);
+  EXPECT_FALSE(off.tuner.enable);
+  EXPECT_NO_THROW(atmd_hls::config_words(off));
 }
 
 }  // namespace
