@@ -98,4 +98,5 @@ CoreConfigT<F> pack_config(const atmd::ControllerConfig& c, bool enable = true) 
 
 }  // namespace atmd_hls
 
+// pack_tuner_config's definition (that header includes this one first).
 #include "host/tuner_config.hpp"

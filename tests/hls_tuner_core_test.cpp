@@ -9,6 +9,7 @@
 // coefficient sets the design's.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -174,6 +175,55 @@ INSTANTIATE_TEST_SUITE_P(
       return std::string(i.param.m == Measurement::Relative ? "Relative" : "Absolute") + "K2Plus" +
              std::to_string(static_cast<int>(std::lround(i.param.k2_rel * 100)));
     });
+
+// Frequency steps with a learned table (the float's
+// Tuner.LearnedTableMakesFrequencyStepsQuick): k2 +3 %, 50 -> 47 -> 53 Hz
+// twice, 10 s each; the first pass learns each frequency (bins, the
+// interpolation, the slew across an fe step), the second starts from the
+// table. Per segment the HLS core's time to 40 dB within one block of the
+// float's and its last 2 s within 0.1 dB of the float's (measured: the same
+// blocks, 2.0-2.2 s first pass and 0.8-1.0 s second, 65.6-72.1 dB, within
+// 0.01 dB).
+TEST(HlsTunerCoreSteps, LearnedTableMakesFrequencyStepsQuickAsInTheFloat) {
+  const double seq[6] = {50.0, 47.0, 53.0, 50.0, 47.0, 53.0};
+  LoopSetup s = rig(50.0, {0.0, 0.03, 0.0, 1.0}, Measurement::Relative);
+  s.fe_of_t = [&](double t) { return seq[std::min(5, static_cast<int>(t / 10.0))]; };
+  double passive[3];
+  for (int i = 0; i < 3; ++i) passive[i] = passive_amplitude(s, seq[i]);
+  double t40[2][6], fin[2][6];
+  for (int hls = 0; hls < 2; ++hls) {
+    std::unique_ptr<ControllerPort> port;
+    if (hls)
+      port = std::make_unique<atmd_hls::HlsControllerPort>(s.controller);
+    else
+      port = std::make_unique<FloatControllerPort>(s.controller);
+    ClosedLoop loop(s, std::move(port));
+    const long per_block = std::lround(kBlockS / s.controller.Ts);
+    for (int seg = 0; seg < 6; ++seg) {
+      std::vector<double> att;
+      for (int b = 0; b < 50; ++b) {
+        SineFit f;
+        for (long k = 0; k < per_block; ++k) {
+          const LoopSample& x = loop.step();
+          f.add(x.phase, x.a1);
+        }
+        att.push_back(20.0 * std::log10(passive[seg % 3] / std::abs(f.amplitude())));
+      }
+      t40[hls][seg] = first_time_at(att, 40.0);
+      fin[hls][seg] = settled_db(att, 10);
+    }
+  }
+  for (int seg = 0; seg < 6; ++seg) {
+    std::printf(
+        "%s pass, %.0f Hz: 40 dB after HLS %.1f s, float %.1f s; last 2 s HLS %.2f dB, "
+        "float %.2f dB\n",
+        seg < 3 ? "first" : "second", seq[seg], t40[1][seg], t40[0][seg], fin[1][seg], fin[0][seg]);
+    EXPECT_NEAR(t40[1][seg], t40[0][seg], kBlockS + 1e-9) << seg;
+    EXPECT_NEAR(fin[1][seg], fin[0][seg], 0.1) << seg;
+    EXPECT_GE(fin[1][seg], 57.0) << seg;
+    if (seg >= 3) EXPECT_LE(t40[1][seg], 1.2) << seg;
+  }
+}
 
 std::vector<atmd_hls::TunerBinT<F> > save(const atmd_hls::HlsControllerPort& p) {
   std::vector<atmd_hls::TunerBinT<F> > t(static_cast<size_t>(p.state().tuner.bins()));
