@@ -18,8 +18,8 @@ target_link_libraries(atmd_hls PRIVATE atmd_warnings)
 # HLS pragmas are directives for the HLS tool; plain g++ ignores them.
 target_compile_options(atmd_hls PUBLIC -Wno-unused-label -Wno-unknown-pragmas)
 
-# The self-tuner (tuner.hpp) is not in the core yet: check it compiles as strict, warning-free
-# C++14 on its own.
+# The self-tuner (tuner.hpp, run by the core): check it compiles as strict, warning-free C++14
+# on its own.
 add_library(atmd_hls_tuner_check OBJECT tuner_check.cpp)
 set_target_properties(atmd_hls_tuner_check PROPERTIES CXX_STANDARD 14 CXX_STANDARD_REQUIRED ON
                                                       CXX_EXTENSIONS OFF)
