@@ -326,11 +326,7 @@ module atmd_core #(
   logic signed [63:0] eng_gamma, eng_alpha, eng_beta;
 
   atmd_coefficient_engine u_engine (
-    .clk_i, .rst_ni(rst_n), .start_i(eng_start), .fe_i(eng_fe_in),
-    // The tuner's learned correction: zero (the design set) until the RTL
-    // tuner (hls/tuner.hpp) is ported, the next step; the host refuses a
-    // tuner_enable configuration for the RTL core meanwhile.
-    .corr_stiff_i(64'sd0), .corr_beta_i(64'sd0), .cfg_i(cfg),
+    .clk_i, .rst_ni(rst_n), .start_i(eng_start), .fe_i(eng_fe_in), .cfg_i(cfg),
     .cfg_we_i(eng_cfg_we), .cfg_word_i(eng_cfg_word), .cfg_wdata_i(eng_cfg_wdata),
     .cfg_swap_i(cfg_apply), .hold_i(mtr_grant), .op_wait_o(eng_op_wait),
     .unit_start_o(eng_unit_start), .unit_recip_o(eng_unit_recip), .unit_a_o(eng_unit_a),
@@ -340,7 +336,11 @@ module atmd_core #(
     .fe_o(eng_fe), .b0_o(eng_b0), .a1_o(eng_a1), .a2_o(eng_a2), .pole_o(eng_pole),
     .gain_o(eng_gain), .gp_o(eng_gp), .gv_o(eng_gv), .gamma_o(eng_gamma), .alpha_o(eng_alpha),
     .beta_o(eng_beta), .clamped_o(eng_clamped), .feasible_o(eng_feasible),
-    .math_error_o(eng_math)
+    .math_error_o(eng_math),
+    // The tuner's learned correction: zero (the design set) until the RTL
+    // tuner (hls/tuner.hpp) is ported, the next step; the host refuses a
+    // tuner_enable configuration for the RTL core meanwhile.
+    .corr_stiff_i(64'sd0), .corr_beta_i(64'sd0)
   );
 
   // ---------------------------------------------------------------------------
