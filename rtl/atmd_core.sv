@@ -350,7 +350,11 @@ module atmd_core #(
     .fe_o(eng_fe), .b0_o(eng_b0), .a1_o(eng_a1), .a2_o(eng_a2), .pole_o(eng_pole),
     .gain_o(eng_gain), .gp_o(eng_gp), .gv_o(eng_gv), .gamma_o(eng_gamma), .alpha_o(eng_alpha),
     .beta_o(eng_beta), .clamped_o(eng_clamped), .feasible_o(eng_feasible),
-    .math_error_o(eng_math)
+    .math_error_o(eng_math),
+    // The tuner's learned correction: zero (the design set) until the RTL
+    // tuner (hls/tuner.hpp) is ported, the next step; the host refuses a
+    // tuner_enable configuration for the RTL core meanwhile.
+    .corr_stiff_i(64'sd0), .corr_beta_i(64'sd0)
   );
 
   // ---------------------------------------------------------------------------
