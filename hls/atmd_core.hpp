@@ -149,15 +149,20 @@ CoefficientSet<F> compute_coefficients(const typename F::freq_t& fe,
   return run_coefficient_engine<F>(fe, corr, cfg);
 }
 
-// The tuner configuration's own checks (beyond hls/tuner.hpp's clamps): a
-// write that fails them is rejected with the rest of the configuration.
+// The tuner's copies of core fields (its relative, fs_hz, window and
+// absorber values) are the core's: the register map has each field once
+// (hls/config_rules.hpp checks the tuner's own fields with the rest).
 template <class F>
-bool tuner_config_valid(const TunerConfigT<F>& t) {
-  if (!t.enable) return true;
-  return t.bins >= 2 && t.bins <= kTunerMaxBins && t.periods >= 2 &&
-         t.max_periods >= t.periods && t.max_periods <= kTunerMaxPeriods &&
-         t.settle_periods <= 1000 && t.step > 0 && t.step <= 1 && t.slew_step > 0 &&
-         t.max_step > 0 && t.max_s > 0 && t.max_b > 0 && t.k2_n > 0 && t.m2_n > 0;
+CoreConfigT<F> with_shared_tuner_fields(CoreConfigT<F> c) {
+  c.tuner.relative = c.relative;
+  c.tuner.fs_hz = c.fs_hz;
+  c.tuner.window_lo = c.window_lo;
+  c.tuner.window_hi = c.window_hi;
+  c.tuner.window_edge_tol = c.window_edge_tol;
+  c.tuner.k2_n = c.k2_n;
+  c.tuner.m2_n = c.m2_n;
+  c.tuner.c2_n = c.c2_n;
+  return c;
 }
 
 // The correction distance of the float's correction_distance(),
@@ -226,8 +231,9 @@ void request_coefficients(const typename F::freq_t& fe, CoreStateT<F>& st) {
 }
 
 template <class F>
-void core_reset(const CoreConfigT<F>& cfg, CoreStateT<F>& st) {
-  st.cfg = cfg;
+void core_reset(const CoreConfigT<F>& cfg_in, CoreStateT<F>& st) {
+  st.cfg = with_shared_tuner_fields(cfg_in);
+  const CoreConfigT<F>& cfg = st.cfg;
   reference_prefilter_reset(st.prefilter);
   period_meter_reset(st.meter);
   sensor_monitor_reset(st.sensors);
@@ -371,8 +377,8 @@ CHANNELS:
   // A configuration write is latched after this period's outputs: it acts
   // from the next period on, and never half-way through one.
   if (in.config_write) {
-    if (config_valid(cfg_in) && tuner_config_valid(cfg_in.tuner)) {
-      st.cfg = cfg_in;
+    if (config_valid(cfg_in)) {
+      st.cfg = with_shared_tuner_fields(cfg_in);
       st.tuner.configure(st.cfg.tuner);  // the table kept if its bins still fit
       const typename F::freq_t fe = est.valid ? est.fe : st.active.fe;
       request_coefficients(fe, st);

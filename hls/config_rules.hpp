@@ -7,7 +7,9 @@
 // bounds against both (tests/config_rules_test.cpp,
 // testbench/rtl_config_bounds_test.cpp). A rule compares a field's stored
 // bits (signed formats sign-extended, unsigned zero-extended) with a
-// constant in the same bits, or with another field.
+// constant in the same bits, or with another field. The self-tuner's rules
+// hold only while tuner_enable is set (a disabled tuner's fields are free,
+// as its HLS block ignores them).
 #include <stdint.h>
 
 #include "core_config.hpp"
@@ -47,6 +49,16 @@ enum Field {
   kRefPrefilterShift,
   kSensorStuckPeriods,
   kSensorHoldPeriods,
+  kTunerEnable,
+  kTunerBins,
+  kTunerPeriods,
+  kTunerMaxPeriodsField,  // tuner_max_periods (the plain name is hls/tuner.hpp's bound)
+  kTunerSettlePeriods,
+  kTunerStep,
+  kTunerMaxStep,
+  kTunerMaxS,
+  kTunerMaxB,
+  kTunerSlewStep,
   kFieldCount
 };
 
@@ -81,7 +93,17 @@ const char* const kFieldNames[kFieldCount] = {"k2_n",
                                               "ref_hysteresis",
                                               "ref_prefilter_shift",
                                               "sensor_stuck_periods",
-                                              "sensor_hold_periods"};
+                                              "sensor_hold_periods",
+                                              "tuner_enable",
+                                              "tuner_bins",
+                                              "tuner_periods",
+                                              "tuner_max_periods",
+                                              "tuner_settle_periods",
+                                              "tuner_step",
+                                              "tuner_max_step",
+                                              "tuner_max_s",
+                                              "tuner_max_b",
+                                              "tuner_slew_step"};
 
 enum Op { kGt, kGe, kLt, kLe };
 
@@ -90,45 +112,61 @@ struct Rule {
   Op op;
   int other;      // a Field, or -1: compare with `bound`
   int64_t bound;  // stored bits
+  int when;       // a flag Field: the rule holds trivially while it is 0; -1: always
 };
 
 const int64_t kOneQ44 = int64_t(1) << 44;  // 1.0 in the slow format Q20.44
 
 const Rule kRules[] = {
-    {kK2N, kGt, -1, 0},
-    {kM2N, kGt, -1, 0},
-    {kFaHz, kGt, -1, 0},
-    {kFaInv2, kGt, -1, 0},
-    {kTheta0, kGt, -1, 0},
-    {kFsHz, kGt, -1, 0},
-    {kPeriodAverage, kGe, -1, 1},
-    {kPeriodAverage, kLe, -1, 8},
-    {kPeriodMin, kGt, -1, 0},
-    {kPeriodMax, kGt, kPeriodMin, 0},
-    {kTimeoutSamples, kGt, -1, 0},
-    {kTimeoutSamples, kLt, -1, 32768},  // the period meter's 16-bit sample counter
-    {kWindowHi, kGt, kWindowLo, 0},
-    {kWindowLo, kGt, -1, 0},
-    {kWindowEdgeTol, kGe, -1, 0},
-    {kWindowHysteresis, kGe, kWindowEdgeTol, 0},
-    {kRampStep, kGt, -1, 0},
-    {kLimit, kGt, -1, 0},
-    {kLpfKMin, kGt, -1, 0},
-    {kLpfKMax, kGt, kLpfKMin, 0},
-    {kHpfX, kGt, -1, 0},
-    {kHpfX, kLt, -1, kOneQ44},  // the integrator pole exp(-hpf_x) stays in (0.37, 1)
-    {kM1N, kGt, -1, 0},
-    {kK1N, kGt, -1, 0},
-    {kC1N, kGe, -1, 0},
-    {kC2N, kGe, -1, 0},
-    {kSigmaN, kGe, -1, 0},
-    {kAmpDc, kGt, -1, 0},
-    {kTauN, kGe, -1, 0},
-    {kWacN, kGe, -1, 0},
-    {kRefHysteresis, kGe, -1, 0},
-    {kRefPrefilterShift, kLe, -1, 12},
-    {kSensorStuckPeriods, kGe, -1, 16},
-    {kSensorHoldPeriods, kGe, -1, 1},
+    {kK2N, kGt, -1, 0, -1},
+    {kM2N, kGt, -1, 0, -1},
+    {kFaHz, kGt, -1, 0, -1},
+    {kFaInv2, kGt, -1, 0, -1},
+    {kTheta0, kGt, -1, 0, -1},
+    {kFsHz, kGt, -1, 0, -1},
+    {kPeriodAverage, kGe, -1, 1, -1},
+    {kPeriodAverage, kLe, -1, 8, -1},
+    {kPeriodMin, kGt, -1, 0, -1},
+    {kPeriodMax, kGt, kPeriodMin, 0, -1},
+    {kTimeoutSamples, kGt, -1, 0, -1},
+    {kTimeoutSamples, kLt, -1, 32768, -1},  // the period meter's 16-bit sample counter
+    {kWindowHi, kGt, kWindowLo, 0, -1},
+    {kWindowLo, kGt, -1, 0, -1},
+    {kWindowEdgeTol, kGe, -1, 0, -1},
+    {kWindowHysteresis, kGe, kWindowEdgeTol, 0, -1},
+    {kRampStep, kGt, -1, 0, -1},
+    {kLimit, kGt, -1, 0, -1},
+    {kLpfKMin, kGt, -1, 0, -1},
+    {kLpfKMax, kGt, kLpfKMin, 0, -1},
+    {kHpfX, kGt, -1, 0, -1},
+    {kHpfX, kLt, -1, kOneQ44, -1},  // the integrator pole exp(-hpf_x) stays in (0.37, 1)
+    {kM1N, kGt, -1, 0, -1},
+    {kK1N, kGt, -1, 0, -1},
+    {kC1N, kGe, -1, 0, -1},
+    {kC2N, kGe, -1, 0, -1},
+    {kSigmaN, kGe, -1, 0, -1},
+    {kAmpDc, kGt, -1, 0, -1},
+    {kTauN, kGe, -1, 0, -1},
+    {kWacN, kGe, -1, 0, -1},
+    {kRefHysteresis, kGe, -1, 0, -1},
+    {kRefPrefilterShift, kLe, -1, 12, -1},
+    {kSensorStuckPeriods, kGe, -1, 16, -1},
+    {kSensorHoldPeriods, kGe, -1, 1, -1},
+    // The self-tuner (atmd_core.hpp: a tuner_enable write outside these is
+    // rejected with the rest). Its bounds are the HLS block's static ones
+    // (hls/tuner.hpp).
+    {kTunerBins, kGe, -1, 2, kTunerEnable},
+    {kTunerBins, kLe, -1, kTunerMaxBins, kTunerEnable},
+    {kTunerPeriods, kGe, -1, 2, kTunerEnable},
+    {kTunerMaxPeriodsField, kGe, kTunerPeriods, 0, kTunerEnable},
+    {kTunerMaxPeriodsField, kLe, -1, kTunerMaxPeriods, kTunerEnable},
+    {kTunerSettlePeriods, kLe, -1, 1000, kTunerEnable},
+    {kTunerStep, kGt, -1, 0, kTunerEnable},
+    {kTunerStep, kLe, -1, kOneQ44, kTunerEnable},
+    {kTunerMaxStep, kGt, -1, 0, kTunerEnable},
+    {kTunerMaxS, kGt, -1, 0, kTunerEnable},
+    {kTunerMaxB, kGt, -1, 0, kTunerEnable},
+    {kTunerSlewStep, kGt, -1, 0, kTunerEnable},
 };
 const int kRuleCount = sizeof(kRules) / sizeof(kRules[0]);
 
@@ -196,14 +234,35 @@ int64_t field_raw(const CoreConfigT<F>& c, int f) {
       return static_cast<int64_t>(c.ref_prefilter_shift);
     case kSensorStuckPeriods:
       return static_cast<int64_t>(c.sensor_stuck_periods);
-    default:
+    case kSensorHoldPeriods:
       return static_cast<int64_t>(c.sensor_hold_periods);
+    case kTunerEnable:
+      return c.tuner.enable ? 1 : 0;
+    case kTunerBins:
+      return static_cast<int64_t>(c.tuner.bins);
+    case kTunerPeriods:
+      return static_cast<int64_t>(c.tuner.periods);
+    case kTunerMaxPeriodsField:
+      return static_cast<int64_t>(c.tuner.max_periods);
+    case kTunerSettlePeriods:
+      return static_cast<int64_t>(c.tuner.settle_periods);
+    case kTunerStep:
+      return static_cast<int64_t>(atmd_raw(c.tuner.step));
+    case kTunerMaxStep:
+      return static_cast<int64_t>(atmd_raw(c.tuner.max_step));
+    case kTunerMaxS:
+      return static_cast<int64_t>(atmd_raw(c.tuner.max_s));
+    case kTunerMaxB:
+      return static_cast<int64_t>(atmd_raw(c.tuner.max_b));
+    default:
+      return static_cast<int64_t>(atmd_raw(c.tuner.slew_step));
   }
 }
 
 template <class F>
 bool rule_holds(const Rule& r, const CoreConfigT<F>& c) {
 #pragma HLS INLINE
+  if (r.when >= 0 && field_raw(c, r.when) == 0) return true;
   const int64_t v = field_raw(c, r.field);
   const int64_t b = r.other < 0 ? r.bound : field_raw(c, r.other);
   switch (r.op) {

@@ -63,8 +63,10 @@ struct CoreConfigT {
   uint16_t sensor_stuck_periods;  // a code unchanged this long: stuck, >= 16
   uint16_t sensor_hold_periods;   // fault held after the last faulty period, >= 1
   // The self-tuner (hls/tuner.hpp; its formats and units there, computed by
-  // host/tuner_config.hpp). Not in the register map yet: the RTL core has no
-  // tuner, and host/register_map.cpp's config_words() refuses tuner.enable.
+  // host/tuner_config.hpp). Its own fields are in the register map (version
+  // 4; its copies of core fields are the core's: atmd_core.hpp's
+  // with_shared_tuner_fields). The RTL core has no tuner datapath yet:
+  // host/register_map.cpp's rtl_config_words() refuses tuner.enable.
   // Disabled (all zero), the core computes exactly the design sets.
   TunerConfigT<F> tuner;
 };

@@ -104,6 +104,36 @@ void set_field_raw(CoreConfig& c, int f, std::int64_t r) {
     case kSensorHoldPeriods:
       c.sensor_hold_periods = static_cast<std::uint16_t>(r);
       break;
+    case kTunerEnable:
+      c.tuner.enable = r != 0;
+      break;
+    case kTunerBins:
+      c.tuner.bins = static_cast<std::uint16_t>(r);
+      break;
+    case kTunerPeriods:
+      c.tuner.periods = static_cast<std::uint16_t>(r);
+      break;
+    case kTunerMaxPeriodsField:
+      c.tuner.max_periods = static_cast<std::uint16_t>(r);
+      break;
+    case kTunerSettlePeriods:
+      c.tuner.settle_periods = static_cast<std::uint16_t>(r);
+      break;
+    case kTunerStep:
+      c.tuner.step = atmd_from_raw<F::slow_t>(r);
+      break;
+    case kTunerMaxStep:
+      c.tuner.max_step = atmd_from_raw<F::slow_t>(r);
+      break;
+    case kTunerMaxS:
+      c.tuner.max_s = atmd_from_raw<F::slow_t>(r);
+      break;
+    case kTunerMaxB:
+      c.tuner.max_b = atmd_from_raw<F::slow_t>(r);
+      break;
+    case kTunerSlewStep:
+      c.tuner.slew_step = atmd_from_raw<F::slow_t>(r);
+      break;
     default:
       throw std::logic_error("set_field_raw: field");
   }
@@ -154,8 +184,10 @@ std::vector<ConfigBoundCase> config_bound_cases(const CoreConfig& base, int* ski
     const std::int64_t b = r.other < 0 ? r.bound : cfgcheck::field_raw(base, r.other);
     std::int64_t lo = 0, hi = 0;
     field_range(r.field, &lo, &hi);
+    // A conditional rule is at stake only where its flag is set in the base.
+    const bool off = r.when >= 0 && cfgcheck::field_raw(base, r.when) == 0;
     for (int d = -1; d <= 1; ++d) {
-      if ((d < 0 && b == lo) || (d > 0 && b == hi) || b < lo || b > hi) {
+      if (off || (d < 0 && b == lo) || (d > 0 && b == hi) || b < lo || b > hi) {
         ++*skipped;
         continue;
       }

@@ -5,7 +5,8 @@
 // outside, on and just inside its bound (one stored LSB apart), starting from
 // a valid configuration, each case with the verdict the rule alone gives.
 // Cases where the change also breaks another rule, or leaves the field's
-// stored width, are left out (counted).
+// stored width, and the rules whose flag (tuner_enable) the base has off,
+// are left out (counted).
 #include <cstdint>
 #include <string>
 #include <vector>

@@ -86,11 +86,11 @@ CoreConfigT<F> pack_config(const atmd::ControllerConfig& c, bool enable = true) 
   if (!config_valid(r)) throw atmd::InputError("controller: values out of the HLS core's ranges");
   // The self-tuner (hls/tuner.hpp) runs in the HLS core; off, its fields stay
   // zero and the core computes the design sets bit for bit. The RTL core has
-  // no tuner yet: config_words() (host/register_map.hpp) refuses it.
+  // no tuner yet: rtl_config_words() (host/register_map.hpp) refuses it.
   r.tuner = TunerConfigT<F>();
   if (c.tuner_enable) {
     r.tuner = pack_tuner_config<F>(c, r);
-    if (!tuner_config_valid(r.tuner))
+    if (!config_valid(r))
       throw atmd::InputError("controller: tuner values out of the HLS core's ranges");
   }
   return r;

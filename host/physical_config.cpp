@@ -66,6 +66,19 @@ atmd_physical_config physical_config(const atmd::ControllerConfig& c, bool enabl
   p.i_limit_a = c.i_limit_a;
   p.sensor_stuck_s = c.sensor_stuck_s;
   p.sensor_hold_s = c.sensor_hold_s;
+  p.tuner_enable = c.tuner_enable ? 1 : 0;
+  p.tuner_step = c.tuner_step;
+  p.tuner_bin_hz = c.tuner_bin_hz;
+  p.tuner_periods = c.tuner_periods;
+  p.tuner_max_periods = c.tuner_max_periods;
+  p.tuner_settle_periods = c.tuner_settle_periods;
+  p.tuner_max_step_rel = c.tuner_max_step_rel;
+  p.tuner_max_rel = c.tuner_max_rel;
+  p.tuner_slew_rel_per_s = c.tuner_slew_rel_per_s;
+  p.tuner_noise_sigmas = c.tuner_noise_sigmas;
+  p.tuner_growth = c.tuner_growth;
+  p.tuner_reflex_beta_rel = c.tuner_reflex_beta_rel;
+  p.tuner_reflex_holdoff_s = c.tuner_reflex_holdoff_s;
   return p;
 }
 
@@ -158,6 +171,19 @@ std::string driver_rig_defaults_header() {
       {"i_limit_a", num(p.i_limit_a)},
       {"sensor_stuck_s", num(p.sensor_stuck_s)},
       {"sensor_hold_s", num(p.sensor_hold_s)},
+      {"tuner_enable", std::to_string(p.tuner_enable)},
+      {"tuner_step", num(p.tuner_step)},
+      {"tuner_bin_hz", num(p.tuner_bin_hz)},
+      {"tuner_periods", std::to_string(p.tuner_periods)},
+      {"tuner_max_periods", std::to_string(p.tuner_max_periods)},
+      {"tuner_settle_periods", std::to_string(p.tuner_settle_periods)},
+      {"tuner_max_step_rel", num(p.tuner_max_step_rel)},
+      {"tuner_max_rel", num(p.tuner_max_rel)},
+      {"tuner_slew_rel_per_s", num(p.tuner_slew_rel_per_s)},
+      {"tuner_noise_sigmas", num(p.tuner_noise_sigmas)},
+      {"tuner_growth", num(p.tuner_growth)},
+      {"tuner_reflex_beta_rel", num(p.tuner_reflex_beta_rel)},
+      {"tuner_reflex_holdoff_s", num(p.tuner_reflex_holdoff_s)},
   };
   for (const auto& [key, value] : items) o << "    ." << key << " = " << value << ",\n";
   o << "};\n\n#endif /* ATMD_RIG_DEFAULTS_H */\n";

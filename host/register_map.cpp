@@ -58,6 +58,21 @@ constexpr int checked_frac(int w) {
 #name, w, false, "uint", doc, [](const CoreConfig& c) { return std::uint64_t(c.name); }, 0, \
         kQuantWhole                                                                         \
   }
+// A field of the self-tuner's configuration (CoreConfig::tuner), named tuner_<member>.
+#define ATMD_TUNER_FIELD(member, w, s, fmt, doc)                                             \
+  ConfigField {                                                                              \
+    "tuner_" #member, w, s, fmt, doc,                                                        \
+        [](const CoreConfig& c) {                                                            \
+          return low_bits(static_cast<std::int64_t>(atmd_raw(c.tuner.member)), w);           \
+        },                                                                                   \
+        checked_frac<ATMD_FMT(CoreConfig{}.tuner.member)>(w),                                \
+        FieldFormat<ATMD_FMT(CoreConfig{}.tuner.member)>::quant                              \
+  }
+#define ATMD_TUNER_UINT(member, w, doc)                                                          \
+  ConfigField {                                                                                  \
+    "tuner_" #member, w, false, "uint", doc,                                                     \
+        [](const CoreConfig& c) { return std::uint64_t(c.tuner.member); }, 0, kQuantWhole        \
+  }
 #define ATMD_BETA(i)                                                                       \
   ConfigField {                                                                            \
     "beta_poly" #i, 64, true, "Q20.44", "eq. 9 coefficient b" #i " w0 Cx [per Hz^" #i "]", \
@@ -115,6 +130,29 @@ std::vector<ConfigField> layout() {
       ATMD_UINT(ref_prefilter_shift, 4, "reference low-pass gain 2^-shift, 0..12 (0: off)"),
       ATMD_UINT(sensor_stuck_periods, 16, "accelerometer code unchanged this long: stuck, >= 16"),
       ATMD_UINT(sensor_hold_periods, 16, "sensor fault held after the last faulty period, >= 1"),
+      // Map version 4: the self-tuner (hls/tuner.hpp, host/tuner_config.hpp),
+      // appended. Its relative, fs_hz, window and absorber values are the
+      // core's fields above. Its rules hold only with tuner_enable set.
+      ConfigField{"tuner_enable", 1, false, "bit", "1: the self-tuner learns and corrects",
+                  [](const CoreConfig& c) { return std::uint64_t(c.tuner.enable ? 1 : 0); }, 0,
+                  kQuantWhole},
+      ATMD_TUNER_FIELD(phase_rate, 64, false, "UQ34.30", "Ts 2^48 [2^-48 turns per Hz]"),
+      ATMD_TUNER_FIELD(quarter_bin, 40, true, "Q8.32", "a quarter of the bin width [Hz]"),
+      ATMD_TUNER_FIELD(inv_bin, 64, true, "Q20.44", "1 / bin width [1/Hz]"),
+      ATMD_TUNER_UINT(bins, 16, "bins over the window, 2..257"),
+      ATMD_TUNER_UINT(periods, 16, "shortest lock-in [excitation periods], >= 2"),
+      ATMD_TUNER_UINT(max_periods, 16, "longest lock-in [periods], tuner_periods..4096"),
+      ATMD_TUNER_UINT(settle_periods, 16, "periods skipped after a restart of the lock-in, <= 1000"),
+      ATMD_TUNER_UINT(holdoff_samples, 32, "engaged samples before the growth reflex is armed"),
+      ATMD_TUNER_FIELD(step, 64, true, "Q20.44", "Newton step, (0, 1]"),
+      ATMD_TUNER_FIELD(noise_c2, 64, true, "Q20.44", "noise gate c^2 [sigma^2]"),
+      ATMD_TUNER_FIELD(max_step, 64, true, "Q20.44", "largest update |d| [gamma_n units], > 0"),
+      ATMD_TUNER_FIELD(max_s, 64, true, "Q20.44", "stiffness correction bound [gamma_n units], > 0"),
+      ATMD_TUNER_FIELD(max_b, 64, true, "Q20.44", "beta correction bound [beta_n units], > 0"),
+      ATMD_TUNER_FIELD(reflex_beta, 64, true, "Q20.44", "damping a growth reflex adds [beta_n units]"),
+      ATMD_TUNER_FIELD(growth, 32, false, "UQ4.28", "block power ratio that fires the reflex"),
+      ATMD_TUNER_FIELD(slew_step, 64, true, "Q20.44",
+                       "correction slew per period [gamma_n units], > 0"),
   };
   int word = 0;
   for (ConfigField& x : f) {
@@ -129,6 +167,8 @@ std::vector<ConfigField> layout() {
 #undef ATMD_FLAG
 #undef ATMD_UINT
 #undef ATMD_BETA
+#undef ATMD_TUNER_FIELD
+#undef ATMD_TUNER_UINT
 #undef ATMD_FMT
 
 // snake_case -> CamelCase, the RTL's parameter style.
@@ -183,8 +223,12 @@ int config_word_count() {
   return last.lsb / 32 + (last.width + 31) / 32;
 }
 
-std::vector<std::uint32_t> config_words(const CoreConfig& c) {
+std::vector<std::uint32_t> rtl_config_words(const CoreConfig& c) {
   if (c.tuner.enable) throw atmd::InputError(kRtlNoTuner);
+  return config_words(c);
+}
+
+std::vector<std::uint32_t> config_words(const CoreConfig& c) {
   std::vector<std::uint32_t> w(static_cast<size_t>(config_word_count()), 0);
   for (const ConfigField& f : config_fields()) {
     const std::uint64_t v = f.get(c);
@@ -483,7 +527,8 @@ std::string rule_text(int k) {
   static const char* const op_text[] = {" > ", " >= ", " < ", " <= "};
   const cfgcheck::Rule& r = cfgcheck::kRules[k];
   return std::string(cfgcheck::kFieldNames[r.field]) + op_text[r.op] +
-         (r.other >= 0 ? std::string(cfgcheck::kFieldNames[r.other]) : std::to_string(r.bound));
+         (r.other >= 0 ? std::string(cfgcheck::kFieldNames[r.other]) : std::to_string(r.bound)) +
+         (r.when >= 0 ? std::string(" (with ") + cfgcheck::kFieldNames[r.when] + ")" : "");
 }
 
 }  // namespace
@@ -564,7 +609,8 @@ std::string config_rules_svh() {
     << "// to 65-bit signed: signed formats sign-extended, unsigned zero-extended)\n"
     << "// and compares them with the field's lower rule (a constant, or the field\n"
     << "// just before it in the map) and its upper rule (a constant). The reason is\n"
-    << "// 1 + the lowest failing rule index, as config_first_failure().\n";
+    << "// 1 + the lowest failing rule index, as config_first_failure(). A field's\n"
+    << "// rules may hold only while a flag (tuner_enable) earlier in the map is 1.\n";
   // Each field: at most one lower rule (> or >=, a constant or the previous
   // field) and one upper rule (< or <=, a constant); the table is checked
   // against that here, so a new rule the pass cannot evaluate fails the
@@ -582,9 +628,28 @@ std::string config_rules_svh() {
     std::int64_t bound = 0;
   };
   std::vector<Bound> lo(fields.size()), hi(fields.size());
+  // The one condition flag the pass latches, and each field's: -1 (always),
+  // or that flag for every rule on the field.
+  int cond_field = -1;
+  std::vector<int> cond(fields.size(), -2);
   for (int k = 0; k < cfgcheck::kRuleCount; ++k) {
     const cfgcheck::Rule& r = cfgcheck::kRules[k];
     const int fi = field_index(r.field);
+    if (r.when >= 0) {
+      const int ci = field_index(r.when);
+      if (cond_field >= 0 && cond_field != ci)
+        throw std::logic_error("config rules under two different flags");
+      if (fields[static_cast<size_t>(ci)].width != 1 || ci >= fi)
+        throw std::logic_error(std::string("rule ") + cfgcheck::kFieldNames[r.field] +
+                               ": its condition must be a flag earlier in the map");
+      cond_field = ci;
+    }
+    int& c = cond[static_cast<size_t>(fi)];
+    const int want = r.when >= 0 ? 1 : 0;
+    if (c != -2 && c != want)
+      throw std::logic_error(std::string("rules on ") + cfgcheck::kFieldNames[r.field] +
+                             ": some conditional, some not");
+    c = want;
     const bool lower = r.op == cfgcheck::kGt || r.op == cfgcheck::kGe;
     Bound& b = lower ? lo[static_cast<size_t>(fi)] : hi[static_cast<size_t>(fi)];
     if (b.en)
@@ -603,12 +668,16 @@ std::string config_rules_svh() {
   if (cfgcheck::kRuleCount > 62) throw std::logic_error("more rules than the 6-bit reason codes");
   o << "// cfg_word_check(w), from bit 0: last (w ends a field), wide (its field has\n"
     << "// two words), sgn, width - 1 (6 b); lower: en, inclusive (>=), prev, rule\n"
-    << "// (6 b), bound (64 b); upper: en, inclusive (<=), rule (6 b), bound (64 b).\n"
+    << "// (6 b), bound (64 b); upper: en, inclusive (<=), rule (6 b), bound (64 b);\n"
+    << "// cond (both rules hold only while the flag in word ChkCondWord is 1).\n"
     << "localparam int ChkLast = 0, ChkWide = 1, ChkSigned = 2, ChkWidthLsb = 3;\n"
     << "localparam int ChkLoEn = 9, ChkLoIncl = 10, ChkLoPrev = 11, ChkLoRuleLsb = 12,"
        " ChkLoBoundLsb = 18;\n"
     << "localparam int ChkHiEn = 82, ChkHiIncl = 83, ChkHiRuleLsb = 84, ChkHiBoundLsb = 90;\n"
-    << "localparam int ChkBits = 154;\n"
+    << "localparam int ChkCond = 154, ChkBits = 155;\n"
+    << "localparam logic [6:0] ChkCondWord = 7'd"
+    << (cond_field >= 0 ? fields[static_cast<size_t>(cond_field)].lsb / 32 : 127) << ";  // "
+    << (cond_field >= 0 ? fields[static_cast<size_t>(cond_field)].name : "none") << "\n"
     << "function automatic logic [ChkBits-1:0] cfg_word_check(input logic [6:0] w);\n"
     << "  case (w)\n";
   static const char* const ops[] = {" > ", " >= ", " < ", " <= "};
@@ -617,7 +686,7 @@ std::string config_rules_svh() {
     const int last = f.lsb / 32 + (f.width > 32 ? 1 : 0);
     const Bound& l = lo[k];
     const Bound& h = hi[k];
-    o << "    7'd" << last << ": cfg_word_check = {64'h"
+    o << "    7'd" << last << ": cfg_word_check = {1'b" << (cond[k] == 1) << ", 64'h"
       << hex(static_cast<std::uint64_t>(h.bound), 16) << ", 6'd" << h.rule << ", 1'b" << h.inclusive
       << ", 1'b" << h.en << ", 64'h" << hex(static_cast<std::uint64_t>(l.bound), 16) << ", 6'd"
       << l.rule << ", 1'b" << l.prev << ", 1'b" << l.inclusive << ", 1'b" << l.en << ", 6'd"
@@ -629,6 +698,7 @@ std::string config_rules_svh() {
       o << ", " << r << ":" << ops[x.op]
         << (x.other >= 0 ? cfgcheck::kFieldNames[x.other] : std::to_string(x.bound).c_str());
     }
+    if (cond[k] == 1) o << " (with " << fields[static_cast<size_t>(cond_field)].name << ")";
     o << "\n";
   }
   o << "    default: cfg_word_check = '0;\n  endcase\nendfunction\n";

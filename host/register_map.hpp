@@ -23,8 +23,9 @@ inline constexpr std::uint32_t kRegConfigBase = 0x100;
 inline constexpr std::uint32_t kIdValue = 0x41544D44;  // "ATMD"
 // 2: reference prefilter, sensor monitor; 3: shadow locked while a COMMIT
 // is pending, sub-word stores at any offset, 64-bit high-word snapshot,
-// CTRL combinations, strobe overruns, commit_cancelled, ENABLE reset to 0
-inline constexpr std::uint32_t kRegmapVersion = 3;
+// CTRL combinations, strobe overruns, commit_cancelled, ENABLE reset to 0;
+// 4: the self-tuner's configuration fields and their rules
+inline constexpr std::uint32_t kRegmapVersion = 4;
 // WATCHDOG's reset value: clocks without a sample before the DAC is stepped
 // to 0 (five periods at 40 MHz and 50 kHz).
 inline constexpr std::uint32_t kWatchdogDefaultClocks = 4000;
@@ -76,10 +77,13 @@ const std::vector<ConfigField>& config_fields();
 int config_word_count();
 
 // The register words of a configuration (word k at kRegConfigBase + 4 k).
-// Throws atmd::InputError (kRtlNoTuner) for tuner.enable: the register map
-// and the RTL core have no tuner yet, and a configuration without it would
-// run differently from the HLS core's.
+// The tuner's copies of core fields are not in the map (the core's own
+// fields are; atmd_core.hpp: with_shared_tuner_fields).
 std::vector<std::uint32_t> config_words(const CoreConfig& c);
+// The same for the RTL core, which has no tuner yet: throws
+// atmd::InputError (kRtlNoTuner) for tuner.enable, since it would run
+// differently from the HLS core.
+std::vector<std::uint32_t> rtl_config_words(const CoreConfig& c);
 inline constexpr const char* kRtlNoTuner =
     "tuner_enable: the RTL core has no tuner yet (only the HLS core runs it); "
     "turn tuner_enable off for the register map, the RTL and its vectors";

@@ -34,13 +34,6 @@ inline TunerUnits tuner_units(const atmd::ControllerConfig& c) {
   return {s.A_fs, s.Cx, ATMD_W0 * s.Cx};
 }
 
-// The float tuner's bin count for the window (golden_model/controller/tuner.cpp).
-inline int tuner_bins_for(const atmd::ControllerConfig& c) {
-  return std::max(
-      2,
-      static_cast<int>(std::ceil((c.window_hi_hz - c.window_lo_hz) / c.tuner_bin_hz - 1e-9)) + 1);
-}
-
 // Throws atmd::InputError where the configuration exceeds the block's static
 // bounds (bins, lock-in length, period length) or the core's formats. `core`
 // is the core's own packing of c (pack_config.hpp calls this with it): the
@@ -50,11 +43,6 @@ TunerConfigT<F> pack_tuner_config(const atmd::ControllerConfig& c, const CoreCon
   c.validate();
   typedef typename F::slow_t S;
   typedef typename F::freq_t Fq;
-  const TunerUnits u = tuner_units(c);
-  const int bins = tuner_bins_for(c);
-  if (bins > kTunerMaxBins)
-    throw atmd::InputError("controller.tuner_bin_hz: more than " + std::to_string(kTunerMaxBins) +
-                           " bins over the window");
   if (c.tuner_max_periods > kTunerMaxPeriods)
     throw atmd::InputError("controller.tuner_max_periods: the fixed-point tuner allows at most " +
                            std::to_string(kTunerMaxPeriods));
@@ -65,35 +53,45 @@ TunerConfigT<F> pack_tuner_config(const atmd::ControllerConfig& c, const CoreCon
                            std::to_string(kTunerMaxPeriodSamples) + " samples");
   if (c.Ts * std::ldexp(1.0, kPhaseBits) >= std::ldexp(1.0, 34))
     throw atmd::InputError("controller.Ts: beyond the tuner's phase-rate format");
+  // The values in the core's units: the C conversion shared with the driver
+  // (driver/src/atmd_units.c), asked with the tuner on so that a replay of
+  // a tuner-off configuration still gets them.
+  atmd_physical_config p = physical_config(c, true);
+  p.tuner_enable = 1;
+  atmd_core_values v{};
+  atmd_units_error err{};
+  if (atmd_core_values_from_physical(&p, &v, &err) != 0)
+    throw atmd::InputError(std::string("controller.") + err.field + ": " + err.message);
+  // The float tuner's bin count over the window, as the C conversion finds it.
+  if (v.tuner_bins > kTunerMaxBins)
+    throw atmd::InputError("controller.tuner_bin_hz: more than " + std::to_string(kTunerMaxBins) +
+                           " bins over the window");
   TunerConfigT<F> t{};
   t.enable = c.tuner_enable;
-  t.relative = c.measurement == atmd::Measurement::Relative;
-  t.phase_rate = TunerFormats::phase_rate_t(c.Ts * std::ldexp(1.0, kPhaseBits));
+  t.relative = core.relative;
+  t.phase_rate = TunerFormats::phase_rate_t(v.tuner_phase_rate);
   t.fs_hz = core.fs_hz;
   t.window_lo = core.window_lo;
   t.window_hi = core.window_hi;
   t.window_edge_tol = core.window_edge_tol;
-  t.quarter_bin = Fq(0.25 * c.tuner_bin_hz);
-  t.inv_bin = S(1.0 / c.tuner_bin_hz);
-  t.bins = static_cast<uint16_t>(bins);
-  t.periods = static_cast<uint16_t>(c.tuner_periods);
-  t.max_periods = static_cast<uint16_t>(c.tuner_max_periods);
-  t.settle_periods = static_cast<uint16_t>(c.tuner_settle_periods);
-  // The float arms the reflex once double(n) Ts >= holdoff: the first such n.
-  long n = std::max(0L, static_cast<long>(std::floor(c.tuner_reflex_holdoff_s / c.Ts)) - 2);
-  for (int k = 0; k < 8 && static_cast<double>(n) * c.Ts < c.tuner_reflex_holdoff_s; ++k) ++n;
-  t.holdoff_samples = static_cast<uint32_t>(n);
-  t.step = S(c.tuner_step);
-  t.noise_c2 = S(c.tuner_noise_sigmas * c.tuner_noise_sigmas);
-  t.max_step = S(c.tuner_max_step_rel * c.k2 * u.stiffness);
-  t.max_s = S(c.tuner_max_rel * c.k2 * u.stiffness);
-  t.max_b = S(c.tuner_max_rel * c.k2 / (2.0 * std::numbers::pi * c.window_hi_hz) * u.beta);
-  t.reflex_beta = S(c.tuner_reflex_beta_rel * c.guard_c2 * u.beta);
-  t.growth = TunerFormats::growth_t(c.tuner_growth);
+  t.quarter_bin = Fq(v.tuner_quarter_bin);
+  t.inv_bin = S(v.tuner_inv_bin);
+  t.bins = static_cast<uint16_t>(v.tuner_bins);
+  t.periods = static_cast<uint16_t>(v.tuner_periods);
+  t.max_periods = static_cast<uint16_t>(v.tuner_max_periods);
+  t.settle_periods = static_cast<uint16_t>(v.tuner_settle_periods);
+  t.holdoff_samples = static_cast<uint32_t>(v.tuner_holdoff_samples);
+  t.step = S(v.tuner_step);
+  t.noise_c2 = S(v.tuner_noise_c2);
+  t.max_step = S(v.tuner_max_step);
+  t.max_s = S(v.tuner_max_s);
+  t.max_b = S(v.tuner_max_b);
+  t.reflex_beta = S(v.tuner_reflex_beta);
+  t.growth = TunerFormats::growth_t(v.tuner_growth);
   t.k2_n = core.k2_n;
   t.m2_n = core.m2_n;
   t.c2_n = core.c2_n;
-  t.slew_step = S(c.tuner_slew_rel_per_s * c.k2 * c.Ts * u.stiffness);
+  t.slew_step = S(v.tuner_slew_step);
   if (c.tuner_enable && !(t.slew_step > 0))
     throw atmd::InputError("controller.tuner_slew_rel_per_s: below the core's resolution");
   return t;

@@ -10,7 +10,9 @@
 //          a LOAD's first run, and the engine's four branch bits)
 //       -> at a field's last word, its rules (atmd_config_rules.svh, from
 //          hls/config_rules.hpp): two 65-bit comparators, the lowest
-//          failing rule kept as the reason
+//          failing rule kept as the reason; a conditional field's rules
+//          count only while the flag in word ChkCondWord (tuner_enable,
+//          earlier in the pass) is 1
 //   apply_i: the engine's branch bits in force (in eng_cfg_o; the engine
 //     swaps its bank at the same edge)
 //   copy_start_i, the copy: the same reads again, each word's CfgCoreMask
@@ -98,6 +100,8 @@ module atmd_config_store (
   logic signed [64:0]  value, lo_rhs, hi_rhs;
   logic                lo_fail, hi_fail;
   logic [5:0]          lo_rule, hi_rule, cand;
+  logic                cond_q;  // this pass's condition flag (read before the fields it gates)
+  logic                rules_on;
   always_comb begin
     chk = cfg_word_check(wd_q);
     width_m1 = chk[ChkWidthLsb +: 6];
@@ -109,8 +113,9 @@ module atmd_config_store (
     else value = $signed({1'b0, raw});
     lo_rhs = chk[ChkLoPrev] ? prev_q : $signed({chk[ChkLoBoundLsb + 63], chk[ChkLoBoundLsb +: 64]});
     hi_rhs = $signed({chk[ChkHiBoundLsb + 63], chk[ChkHiBoundLsb +: 64]});
-    lo_fail = chk[ChkLast] && chk[ChkLoEn] && !(chk[ChkLoIncl] ? value >= lo_rhs : value > lo_rhs);
-    hi_fail = chk[ChkLast] && chk[ChkHiEn] && !(chk[ChkHiIncl] ? value <= hi_rhs : value < hi_rhs);
+    rules_on = chk[ChkLast] && (!chk[ChkCond] || cond_q);
+    lo_fail = rules_on && chk[ChkLoEn] && !(chk[ChkLoIncl] ? value >= lo_rhs : value > lo_rhs);
+    hi_fail = rules_on && chk[ChkHiEn] && !(chk[ChkHiIncl] ? value <= hi_rhs : value < hi_rhs);
     lo_rule = chk[ChkLoRuleLsb +: 6];
     hi_rule = chk[ChkHiRuleLsb +: 6];
     // The lower of the two failing rules, as 1 + its index (0: none).
@@ -135,6 +140,7 @@ module atmd_config_store (
       wd_q <= '0;
       lo_q <= '0;
       prev_q <= '0;
+      cond_q <= 1'b0;
       ok_q <= 1'b0;
       reason_q <= '0;
     end else begin
@@ -157,6 +163,7 @@ module atmd_config_store (
       if (vld_q && !copy_q) begin
         lo_q <= d;
         if (chk[ChkLast]) prev_q <= value;
+        if (wd_q == ChkCondWord) cond_q <= d[0];
         if (cand != 6'd0) begin
           ok_q <= 1'b0;
           if (reason_q == 6'd0 || cand < reason_q) reason_q <= cand;
@@ -203,8 +210,17 @@ module atmd_config_store (
   // A pass is started only when none runs (the shadow is read once, in order).
   `ATMD_ASSERT(StorePassStartIdle, (pass_start_i || copy_start_i) |-> !busy_o, clk_i, rst_ni)
   `ATMD_ASSERT(StoreOnePassAtATime, !(pass_start_i && copy_start_i), clk_i, rst_ni)
-  // The configuration in force changes only in a copy pass.
-  `ATMD_ASSERT(StoreCfgChangesInCopy, !$stable(cfg_q) |-> $past(vld_q && copy_q), clk_i, rst_ni)
+  // The configuration in force changes only in a copy pass, or by its reset
+  // (Verilator samples $stable's past value before the reset edge).
+`ifdef ATMD_ASSERT_ON
+  logic asrt_in_reset_q;  // the clock after reset: the reset value just arrived
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) asrt_in_reset_q <= 1'b1;
+    else asrt_in_reset_q <= 1'b0;
+  end
+`endif
+  `ATMD_ASSERT(StoreCfgChangesInCopy,
+               !$stable(cfg_q) |-> ($past(vld_q && copy_q) || asrt_in_reset_q), clk_i, rst_ni)
   // The shadow is still while the pass reads it.
   `ATMD_ASSERT(StoreShadowStillInPass, busy_o |-> !shadow_we_i, clk_i, rst_ni)
   // A result is applied only when complete.

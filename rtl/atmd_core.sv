@@ -758,8 +758,17 @@ module atmd_core #(
                          act_clamped_q}) |-> $past(restart || (sample && !eng_busy)),
                clk_i, rst_n)
   // The configuration in force changes only in the copy after a valid COMMIT's
-  // update, or before a valid LOAD's restart or the engine's first run.
-  `ATMD_ASSERT(CoreCfgChangesInCopy, !$stable(cfg) |-> $past(pass_busy), clk_i, rst_n)
+  // update, or before a valid LOAD's restart or the engine's first run (or
+  // by its reset: Verilator samples $stable's past value before the reset).
+`ifdef ATMD_ASSERT_ON
+  logic asrt_in_reset_q;  // the clock after reset
+  always_ff @(posedge clk_i or negedge rst_n) begin
+    if (!rst_n) asrt_in_reset_q <= 1'b1;
+    else asrt_in_reset_q <= 1'b0;
+  end
+`endif
+  `ATMD_ASSERT(CoreCfgChangesInCopy, !$stable(cfg) |-> ($past(pass_busy) || asrt_in_reset_q),
+               clk_i, rst_n)
   `ATMD_ASSERT(CoreCopyAfterValidCheck, copy_start |-> (boot_wait_q || shadow_valid), clk_i, rst_n)
   // A COMMIT or LOAD applies the result of a finished pass over the shadow as it is.
   `ATMD_ASSERT(CoreApplyAfterPass, cfg_apply |-> !pass_busy, clk_i, rst_n)

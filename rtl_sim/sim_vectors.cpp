@@ -13,7 +13,7 @@ namespace atmd_tb {
 namespace {
 
 void config_lines(std::ostringstream& o, const atmd_hls::CoreConfig& c) {
-  const auto w = atmd_hls::config_words(c);
+  const auto w = atmd_hls::rtl_config_words(c);
   char b[64];
   for (size_t k = 0; k < w.size(); ++k) {
     std::snprintf(b, sizeof b, "W %03x %08x\n",

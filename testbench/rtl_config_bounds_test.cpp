@@ -22,7 +22,11 @@ namespace {
 typedef atmd_hls::DefaultFormats F;
 
 TEST(RtlConfigBounds, EveryBoundAsTheHlsCore) {
-  const atmd_hls::CoreConfig base = atmd_hls::pack_config<F>(atmd::rig_controller_defaults());
+  // The tuner on in the base: its conditional rules are at stake (the
+  // checker's verdict only; this core's datapath has no tuner yet).
+  atmd::ControllerConfig rig = atmd::rig_controller_defaults();
+  rig.tuner_enable = true;
+  const atmd_hls::CoreConfig base = atmd_hls::pack_config<F>(rig);
   int skipped = 0;
   const auto cases = atmd_hls::config_bound_cases(base, &skipped);
   RtlCore core;

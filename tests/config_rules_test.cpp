@@ -35,9 +35,33 @@ void check(const CoreConfig& base, const char* what) {
   EXPECT_GE(rejected, cfgcheck::kRuleCount - 2);  // one side of every bound
 }
 
+// The bases have the self-tuner on, so that its conditional rules are at stake.
+CoreConfig with_tuner(atmd::ControllerConfig c) {
+  c.tuner_enable = true;
+  return pack_config<F>(c);
+}
+
 TEST(ConfigRules, EveryBoundJustOutsideOnAndInside) {
-  check(pack_config<F>(atmd::rig_controller_defaults()), "rig");
-  check(pack_config<F>(atmd::engine_controller_defaults()), "engine");
+  check(with_tuner(atmd::rig_controller_defaults()), "rig");
+  check(with_tuner(atmd::engine_controller_defaults()), "engine");
+}
+
+// The tuner's rules hold only with tuner_enable: off, its fields are free.
+TEST(ConfigRules, TunerRulesOnlyWithTheTunerOn) {
+  CoreConfig c = with_tuner(atmd::rig_controller_defaults());
+  ASSERT_TRUE(config_valid(c));
+  c.tuner.bins = 1;
+  EXPECT_FALSE(config_valid(c));
+  const int reason = config_first_failure(c);
+  ASSERT_GT(reason, 0);
+  EXPECT_EQ(cfgcheck::kRules[reason - 1].field, cfgcheck::kTunerBins);
+  c.tuner.enable = false;
+  EXPECT_TRUE(config_valid(c));
+  c.tuner.enable = true;
+  c.tuner.bins = kTunerMaxBins;
+  EXPECT_TRUE(config_valid(c));
+  c.tuner.max_periods = static_cast<uint16_t>(c.tuner.periods - 1);
+  EXPECT_FALSE(config_valid(c)) << "a longest lock-in below the shortest";
 }
 
 // A few cases by hand, as a reader would check them against the table.

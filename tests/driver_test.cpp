@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -59,6 +60,14 @@ TEST(Driver, RigDefaultsPackLikeTheHost) {
   atmd_physical_config off = atmd_rig_default_config;
   off.enable = 0;
   EXPECT_EQ(driver_words(off), config_words(reset_config()));
+  // With the tuner on, its fields as the host packs them (and not all 0).
+  atmd::ControllerConfig t = c;
+  t.tuner_enable = true;
+  atmd_physical_config on = atmd_rig_default_config;
+  on.tuner_enable = 1;
+  const std::vector<std::uint32_t> w = config_words(pack_config<DefaultFormats>(t));
+  EXPECT_EQ(driver_words(on), w);
+  EXPECT_NE(w, config_words(pack_config<DefaultFormats>(c)));
 }
 
 // Every physical value moved at random (modes too); wherever the host
@@ -104,7 +113,13 @@ TEST(Driver, RandomConfigurationsPackLikeTheHost) {
       &atmd::ControllerConfig::i_limit_a,
       &atmd::ControllerConfig::sensor_stuck_s,
       &atmd::ControllerConfig::sensor_hold_s};
-  int accepted = 0;
+  double atmd::ControllerConfig::*const tuner_doubles[] = {
+      &atmd::ControllerConfig::tuner_step,           &atmd::ControllerConfig::tuner_bin_hz,
+      &atmd::ControllerConfig::tuner_max_step_rel,   &atmd::ControllerConfig::tuner_max_rel,
+      &atmd::ControllerConfig::tuner_slew_rel_per_s, &atmd::ControllerConfig::tuner_noise_sigmas,
+      &atmd::ControllerConfig::tuner_growth,         &atmd::ControllerConfig::tuner_reflex_beta_rel,
+      &atmd::ControllerConfig::tuner_reflex_holdoff_s};
+  int accepted = 0, tuned = 0;
   const int kRuns = 400;
   for (int run = 0; run < kRuns; ++run) {
     atmd::ControllerConfig c = atmd::rig_controller_defaults();
@@ -120,6 +135,15 @@ TEST(Driver, RandomConfigurationsPackLikeTheHost) {
     if (rng() & 1) c.lpf_lag = 1e-4 * scale(rng);
     c.ref_prefilter_shift = static_cast<int>(rng() % 13);
     c.period_average = 1 + static_cast<int>(rng() % 8);
+    c.tuner_enable = (rng() & 1) != 0;  // its fields are 0 when off, on both sides
+    if (c.tuner_enable) {
+      for (auto m : tuner_doubles)
+        if (rng() % 2 == 0) c.*m *= scale(rng);
+      c.tuner_step = std::min(c.tuner_step, 1.0);
+      c.tuner_periods = 2 + static_cast<int>(rng() % 40);
+      c.tuner_max_periods = c.tuner_periods << (rng() % 7);
+      c.tuner_settle_periods = static_cast<int>(rng() % 20);
+    }
     CoreConfig host;
     try {
       host = pack_config<DefaultFormats>(c, (rng() & 1) != 0);
@@ -127,10 +151,12 @@ TEST(Driver, RandomConfigurationsPackLikeTheHost) {
       continue;  // the host refuses it; the core would too (checked elsewhere)
     }
     ++accepted;
+    tuned += host.tuner.enable;
     EXPECT_EQ(driver_words(physical_config(c, host.enable)), config_words(host)) << "run " << run;
   }
   // Most draws are valid: the comparison is not vacuous.
   EXPECT_GE(accepted, kRuns * 3 / 4);
+  EXPECT_GE(tuned, kRuns / 4) << "too few draws with the tuner on";
 }
 
 // The quantizer against the core's own types: values on and between the

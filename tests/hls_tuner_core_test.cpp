@@ -352,7 +352,7 @@ TEST(HlsTunerCoreApi, TunerOffLeavesTheDesignSets) {
 
 // The RTL path has no tuner yet: its register words and its vectors refuse a
 // tuner-on configuration by name instead of running something that differs
-// from the HLS core (tests/tuner_test.cpp checks config_words() too).
+// from the HLS core (tests/tuner_test.cpp checks rtl_config_words() too).
 TEST(HlsTunerCoreApi, RtlVectorsRefuseATunerOnConfiguration) {
   atmd_hls::VectorSet v = atmd_hls::generate_vectors("smoke", 1, 200);
   const std::string off = atmd_hls::format_vectors(v);
@@ -367,7 +367,7 @@ TEST(HlsTunerCoreApi, RtlVectorsRefuseATunerOnConfiguration) {
   }
   LoopSetup s;
   s.controller.tuner_enable = true;
-  EXPECT_THROW(atmd_hls::config_words(atmd_hls::pack_config<F>(s.controller)), InputError);
+  EXPECT_THROW(atmd_hls::rtl_config_words(atmd_hls::pack_config<F>(s.controller)), InputError);
 }
 
 }  // namespace

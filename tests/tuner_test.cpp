@@ -343,15 +343,17 @@ TEST(Tuner, HlsCoreAcceptsItAndTheRtlPathRefusesIt) {
   const auto packed = atmd_hls::pack_config<atmd_hls::DefaultFormats>(c);
   EXPECT_TRUE(packed.tuner.enable);
   try {
-    atmd_hls::config_words(packed);
-    ADD_FAILURE() << "config_words accepted tuner_enable";
+    atmd_hls::rtl_config_words(packed);
+    ADD_FAILURE() << "rtl_config_words accepted tuner_enable";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("the RTL core has no tuner yet"), std::string::npos);
   }
   c.tuner_enable = false;
   const auto off = atmd_hls::pack_config<atmd_hls::DefaultFormats>(c);
   EXPECT_FALSE(off.tuner.enable);
-  EXPECT_NO_THROW(atmd_hls::config_words(off));
+  EXPECT_NO_THROW(atmd_hls::rtl_config_words(off));
+  // The register map itself carries the tuner's fields (map version 4).
+  EXPECT_NE(atmd_hls::config_words(packed), atmd_hls::config_words(off));
 }
 
 }  // namespace

@@ -57,7 +57,24 @@
   X(limit, 0x224u, 48, 40, 1, ATMD_QUANT_ROUND) \
   X(ref_prefilter_shift, 0x22cu, 4, 0, 0, ATMD_QUANT_WHOLE) \
   X(sensor_stuck_periods, 0x230u, 16, 0, 0, ATMD_QUANT_WHOLE) \
-  X(sensor_hold_periods, 0x234u, 16, 0, 0, ATMD_QUANT_WHOLE)
+  X(sensor_hold_periods, 0x234u, 16, 0, 0, ATMD_QUANT_WHOLE) \
+  X(tuner_enable, 0x238u, 1, 0, 0, ATMD_QUANT_WHOLE) \
+  X(tuner_phase_rate, 0x23cu, 64, 30, 0, ATMD_QUANT_ROUND) \
+  X(tuner_quarter_bin, 0x244u, 40, 32, 1, ATMD_QUANT_ROUND) \
+  X(tuner_inv_bin, 0x24cu, 64, 44, 1, ATMD_QUANT_ROUND) \
+  X(tuner_bins, 0x254u, 16, 0, 0, ATMD_QUANT_WHOLE) \
+  X(tuner_periods, 0x258u, 16, 0, 0, ATMD_QUANT_WHOLE) \
+  X(tuner_max_periods, 0x25cu, 16, 0, 0, ATMD_QUANT_WHOLE) \
+  X(tuner_settle_periods, 0x260u, 16, 0, 0, ATMD_QUANT_WHOLE) \
+  X(tuner_holdoff_samples, 0x264u, 32, 0, 0, ATMD_QUANT_WHOLE) \
+  X(tuner_step, 0x268u, 64, 44, 1, ATMD_QUANT_ROUND) \
+  X(tuner_noise_c2, 0x270u, 64, 44, 1, ATMD_QUANT_ROUND) \
+  X(tuner_max_step, 0x278u, 64, 44, 1, ATMD_QUANT_ROUND) \
+  X(tuner_max_s, 0x280u, 64, 44, 1, ATMD_QUANT_ROUND) \
+  X(tuner_max_b, 0x288u, 64, 44, 1, ATMD_QUANT_ROUND) \
+  X(tuner_reflex_beta, 0x290u, 64, 44, 1, ATMD_QUANT_ROUND) \
+  X(tuner_growth, 0x298u, 32, 28, 0, ATMD_QUANT_ROUND) \
+  X(tuner_slew_step, 0x29cu, 64, 44, 1, ATMD_QUANT_ROUND)
 
 /* CONFIG_REJECT_REASON: X(code, the range rule that failed first) */
 #define ATMD_REJECT_RULES(X) \
@@ -94,7 +111,19 @@
   X(31u, "ref_hysteresis >= 0") \
   X(32u, "ref_prefilter_shift <= 12") \
   X(33u, "sensor_stuck_periods >= 16") \
-  X(34u, "sensor_hold_periods >= 1")
+  X(34u, "sensor_hold_periods >= 1") \
+  X(35u, "tuner_bins >= 2 (with tuner_enable)") \
+  X(36u, "tuner_bins <= 257 (with tuner_enable)") \
+  X(37u, "tuner_periods >= 2 (with tuner_enable)") \
+  X(38u, "tuner_max_periods >= tuner_periods (with tuner_enable)") \
+  X(39u, "tuner_max_periods <= 4096 (with tuner_enable)") \
+  X(40u, "tuner_settle_periods <= 1000 (with tuner_enable)") \
+  X(41u, "tuner_step > 0 (with tuner_enable)") \
+  X(42u, "tuner_step <= 17592186044416 (with tuner_enable)") \
+  X(43u, "tuner_max_step > 0 (with tuner_enable)") \
+  X(44u, "tuner_max_s > 0 (with tuner_enable)") \
+  X(45u, "tuner_max_b > 0 (with tuner_enable)") \
+  X(46u, "tuner_slew_step > 0 (with tuner_enable)")
 #define ATMD_REJECT_HALF_WRITTEN 63u /* a two-word field with one word written */
 
 /* Trace registers: X(name, address, stored bits, fraction bits, signed) */

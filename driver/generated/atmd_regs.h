@@ -4,7 +4,7 @@
 #ifndef ATMD_REGS_H
 #define ATMD_REGS_H
 
-#define ATMD_REGMAP_VERSION 3u
+#define ATMD_REGMAP_VERSION 4u
 #define ATMD_ID_VALUE 0x41544d44u
 
 #define ATMD_REG_ID 0x000u /* 0x41544D44 ('ATMD') */
@@ -46,7 +46,7 @@
 #define ATMD_STATUS_STROBE_WATCHDOG (1u << 17) /* no sample for WATCHDOG clocks: the DAC was stepped to 0 (until a CTRL RESTART) */
 
 #define ATMD_CONFIG_BASE 0x100u
-#define ATMD_CONFIG_WORDS 78u
+#define ATMD_CONFIG_WORDS 105u
 /* Configuration fields: address, stored bits, format. Fields wider than 32 bits
    take the low word at the address and the high word at address + 4. */
 #define ATMD_CFG_ENABLE 0x100u /* 1 b bit: master enable; 0 ramps the output down */
@@ -94,5 +94,22 @@
 #define ATMD_CFG_REF_PREFILTER_SHIFT 0x22cu /* 4 b uint: reference low-pass gain 2^-shift, 0..12 (0: off) */
 #define ATMD_CFG_SENSOR_STUCK_PERIODS 0x230u /* 16 b uint: accelerometer code unchanged this long: stuck, >= 16 */
 #define ATMD_CFG_SENSOR_HOLD_PERIODS 0x234u /* 16 b uint: sensor fault held after the last faulty period, >= 1 */
+#define ATMD_CFG_TUNER_ENABLE 0x238u /* 1 b bit: 1: the self-tuner learns and corrects */
+#define ATMD_CFG_TUNER_PHASE_RATE 0x23cu /* 64 b UQ34.30: Ts 2^48 [2^-48 turns per Hz] */
+#define ATMD_CFG_TUNER_QUARTER_BIN 0x244u /* 40 b Q8.32: a quarter of the bin width [Hz] */
+#define ATMD_CFG_TUNER_INV_BIN 0x24cu /* 64 b Q20.44: 1 / bin width [1/Hz] */
+#define ATMD_CFG_TUNER_BINS 0x254u /* 16 b uint: bins over the window, 2..257 */
+#define ATMD_CFG_TUNER_PERIODS 0x258u /* 16 b uint: shortest lock-in [excitation periods], >= 2 */
+#define ATMD_CFG_TUNER_MAX_PERIODS 0x25cu /* 16 b uint: longest lock-in [periods], tuner_periods..4096 */
+#define ATMD_CFG_TUNER_SETTLE_PERIODS 0x260u /* 16 b uint: periods skipped after a restart of the lock-in, <= 1000 */
+#define ATMD_CFG_TUNER_HOLDOFF_SAMPLES 0x264u /* 32 b uint: engaged samples before the growth reflex is armed */
+#define ATMD_CFG_TUNER_STEP 0x268u /* 64 b Q20.44: Newton step, (0, 1] */
+#define ATMD_CFG_TUNER_NOISE_C2 0x270u /* 64 b Q20.44: noise gate c^2 [sigma^2] */
+#define ATMD_CFG_TUNER_MAX_STEP 0x278u /* 64 b Q20.44: largest update |d| [gamma_n units], > 0 */
+#define ATMD_CFG_TUNER_MAX_S 0x280u /* 64 b Q20.44: stiffness correction bound [gamma_n units], > 0 */
+#define ATMD_CFG_TUNER_MAX_B 0x288u /* 64 b Q20.44: beta correction bound [beta_n units], > 0 */
+#define ATMD_CFG_TUNER_REFLEX_BETA 0x290u /* 64 b Q20.44: damping a growth reflex adds [beta_n units] */
+#define ATMD_CFG_TUNER_GROWTH 0x298u /* 32 b UQ4.28: block power ratio that fires the reflex */
+#define ATMD_CFG_TUNER_SLEW_STEP 0x29cu /* 64 b Q20.44: correction slew per period [gamma_n units], > 0 */
 
 #endif /* ATMD_REGS_H */

@@ -58,6 +58,19 @@ static const atmd_physical_config atmd_rig_default_config = {
     .i_limit_a = 1.0,
     .sensor_stuck_s = 0.02,
     .sensor_hold_s = 0.2,
+    .tuner_enable = 0,
+    .tuner_step = 0.8,
+    .tuner_bin_hz = 0.5,
+    .tuner_periods = 10,
+    .tuner_max_periods = 640,
+    .tuner_settle_periods = 5,
+    .tuner_max_step_rel = 0.05,
+    .tuner_max_rel = 0.4,
+    .tuner_slew_rel_per_s = 0.1,
+    .tuner_noise_sigmas = 2.5,
+    .tuner_growth = 1.1,
+    .tuner_reflex_beta_rel = 0.1,
+    .tuner_reflex_holdoff_s = 2.0,
 };
 
 #endif /* ATMD_RIG_DEFAULTS_H */

@@ -75,6 +75,20 @@ typedef struct {
   double i_limit_a; /* VCM current limit [A] */
   /* Sensor monitor */
   double sensor_stuck_s, sensor_hold_s;
+  /* Self-tuner (off: its register fields are written 0) */
+  int tuner_enable;
+  double tuner_step;            /* fraction of the measured error removed per update, (0, 1] */
+  double tuner_bin_hz;          /* correction table spacing over the window [Hz] */
+  int tuner_periods;            /* shortest lock-in [excitation periods] */
+  int tuner_max_periods;        /* longest lock-in [periods] */
+  int tuner_settle_periods;     /* wait after an update or a freeze [periods] */
+  double tuner_max_step_rel;    /* one update moves the correction by <= this * k2 */
+  double tuner_max_rel;         /* |correction| <= this * k2 (beta: over we at window_hi) */
+  double tuner_slew_rel_per_s;  /* the correction in force moves by <= this * k2 per second */
+  double tuner_noise_sigmas;    /* noise gate [standard deviations] */
+  double tuner_growth;          /* absorber power growth per block taken as instability */
+  double tuner_reflex_beta_rel; /* damping a growth reflex adds [* guard_c2] */
+  double tuner_reflex_holdoff_s; /* reflex armed this long after engaging [s] */
 } atmd_physical_config;
 
 /* The configuration in the core's units, before quantization: one member per
@@ -92,6 +106,10 @@ typedef struct {
   double m1_n, c1_n, k1_n, c2_n, sigma_n;
   double limit;
   double ref_prefilter_shift, sensor_stuck_periods, sensor_hold_periods;
+  double tuner_enable, tuner_phase_rate, tuner_quarter_bin, tuner_inv_bin;
+  double tuner_bins, tuner_periods, tuner_max_periods, tuner_settle_periods, tuner_holdoff_samples;
+  double tuner_step, tuner_noise_c2, tuner_max_step, tuner_max_s, tuner_max_b, tuner_reflex_beta;
+  double tuner_growth, tuner_slew_step;
 } atmd_core_values;
 
 typedef struct {

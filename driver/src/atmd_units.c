@@ -47,6 +47,60 @@ static int fail(atmd_units_error* err, const char* field, const char* message) {
   return -1;
 }
 
+/* The self-tuner's fields (hls/tuner.hpp's TunerConfig, in the core's
+ * units): 0 while it is off, as the host packs them. Its range rules are
+ * the core's (checked at COMMIT); refused here is only what does not fit a
+ * register field. */
+static int tuner_values(const atmd_physical_config* p, const atmd_scales* u,
+                        atmd_core_values* out, atmd_units_error* err) {
+  const double pi = 3.14159265358979323846;
+  double bins;
+  long n;
+  int k;
+  out->tuner_enable = p->tuner_enable ? 1.0 : 0.0;
+  out->tuner_phase_rate = out->tuner_quarter_bin = out->tuner_inv_bin = 0.0;
+  out->tuner_bins = out->tuner_periods = out->tuner_max_periods = 0.0;
+  out->tuner_settle_periods = out->tuner_holdoff_samples = 0.0;
+  out->tuner_step = out->tuner_noise_c2 = out->tuner_max_step = out->tuner_max_s = 0.0;
+  out->tuner_max_b = out->tuner_reflex_beta = out->tuner_growth = out->tuner_slew_step = 0.0;
+  if (!p->tuner_enable) return 0;
+  if (!(p->tuner_bin_hz > 0)) return fail(err, "tuner_bin_hz", "must be positive");
+  if (!(p->window_hi_hz > 0)) return fail(err, "window_hi_hz", "must be positive");
+  if (p->tuner_periods < 0 || p->tuner_periods > 65535)
+    return fail(err, "tuner_periods", "0 to 65535 (the core takes 2 to 4096)");
+  if (p->tuner_max_periods < 0 || p->tuner_max_periods > 65535)
+    return fail(err, "tuner_max_periods", "0 to 65535 (the core takes at most 4096)");
+  if (p->tuner_settle_periods < 0 || p->tuner_settle_periods > 65535)
+    return fail(err, "tuner_settle_periods", "0 to 65535 (the core takes at most 1000)");
+  /* The float tuner's bin count over the window (golden_model/controller/tuner.cpp). */
+  bins = ceil((p->window_hi_hz - p->window_lo_hz) / p->tuner_bin_hz - 1e-9) + 1.0;
+  if (bins < 2.0) bins = 2.0;
+  if (!(bins <= 65535.0)) return fail(err, "tuner_bin_hz", "more bins than the field holds");
+  /* The float arms the reflex once n Ts >= holdoff: the first such n. */
+  if (!(p->tuner_reflex_holdoff_s >= 0) || p->tuner_reflex_holdoff_s / p->Ts > 4e9)
+    return fail(err, "tuner_reflex_holdoff_s", "0 to 2^32 periods");
+  n = (long)floor(p->tuner_reflex_holdoff_s / p->Ts) - 2;
+  if (n < 0) n = 0;
+  for (k = 0; k < 8 && (double)n * p->Ts < p->tuner_reflex_holdoff_s; ++k) ++n;
+  out->tuner_phase_rate = p->Ts * 281474976710656.0; /* Ts 2^48 */
+  out->tuner_quarter_bin = 0.25 * p->tuner_bin_hz;
+  out->tuner_inv_bin = 1.0 / p->tuner_bin_hz;
+  out->tuner_bins = bins;
+  out->tuner_periods = p->tuner_periods;
+  out->tuner_max_periods = p->tuner_max_periods;
+  out->tuner_settle_periods = p->tuner_settle_periods;
+  out->tuner_holdoff_samples = (double)n;
+  out->tuner_step = p->tuner_step;
+  out->tuner_noise_c2 = p->tuner_noise_sigmas * p->tuner_noise_sigmas;
+  out->tuner_max_step = p->tuner_max_step_rel * p->k2 * u->Cx;
+  out->tuner_max_s = p->tuner_max_rel * p->k2 * u->Cx;
+  out->tuner_max_b = p->tuner_max_rel * p->k2 / (2.0 * pi * p->window_hi_hz) * (ATMD_W0 * u->Cx);
+  out->tuner_reflex_beta = p->tuner_reflex_beta_rel * p->guard_c2 * (ATMD_W0 * u->Cx);
+  out->tuner_growth = p->tuner_growth;
+  out->tuner_slew_step = p->tuner_slew_rel_per_s * p->k2 * p->Ts * u->Cx;
+  return 0;
+}
+
 int atmd_core_values_from_physical(const atmd_physical_config* p, atmd_core_values* out,
                                    atmd_units_error* err) {
   /* Every double the conversion reads, so one NaN or infinity is named. */
@@ -91,7 +145,16 @@ int atmd_core_values_from_physical(const atmd_physical_config* p, atmd_core_valu
                 {"guard_sigma", p->guard_sigma},
                 {"i_limit_a", p->i_limit_a},
                 {"sensor_stuck_s", p->sensor_stuck_s},
-                {"sensor_hold_s", p->sensor_hold_s}};
+                {"sensor_hold_s", p->sensor_hold_s},
+                {"tuner_step", p->tuner_step},
+                {"tuner_bin_hz", p->tuner_bin_hz},
+                {"tuner_max_step_rel", p->tuner_max_step_rel},
+                {"tuner_max_rel", p->tuner_max_rel},
+                {"tuner_slew_rel_per_s", p->tuner_slew_rel_per_s},
+                {"tuner_noise_sigmas", p->tuner_noise_sigmas},
+                {"tuner_growth", p->tuner_growth},
+                {"tuner_reflex_beta_rel", p->tuner_reflex_beta_rel},
+                {"tuner_reflex_holdoff_s", p->tuner_reflex_holdoff_s}};
   size_t k;
   int i;
   atmd_scales u;
@@ -184,5 +247,5 @@ int atmd_core_values_from_physical(const atmd_physical_config* p, atmd_core_valu
   out->limit = (p->actuator == ATMD_ACTUATOR_VCM ? p->i_limit_a : p->force_limit_n) / limit_den;
   out->sensor_stuck_periods = (double)stuck;
   out->sensor_hold_periods = (double)hold;
-  return 0;
+  return tuner_values(p, &u, out, err);
 }

@@ -12,7 +12,7 @@ package atmd_pkg;
   /* verilator lint_off UNUSEDPARAM */
 
   // Register map
-  localparam int RegmapVersion = 3;
+  localparam int RegmapVersion = 4;
   localparam logic [31:0] RegIdValue = 32'h41544d44;
   localparam logic [11:0] RegIdAddr = 12'h000;
   localparam logic [11:0] RegVersionAddr = 12'h004;
@@ -30,7 +30,7 @@ package atmd_pkg;
   localparam logic [11:0] RegWatchdogAddr = 12'h048;
   localparam logic [11:0] RegConfigBase = 12'h100;
   localparam logic [23:0] WatchdogDefault = 24'd4000;
-  localparam int CfgWords = 78;
+  localparam int CfgWords = 105;
   localparam int CfgBits = 32 * CfgWords;
 
   localparam int CfgEnableLsb = 0;  // 1 b bit: master enable; 0 ramps the output down
@@ -78,9 +78,53 @@ package atmd_pkg;
   localparam int CfgRefPrefilterShiftLsb = 2400;  // 4 b uint: reference low-pass gain 2^-shift, 0..12 (0: off)
   localparam int CfgSensorStuckPeriodsLsb = 2432;  // 16 b uint: accelerometer code unchanged this long: stuck, >= 16
   localparam int CfgSensorHoldPeriodsLsb = 2464;  // 16 b uint: sensor fault held after the last faulty period, >= 1
+  localparam int CfgTunerEnableLsb = 2496;  // 1 b bit: 1: the self-tuner learns and corrects
+  localparam int CfgTunerPhaseRateLsb = 2528;  // 64 b UQ34.30: Ts 2^48 [2^-48 turns per Hz]
+  localparam int CfgTunerQuarterBinLsb = 2592;  // 40 b Q8.32: a quarter of the bin width [Hz]
+  localparam int CfgTunerInvBinLsb = 2656;  // 64 b Q20.44: 1 / bin width [1/Hz]
+  localparam int CfgTunerBinsLsb = 2720;  // 16 b uint: bins over the window, 2..257
+  localparam int CfgTunerPeriodsLsb = 2752;  // 16 b uint: shortest lock-in [excitation periods], >= 2
+  localparam int CfgTunerMaxPeriodsLsb = 2784;  // 16 b uint: longest lock-in [periods], tuner_periods..4096
+  localparam int CfgTunerSettlePeriodsLsb = 2816;  // 16 b uint: periods skipped after a restart of the lock-in, <= 1000
+  localparam int CfgTunerHoldoffSamplesLsb = 2848;  // 32 b uint: engaged samples before the growth reflex is armed
+  localparam int CfgTunerStepLsb = 2880;  // 64 b Q20.44: Newton step, (0, 1]
+  localparam int CfgTunerNoiseC2Lsb = 2944;  // 64 b Q20.44: noise gate c^2 [sigma^2]
+  localparam int CfgTunerMaxStepLsb = 3008;  // 64 b Q20.44: largest update |d| [gamma_n units], > 0
+  localparam int CfgTunerMaxSLsb = 3072;  // 64 b Q20.44: stiffness correction bound [gamma_n units], > 0
+  localparam int CfgTunerMaxBLsb = 3136;  // 64 b Q20.44: beta correction bound [beta_n units], > 0
+  localparam int CfgTunerReflexBetaLsb = 3200;  // 64 b Q20.44: damping a growth reflex adds [beta_n units]
+  localparam int CfgTunerGrowthLsb = 3264;  // 32 b UQ4.28: block power ratio that fires the reflex
+  localparam int CfgTunerSlewStepLsb = 3296;  // 64 b Q20.44: correction slew per period [gamma_n units], > 0
 
   // Bits that exist, per word.
   localparam logic [CfgBits-1:0] CfgMask = {
+    32'hffffffff,  // word 104
+    32'hffffffff,  // word 103
+    32'hffffffff,  // word 102
+    32'hffffffff,  // word 101
+    32'hffffffff,  // word 100
+    32'hffffffff,  // word 99
+    32'hffffffff,  // word 98
+    32'hffffffff,  // word 97
+    32'hffffffff,  // word 96
+    32'hffffffff,  // word 95
+    32'hffffffff,  // word 94
+    32'hffffffff,  // word 93
+    32'hffffffff,  // word 92
+    32'hffffffff,  // word 91
+    32'hffffffff,  // word 90
+    32'hffffffff,  // word 89
+    32'h0000ffff,  // word 88
+    32'h0000ffff,  // word 87
+    32'h0000ffff,  // word 86
+    32'h0000ffff,  // word 85
+    32'hffffffff,  // word 84
+    32'hffffffff,  // word 83
+    32'h000000ff,  // word 82
+    32'hffffffff,  // word 81
+    32'hffffffff,  // word 80
+    32'hffffffff,  // word 79
+    32'h00000001,  // word 78
     32'h0000ffff,  // word 77
     32'h0000ffff,  // word 76
     32'h0000000f,  // word 75
@@ -164,6 +208,33 @@ package atmd_pkg;
   // Bits kept in flops in the configuration in force (atmd_config_store):
   // all but the engine's inputs, which its input banks hold.
   localparam logic [CfgBits-1:0] CfgCoreMask = {
+    32'hffffffff,  // word 104
+    32'hffffffff,  // word 103
+    32'hffffffff,  // word 102
+    32'hffffffff,  // word 101
+    32'hffffffff,  // word 100
+    32'hffffffff,  // word 99
+    32'hffffffff,  // word 98
+    32'hffffffff,  // word 97
+    32'hffffffff,  // word 96
+    32'hffffffff,  // word 95
+    32'hffffffff,  // word 94
+    32'hffffffff,  // word 93
+    32'hffffffff,  // word 92
+    32'hffffffff,  // word 91
+    32'hffffffff,  // word 90
+    32'hffffffff,  // word 89
+    32'h0000ffff,  // word 88
+    32'h0000ffff,  // word 87
+    32'h0000ffff,  // word 86
+    32'h0000ffff,  // word 85
+    32'hffffffff,  // word 84
+    32'hffffffff,  // word 83
+    32'h000000ff,  // word 82
+    32'hffffffff,  // word 81
+    32'hffffffff,  // word 80
+    32'hffffffff,  // word 79
+    32'h00000001,  // word 78
     32'h0000ffff,  // word 77
     32'h0000ffff,  // word 76
     32'h0000000f,  // word 75
@@ -245,10 +316,37 @@ package atmd_pkg;
   };
 
   // Low words of the fields that span two words.
-  localparam logic [CfgWords-1:0] CfgSplitLow = 78'b000010101010101001010101010101010101010101010101010101010101010000101010100000;
+  localparam logic [CfgWords-1:0] CfgSplitLow = 105'b010010101010101000000101010000010101010101001010101010101010101010101010101010101010101010000101010100000;
 
   // Reset: the packed default rig configuration (atmd config --default).
   localparam logic [CfgBits-1:0] CfgReset = {
+    32'h00000000,  // word 104
+    32'h00000000,  // word 103
+    32'h00000000,  // word 102
+    32'h00000000,  // word 101
+    32'h00000000,  // word 100
+    32'h00000000,  // word 99
+    32'h00000000,  // word 98
+    32'h00000000,  // word 97
+    32'h00000000,  // word 96
+    32'h00000000,  // word 95
+    32'h00000000,  // word 94
+    32'h00000000,  // word 93
+    32'h00000000,  // word 92
+    32'h00000000,  // word 91
+    32'h00000000,  // word 90
+    32'h00000000,  // word 89
+    32'h00000000,  // word 88
+    32'h00000000,  // word 87
+    32'h00000000,  // word 86
+    32'h00000000,  // word 85
+    32'h00000000,  // word 84
+    32'h00000000,  // word 83
+    32'h00000000,  // word 82
+    32'h00000000,  // word 81
+    32'h00000000,  // word 80
+    32'h00000000,  // word 79
+    32'h00000000,  // word 78
     32'h00002710,  // word 77
     32'h000003e8,  // word 76
     32'h00000007,  // word 75
