@@ -66,9 +66,12 @@ TEST(RtlConfigBounds, RegisterMapEdges) {
   const auto& fields = atmd_hls::config_fields();
   ASSERT_EQ(fields.back().address + 4u * static_cast<std::uint32_t>((fields.back().width - 1) / 32),
             last);
+  // The last word's stored bits: the field's width less its lower words.
+  const int top_bits = fields.back().width - 32 * ((fields.back().width - 1) / 32);
+  const std::uint32_t mask = top_bits >= 32 ? 0xFFFFFFFFu : ((1u << top_bits) - 1u);
   int resp = -1;
-  EXPECT_EQ(core.axi_write(last, 0x1234u), 0);
-  EXPECT_EQ(core.axi_read(last, &resp), 0x1234u & ((1u << fields.back().width) - 1));
+  EXPECT_EQ(core.axi_write(last, 0x81234u), 0);
+  EXPECT_EQ(core.axi_read(last, &resp), 0x81234u & mask);
   EXPECT_EQ(resp, 0);
   EXPECT_EQ(core.axi_write(last + 4, 1), 2) << "one word past the configuration";
   core.axi_read(last + 4, &resp);
