@@ -12,6 +12,7 @@
 #include "host/fast_path_program.hpp"
 #include "host/physical_config.hpp"
 #include "host/register_map.hpp"
+#include "host/tuner_rom.hpp"
 #include "io/atomic_file.hpp"
 #include "io/errors.hpp"
 
@@ -58,6 +59,7 @@ int run_rtl_generate(const std::string& root) {
                {gen, "atmd_config_rules.svh", atmd_hls::config_rules_svh()},
                {gen, "atmd_fast_path_uop.svh", atmd_hls::fastpath::uop_sv()},
                {gen, "atmd_fast_path_rom.svh", atmd_hls::fastpath::rom_sv()},
+               {gen, "atmd_tuner_sine_rom.svh", atmd_hls::tuner_sine_rom_svh()},
                {drv, "atmd_regs.h", atmd_hls::regmap_c_header()},
                {drv, "atmd_config_fields.h", atmd_hls::driver_fields_header()},
                {drv, "atmd_rig_defaults.h", atmd_hls::driver_rig_defaults_header()}};

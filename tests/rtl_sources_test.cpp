@@ -12,6 +12,7 @@
 #include "host/fast_path_program.hpp"
 #include "host/physical_config.hpp"
 #include "host/register_map.hpp"
+#include "host/tuner_rom.hpp"
 
 namespace atmd_hls {
 namespace {
@@ -30,6 +31,7 @@ TEST(RtlSources, GeneratedFilesAreUpToDate) {
   EXPECT_EQ(read("rtl/generated/atmd_config_rules.svh"), config_rules_svh());
   EXPECT_EQ(read("rtl/generated/atmd_fast_path_uop.svh"), fastpath::uop_sv());
   EXPECT_EQ(read("rtl/generated/atmd_fast_path_rom.svh"), fastpath::rom_sv());
+  EXPECT_EQ(read("rtl/generated/atmd_tuner_sine_rom.svh"), tuner_sine_rom_svh());
 }
 
 TEST(RtlSources, DriverHeadersAreUpToDate) {
