@@ -13,6 +13,12 @@ set(ATMD_PKG_RTL ${CMAKE_SOURCE_DIR}/rtl/generated/atmd_pkg.sv)
 set(ATMD_RECIPROCAL_RTL ${CMAKE_SOURCE_DIR}/rtl/atmd_wide_mul.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_reciprocal.sv)
 # The slow path's shared multiplier and reciprocal (period meter, coefficient engine).
 set(ATMD_WIDE_UNIT_RTL ${ATMD_RECIPROCAL_RTL} ${CMAKE_SOURCE_DIR}/rtl/atmd_wide_unit.sv)
+# The self-tuner (not in the core yet): its own wide unit, the sine ROM, the
+# square root and the table RAM.
+set(ATMD_TUNER_RTL
+    ${ATMD_WIDE_UNIT_RTL} ${CMAKE_SOURCE_DIR}/rtl/atmd_ram_1r1w.sv
+    ${CMAKE_SOURCE_DIR}/rtl/atmd_tuner_sine.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_tuner_sqrt.sv
+    ${CMAKE_SOURCE_DIR}/rtl/atmd_tuner.sv)
 set(ATMD_FAST_PATH_RTL
     ${CMAKE_SOURCE_DIR}/rtl/atmd_ram_1r1w.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_mac.sv
     ${CMAKE_SOURCE_DIR}/rtl/atmd_control_window.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_fast_path.sv)

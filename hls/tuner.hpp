@@ -467,12 +467,18 @@ class TunerT {
     uint32_t periods;              // the lock-in's length at the last look
     long look_saturations;         // looks whose E saturated (treated as the float's non-finite)
     long accumulator_saturations;  // periods that ended with an accumulator or sum at its bound
+    TunerSampleT<F> last_input;    // the last step's sample (replays: testbench/rtl_tuner_test.cpp)
+    long steps;                    // step() calls
   };
   const Debug& debug() const { return debug_; }
 #endif
 
   // One control period; true when the table changed (a new set is due).
   bool step(const TunerSampleT<F>& in) {
+#ifndef __SYNTHESIS__
+    debug_.last_input = in;
+    ++debug_.steps;
+#endif
     if (!cfg_.enable) return false;
     const freq_t fe = in.fe;
     const bool inside = fe >= freq_t(cfg_.window_lo - cfg_.window_edge_tol) &&

@@ -53,6 +53,15 @@ verilate(rtl_coefficient_engine_test
          VERILATOR_ARGS ${ATMD_VERILATOR_ARGS} ${ATMD_RTL_INCLUDE})
 gtest_discover_tests(rtl_coefficient_engine_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl TIMEOUT 900)
 
+# The self-tuner against hls/tuner.hpp, on replays of the HLS core's closed
+# loop and on random stimuli.
+add_executable(rtl_tuner_test rtl_tuner_test.cpp)
+target_link_libraries(rtl_tuner_test PRIVATE atmd_hls_host GTest::gtest_main)
+target_include_directories(rtl_tuner_test PRIVATE ${ATMD_HARNESS_INCLUDE})
+verilate(rtl_tuner_test SOURCES ${ATMD_TUNER_RTL} TOP_MODULE atmd_tuner PREFIX Vatmd_tuner
+         VERILATOR_ARGS ${ATMD_VERILATOR_ARGS} ${ATMD_RTL_INCLUDE})
+gtest_discover_tests(rtl_tuner_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl TIMEOUT 600)
+
 # The whole core: atmd_rtl_core (rtl_sim/).
 add_executable(rtl_core_vectors_test rtl_core_vectors_test.cpp)
 target_link_libraries(rtl_core_vectors_test PRIVATE atmd_rtl_core GTest::gtest_main)
