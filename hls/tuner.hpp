@@ -471,6 +471,7 @@ class TunerT {
     long steps;                    // step() calls
   };
   const Debug& debug() const { return debug_; }
+  uint64_t phase() const { return phase_; }  // the phase accumulator (tests craft rounding ties)
 #endif
 
   // One control period; true when the table changed (a new set is due).

@@ -208,6 +208,8 @@ struct Figures {
   long steps = 0, mismatches = 0;
   long max_step_clocks = 0, max_total_clocks = 0;  // a step; a step and its correction
   long looks = 0, updates = 0, reflexes = 0;
+  long step_clamps = 0;  // updates whose step was clamped to max_step
+  long no_shrink = 0;    // looks whose shrink was zero (too noisy: no update)
 };
 
 // The two side by side: every output after every operation.
@@ -219,6 +221,7 @@ class Pair {
   Figures& fig() { return f_; }
 
   void configure(const Cfg& c) {
+    cfg_ = c;
     ht_->configure(c);
     rt_.configure(c);
     compare_status("configure");
@@ -241,7 +244,13 @@ class Pair {
   }
   // One step, then the correction at next_fe (what the core asks before the next step).
   void step(const Sample& s, const Fq& next_fe) {
+    const uint32_t looks = ht_->looks();
     const bool uh = ht_->step(s);
+    if (ht_->looks() != looks) {
+      const atmd_hls::Tuner::Debug& d = ht_->debug();
+      if (d.shrink == 0) ++f_.no_shrink;
+      if (uh && S(S(cfg_.step * d.shrink) * d.magnitude) > cfg_.max_step) ++f_.step_clamps;
+    }
     long step_clocks = 0, corr_clocks = 0;
     const bool ur = rt_.step(s, &step_clocks);
     const atmd_hls::TunerBinT<F> ch = ht_->correction_at(next_fe);
@@ -302,6 +311,7 @@ class Pair {
     }
   }
   std::unique_ptr<atmd_hls::Tuner> ht_;
+  Cfg cfg_{};
   RtlTuner rt_;
   Figures f_;
 };
@@ -371,9 +381,9 @@ Figures replay(const Recording& r) {
 void print(const char* name, const Figures& f) {
   std::printf(
       "%s: %ld steps, %ld mismatches; looks %ld, updates %ld, reflexes %ld; clocks per step "
-      "<= %ld, with the correction <= %ld\n",
+      "<= %ld, with the correction <= %ld; %ld looks without a shrink, %ld steps clamped\n",
       name, f.steps, f.mismatches, f.looks, f.updates, f.reflexes, f.max_step_clocks,
-      f.max_total_clocks);
+      f.max_total_clocks, f.no_shrink, f.step_clamps);
 }
 
 struct Case {
@@ -445,6 +455,18 @@ Cfg fast_config(std::mt19937_64& rng, bool relative, int bins) {
   return c;
 }
 
+// a with its low 20 bits replaced so that a c = 2^19 mod 2^20: the lock-in
+// product a c (Q6.67 to Q17.47, 20 bits dropped) is then exactly half an
+// LSB above an acc_t value, the case a wrong rounding differs on.
+int64_t with_tie(int64_t a, int64_t c) {
+  if ((c & 1) == 0) return a;
+  const uint64_t m = (uint64_t(1) << 20) - 1, uc = static_cast<uint64_t>(c);
+  uint64_t inv = uc;  // Newton's inverse of an odd c modulo 2^20
+  for (int i = 0; i < 5; ++i) inv *= 2 - uc * inv;
+  const uint64_t x = ((uint64_t(1) << 19) * inv) & m;
+  return static_cast<int64_t>((static_cast<uint64_t>(a) & ~m) | x);
+}
+
 TEST(RtlTunerRandom, MatchesHlsUnderAdversarialStimuli) {
   std::mt19937_64 rng(20261217);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
@@ -457,15 +479,17 @@ TEST(RtlTunerRandom, MatchesHlsUnderAdversarialStimuli) {
   const double lo = cfg.window_lo.to_double(), hi = cfg.window_hi.to_double();
   double fe = 50.0, phase = 0.0, a1 = 0.3, a2 = 0.05, ph2 = 0.7, noise = 1e-3, growth = 1.0;
   bool engaged = true;
-  long events = 0;
-  const long n = 120000;
+  long events = 0, ties = 0, frozen_until = -1;
+  const long n = 250000;
   for (long k = 0; k < n; ++k) {
     // Rare events: the host API and the configuration.
+    if (frozen_until == k) p.freeze(false);
     if (k % 997 == 996) {
       ++events;
       switch (rng() % 7) {
         case 0:
           p.freeze(true);
+          frozen_until = k + 300;
           break;
         case 1:
           p.freeze(false);
@@ -508,9 +532,10 @@ TEST(RtlTunerRandom, MatchesHlsUnderAdversarialStimuli) {
           a1 = 7.9 * u01(rng);
           a2 = 7.9 * u01(rng);
           break;
-        case 2:  // tiny
-          a1 = 1e-9 * u01(rng);
+        case 2:  // tiny, or a tiny absorber under a large table: E past slow_t
+          a1 = (rng() & 1) ? 1e-9 * u01(rng) : 2.0 + u01(rng);
           a2 = 1e-8 * u01(rng);
+          noise = 0.0;
           break;
         case 3:  // the absorber still
           a2 = 0.0;
@@ -522,7 +547,7 @@ TEST(RtlTunerRandom, MatchesHlsUnderAdversarialStimuli) {
           a1 = 0.5 * u01(rng);
           a2 = 0.1 * u01(rng);
           ph2 = 6.28 * u01(rng);
-          noise = std::pow(10.0, -1.0 - 6.0 * u01(rng));
+          noise = std::pow(10.0, -2.0 - 6.0 * u01(rng));
           growth = 1.0;
           break;
       }
@@ -543,6 +568,18 @@ TEST(RtlTunerRandom, MatchesHlsUnderAdversarialStimuli) {
     const double t2 = a2 * std::cos(phase + ph2) + noise * gauss(rng);
     s.table_a = F::lpf_state_t(std::max(-7.99, std::min(7.99, t1)));
     s.absorber_a = F::lpf_state_t(std::max(-7.99, std::min(7.99, t2)));
+    if (u01(rng) < 0.05) {
+      // Rounding ties on this sample's lock-in products (the phase the HLS
+      // tuner will reach, if the sample is taken).
+      const ap_ufixed<48, 48, AP_RND, AP_SAT> inc = s.fe * cfg.phase_rate;
+      const uint64_t ph =
+          (p.hls().phase() + static_cast<uint64_t>(atmd_raw(inc))) & ((uint64_t(1) << 48) - 1);
+      const atmd_hls::SinCos sc = atmd_hls::sincos_turns(static_cast<uint32_t>(ph >> 16));
+      s.table_a = atmd_from_raw<F::lpf_state_t>(with_tie(atmd_raw(s.table_a), atmd_raw(sc.c)));
+      s.absorber_a =
+          atmd_from_raw<F::lpf_state_t>(with_tie(atmd_raw(s.absorber_a), atmd_raw(sc.s)));
+      ++ties;
+    }
     s.engaged = engaged;
     s.limited = u01(rng) < 0.02;
     s.beta_clamped = u01(rng) < 0.3;
@@ -553,11 +590,14 @@ TEST(RtlTunerRandom, MatchesHlsUnderAdversarialStimuli) {
   p.compare_table("end");
   const Figures& fig = p.fig();
   print("random", fig);
-  std::printf("random: %ld host events\n", events);
+  std::printf("random: %ld host events, %ld samples with rounding ties\n", events, ties);
   EXPECT_EQ(fig.mismatches, 0);
   EXPECT_GE(fig.looks, 20);
   EXPECT_GE(fig.updates, 10);
   EXPECT_GE(fig.reflexes, 1);
+  EXPECT_GE(p.hls().debug().look_saturations, 1);  // E past slow_t: the restart
+  EXPECT_GE(fig.no_shrink, 1);
+  EXPECT_GE(fig.step_clamps, 1);
   EXPECT_LT(fig.max_total_clocks, kPeriodClocks);
 }
 
