@@ -19,18 +19,20 @@
 // over a register file of 32 Q20.44 words; the per-sample and per-period
 // work is a fixed sequence of states.
 //
-// Formats (TunerFormats, atmd_formats.hpp), and where they are made:
-//   fe, window, tolerance, quarter bin   Q8.32  (40 b, freq_t)
-//   table_a, absorber_a                   Q4.44  (48 b, lpf_state_t)
-//   sin, cos                              Q2.23  (25 b, ref_t; atmd_tuner_sine)
-//   phase                                 UQ0.48 turns (48 b, wraps: the turn)
-//   phase rate                            UQ34.30 (64 b; inc = round(fe rate), 48 b)
-//   everything of the engine (S)          Q20.44 (64 b, slow_t)
-//   acc (period phasor sums)              Q17.47 (64 b, acc_t)
-//   sum (lock-in sums)                    Q29.47 (76 b, sum_t: acc added exactly)
-//   table_sq (sum of |table phasor|^2)    UQ46.78 (124 b, sq_t)
-//   block power (sum of absorber a^2)     UQ28.64 (92 b, power_t)
-//   growth                                UQ4.28 (32 b, growth_t)
+// Formats (TunerFormats in hls/tuner.hpp, atmd_formats.hpp; why each):
+//   fe, window, tolerance, quarter bin   Q8.32   (40 b, freq_t: +-128 Hz, 2.3e-10 Hz)
+//   table_a, absorber_a                   Q4.44   (48 b, lpf_state_t: the low-pass output)
+//   sin, cos                              Q2.23   (25 b, ref_t: +-1 needs the 2nd integer
+//                                                  bit; 2^-23 below the 1.2e-6 interpolation)
+//   phase                                 48-bit turns (wraps: the turn itself)
+//   phase rate                            UQ34.30 (64 b: Ts 2^48 to 0.5 LSB of 2^-48 turns)
+//   the engine's values (S)               Q20.44  (64 b, slow_t: one format, one multiplier)
+//   acc (one period's phasor)             Q17.47  (64 b, acc_t: 2^12 samples of |a| < 8 < 2^15;
+//                                                  2^-47 finer than a's 2^-44)
+//   sum (the lock-in's phasor sums)       Q29.47  (76 b, sum_t: 2^12 periods, acc added exactly)
+//   table_sq (sum of |table phasor|^2)    UQ46.78 (124 b, sq_t: keeps m Q - |S0|^2's digits)
+//   block power (sum of absorber a^2)     UQ28.64 (92 b, power_t: 92 + 32 = 124 b with growth)
+//   growth                                UQ4.28  (32 b, growth_t: 1 < g <= 10, 4e-9)
 //
 // Datapath per sample (each product on the 64 x 16 multiplier, its bias the
 // half LSB of the bits it keeps):
@@ -53,10 +55,25 @@
 //   one, barrel shift: sum_t or S pairs to [1, 2] x 2^e, rounded half up);
 //   scale by 2^k (left: saturate, right: round half up); sqrt.
 //
-// Timing (40 MHz, 800 clocks a period): worst case of one step, from
-// step_i to done_o, StepClocksMax (checked by testbench/rtl_tuner_test.cpp
-// on every step), plus a correction_at of CorrClocks before the next
-// step_i: see doc/rtl.md.
+// Timing (40 MHz, 800 clocks a period). A product is 6 clocks on the unit
+// (7 in the program: its issue), a reciprocal 47 (48), the square root 56
+// beside them, a normalize or a bin read 2, every other step 1. Worst case
+// of one step, step_i to done_o: 740 clocks = 132 before the look's program
+// (refresh_rate 66: fe x rate, 1/fe, fs x 1/fe, settle x period; the sine
+// 8; five lock-in products 30; the period's two squares 12; the block's
+// growth test 13) + 608 in it (the longest path: q measured, an update whose
+// step is clamped to max_step, the split over two bins). correction_at()
+// after it: 34 clocks (it runs whenever corr_fe_i or the table changed, the
+// block otherwise idle). Step and correction: 775 < 800 clocks with the
+// clock back to idle (testbench/rtl_tuner_test.cpp checks every step
+// against these bounds). A step without a period end takes at most 107
+// clocks, one that ends a period but no block 119.
+//
+// Integration: the block has its own wide unit (a second 64 x 16
+// multiplier and reciprocal beside atmd_wide_unit in the core). The core
+// drives corr_fe_i with the estimate in force (est.fe), waits for
+// corr_valid_o (the correction for its `settled` test and the engine's
+// inputs), then gives step_i the TunerSample of that period (fe = est.fe).
 `default_nettype none
 `include "atmd_assert.svh"
 
@@ -359,14 +376,14 @@ module atmd_tuner #(
                          RCs = 5'd5, RCb = 5'd6, RFe = 5'd7, RU = 5'd8, RW = 5'd9, RDnre = 5'd16,
                          RS0re = 5'd19, REnre = 5'd24, REnim = 5'd25, RBb0 = 5'd17, RNre = 5'd28,
                          RMag = 5'd30, RLere_src = 5'd26, RLeim_src = 5'd27;
-  localparam logic [7:0] PcLook = 8'd0, PcDamp = 8'd126, PcCorr = 8'd144;
+  localparam logic [7:0] PcLook = 8'd0, PcDamp = 8'd132, PcCorr = 8'd150;
 
   function automatic logic [34:0] prog(input logic [7:0] pc);
     logic [34:0] u;
     case (pc)
       // LOOK:
       8'd0: u = {OpNormd, 5'd0, 6'd0, 6'd0, 5'd0, 8'd0};  // D = sums (relative: A2 - A1) normalized: DNRE, DNIM, ed
-      8'd1: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd1, 8'd125};  // if DZERO(ZERO, ZERO) goto FALSE
+      8'd1: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd1, 8'd131};  // if DZERO(ZERO, ZERO) goto FALSE
       8'd2: u = {OpNorms0, 5'd0, 6'd0, 6'd0, 5'd0, 8'd0};  // S0 normalized: S0RE, S0IM, e0, table moves
       8'd3: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd8, 8'd0};  // LDFE_START
       8'd4: u = {OpMul, 5'd13, 6'd7, 6'd34, 5'd0, 8'd0};  // WN = FE * C50
@@ -421,122 +438,129 @@ module atmd_tuner #(
       8'd50: u = {OpRecip, 5'd10, 6'd10, 6'd0, 5'd0, 8'd0};  // X1 = 1 / X1
       8'd51: u = {OpMul, 5'd31, 6'd18, 6'd10, 5'd0, 8'd0};  // Q = NUM * X1
       // LQD:
-      8'd52: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd4, 8'd56};  // if MAGZ(ZERO, ZERO) goto LCHK
+      8'd52: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd4, 8'd58};  // if MAGZ(ZERO, ZERO) goto LMZ
       8'd53: u = {OpSqwait, 5'd15, 6'd0, 6'd0, 5'd0, 8'd0};  // MAGR = sqrt(M2)
-      8'd54: u = {OpScale, 5'd30, 6'd15, 6'd0, 5'd1, 8'd0};  // MAG = MAGR 2^em
-      8'd55: u = {OpScale, 5'd30, 6'd30, 6'd0, 5'd0, 8'd0};  // MAG = MAG 2^(e0 - ed)
-      // LCHK:
-      8'd56: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd5, 8'd123};  // if SATBAD(ZERO, ZERO) goto LBAD
-      8'd57: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd2, 8'd0};  // COMMIT
+      8'd54: u = {OpSqrt, 5'd0, 6'd31, 6'd0, 5'd0, 8'd0};  // sqrt(Q) started (into SQ)
+      8'd55: u = {OpScale, 5'd30, 6'd15, 6'd0, 5'd1, 8'd0};  // MAG = MAGR 2^em
+      8'd56: u = {OpScale, 5'd30, 6'd30, 6'd0, 5'd0, 8'd0};  // MAG = MAG 2^(e0 - ed)
+      8'd57: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd0, 8'd59};  // if ALWAYS(ZERO, ZERO) goto LCHK
+      // LMZ:
       8'd58: u = {OpSqrt, 5'd0, 6'd31, 6'd0, 5'd0, 8'd0};  // sqrt(Q) started (into SQ)
-      8'd59: u = {OpAdd, 5'd22, 6'd32, 6'd32, 5'd0, 8'd0};  // SHRINK = ZERO + ZERO
-      8'd60: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd6, 8'd64};  // if NOTM(ZERO, ZERO) goto LSH
-      8'd61: u = {OpMul, 5'd10, 6'd40, 6'd31, 5'd0, 8'd0};  // X1 = NOISEC2 * Q
-      8'd62: u = {OpJmp, 5'd0, 6'd10, 6'd33, 5'd7, 8'd64};  // if GE(X1, ONE) goto LSH
-      8'd63: u = {OpSub, 5'd22, 6'd33, 6'd10, 5'd0, 8'd0};  // SHRINK = ONE - X1
+      // LCHK:
+      8'd59: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd5, 8'd129};  // if SATBAD(ZERO, ZERO) goto LBAD
+      8'd60: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd2, 8'd0};  // COMMIT
+      8'd61: u = {OpAdd, 5'd22, 6'd32, 6'd32, 5'd0, 8'd0};  // SHRINK = ZERO + ZERO
+      8'd62: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd6, 8'd66};  // if NOTM(ZERO, ZERO) goto LSH
+      8'd63: u = {OpMul, 5'd10, 6'd40, 6'd31, 5'd0, 8'd0};  // X1 = NOISEC2 * Q
+      8'd64: u = {OpJmp, 5'd0, 6'd10, 6'd33, 5'd7, 8'd66};  // if GE(X1, ONE) goto LSH
+      8'd65: u = {OpSub, 5'd22, 6'd33, 6'd10, 5'd0, 8'd0};  // SHRINK = ONE - X1
       // LSH:
-      8'd64: u = {OpSqwait, 5'd21, 6'd0, 6'd0, 5'd0, 8'd0};  // SQ = sqrt(Q)
-      8'd65: u = {OpMul, 5'd2, 6'd30, 6'd21, 5'd0, 8'd0};  // NOISE = MAG * SQ
-      8'd66: u = {OpJmp, 5'd0, 6'd22, 6'd32, 5'd8, 8'd72};  // if SHNZ(SHRINK, ZERO) goto LUPD
-      8'd67: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd9, 8'd69};  // if NOTLIM(ZERO, ZERO) goto LNL
-      8'd68: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd0, 8'd126};  // if ALWAYS(ZERO, ZERO) goto DAMP
+      8'd66: u = {OpJmp, 5'd0, 6'd22, 6'd32, 5'd8, 8'd74};  // if SHNZ(SHRINK, ZERO) goto LUPD
+      8'd67: u = {OpSqwait, 5'd21, 6'd0, 6'd0, 5'd0, 8'd0};  // SQ = sqrt(Q)
+      8'd68: u = {OpMul, 5'd2, 6'd30, 6'd21, 5'd0, 8'd0};  // NOISE = MAG * SQ
+      8'd69: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd9, 8'd71};  // if NOTLIM(ZERO, ZERO) goto LNL
+      8'd70: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd0, 8'd132};  // if ALWAYS(ZERO, ZERO) goto DAMP
       // LNL:
-      8'd69: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd10, 8'd125};  // if NOTLAST(ZERO, ZERO) goto FALSE
-      8'd70: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd1, 8'd0};  // RESTART0
-      8'd71: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd0, 8'd125};  // if ALWAYS(ZERO, ZERO) goto FALSE
+      8'd71: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd10, 8'd131};  // if NOTLAST(ZERO, ZERO) goto FALSE
+      8'd72: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd1, 8'd0};  // RESTART0
+      8'd73: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd0, 8'd131};  // if ALWAYS(ZERO, ZERO) goto FALSE
       // LUPD:
-      8'd72: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd0, 8'd0};  // RESTART_SET
-      8'd73: u = {OpMul, 5'd12, 6'd1, 6'd35, 5'd0, 8'd0};  // T = LSTEP * C5
-      8'd74: u = {OpSub, 5'd10, 6'd0, 6'd30, 5'd0, 8'd0};  // X1 = PREV - MAG
-      8'd75: u = {OpJmp, 5'd0, 6'd10, 6'd12, 5'd11, 8'd77};  // if PREVOK(X1, T) goto LOK
-      8'd76: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd0, 8'd126};  // if ALWAYS(ZERO, ZERO) goto DAMP
+      8'd74: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd0, 8'd0};  // RESTART_SET
+      8'd75: u = {OpMul, 5'd12, 6'd1, 6'd35, 5'd0, 8'd0};  // T = LSTEP * C5
+      8'd76: u = {OpSub, 5'd10, 6'd0, 6'd30, 5'd0, 8'd0};  // X1 = PREV - MAG
+      8'd77: u = {OpJmp, 5'd0, 6'd10, 6'd12, 5'd11, 8'd81};  // if PREVOK(X1, T) goto LOK
+      8'd78: u = {OpSqwait, 5'd21, 6'd0, 6'd0, 5'd0, 8'd0};  // SQ = sqrt(Q)
+      8'd79: u = {OpMul, 5'd2, 6'd30, 6'd21, 5'd0, 8'd0};  // NOISE = MAG * SQ
+      8'd80: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd0, 8'd132};  // if ALWAYS(ZERO, ZERO) goto DAMP
       // LOK:
-      8'd77: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd3, 8'd0};  // PREVSET
-      8'd78: u = {OpMul, 5'd23, 6'd39, 6'd22, 5'd0, 8'd0};  // K = STEP * SHRINK
-      8'd79: u = {OpSub, 5'd24, 6'd32, 6'd23, 5'd0, 8'd0};  // NK = ZERO - K
-      8'd80: u = {OpMul, 5'd25, 6'd26, 6'd24, 5'd0, 8'd0};  // DRE = ERE * NK
-      8'd81: u = {OpMul, 5'd28, 6'd27, 6'd24, 5'd0, 8'd0};  // DIM = EIM * NK
-      8'd82: u = {OpMul, 5'd29, 6'd23, 6'd30, 5'd0, 8'd0};  // DMAG = K * MAG
-      8'd83: u = {OpJmp, 5'd0, 6'd29, 6'd41, 5'd12, 8'd89};  // if LE(DMAG, MAXSTEP) goto LST
-      8'd84: u = {OpRecip, 5'd10, 6'd29, 6'd0, 5'd0, 8'd0};  // X1 = 1 / DMAG
-      8'd85: u = {OpMul, 5'd10, 6'd41, 6'd10, 5'd0, 8'd0};  // X1 = MAXSTEP * X1
-      8'd86: u = {OpMul, 5'd25, 6'd25, 6'd10, 5'd0, 8'd0};  // DRE = DRE * X1
-      8'd87: u = {OpMul, 5'd28, 6'd28, 6'd10, 5'd0, 8'd0};  // DIM = DIM * X1
-      8'd88: u = {OpAdd, 5'd29, 6'd41, 6'd32, 5'd0, 8'd0};  // DMAG = MAXSTEP + ZERO
+      8'd81: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd3, 8'd0};  // PREVSET
+      8'd82: u = {OpMul, 5'd23, 6'd39, 6'd22, 5'd0, 8'd0};  // K = STEP * SHRINK
+      8'd83: u = {OpSub, 5'd24, 6'd32, 6'd23, 5'd0, 8'd0};  // NK = ZERO - K
+      8'd84: u = {OpMul, 5'd25, 6'd26, 6'd24, 5'd0, 8'd0};  // DRE = ERE * NK
+      8'd85: u = {OpMul, 5'd28, 6'd27, 6'd24, 5'd0, 8'd0};  // DIM = EIM * NK
+      8'd86: u = {OpMul, 5'd29, 6'd23, 6'd30, 5'd0, 8'd0};  // DMAG = K * MAG
+      8'd87: u = {OpSqwait, 5'd21, 6'd0, 6'd0, 5'd0, 8'd0};  // SQ = sqrt(Q)
+      8'd88: u = {OpMul, 5'd2, 6'd30, 6'd21, 5'd0, 8'd0};  // NOISE = MAG * SQ
+      8'd89: u = {OpJmp, 5'd0, 6'd29, 6'd41, 5'd12, 8'd95};  // if LE(DMAG, MAXSTEP) goto LST
+      8'd90: u = {OpRecip, 5'd10, 6'd29, 6'd0, 5'd0, 8'd0};  // X1 = 1 / DMAG
+      8'd91: u = {OpMul, 5'd10, 6'd41, 6'd10, 5'd0, 8'd0};  // X1 = MAXSTEP * X1
+      8'd92: u = {OpMul, 5'd25, 6'd25, 6'd10, 5'd0, 8'd0};  // DRE = DRE * X1
+      8'd93: u = {OpMul, 5'd28, 6'd28, 6'd10, 5'd0, 8'd0};  // DIM = DIM * X1
+      8'd94: u = {OpAdd, 5'd29, 6'd41, 6'd32, 5'd0, 8'd0};  // DMAG = MAXSTEP + ZERO
       // LST:
-      8'd89: u = {OpAdd, 5'd1, 6'd29, 6'd32, 5'd0, 8'd0};  // LSTEP = DMAG + ZERO
-      8'd90: u = {OpRecip, 5'd10, 6'd13, 6'd0, 5'd0, 8'd0};  // X1 = 1 / WN
-      8'd91: u = {OpMul, 5'd19, 6'd28, 6'd10, 5'd0, 8'd0};  // DB = DIM * X1
-      8'd92: u = {OpJmp, 5'd0, 6'd19, 6'd32, 5'd13, 8'd94};  // if DBKEEP(DB, ZERO) goto LLOC
-      8'd93: u = {OpAdd, 5'd19, 6'd32, 6'd32, 5'd0, 8'd0};  // DB = ZERO + ZERO
+      8'd95: u = {OpAdd, 5'd1, 6'd29, 6'd32, 5'd0, 8'd0};  // LSTEP = DMAG + ZERO
+      8'd96: u = {OpRecip, 5'd10, 6'd13, 6'd0, 5'd0, 8'd0};  // X1 = 1 / WN
+      8'd97: u = {OpMul, 5'd19, 6'd28, 6'd10, 5'd0, 8'd0};  // DB = DIM * X1
+      8'd98: u = {OpJmp, 5'd0, 6'd19, 6'd32, 5'd13, 8'd100};  // if DBKEEP(DB, ZERO) goto LLOC
+      8'd99: u = {OpAdd, 5'd19, 6'd32, 6'd32, 5'd0, 8'd0};  // DB = ZERO + ZERO
       // LLOC:
-      8'd94: u = {OpSub, 5'd8, 6'd7, 6'd45, 5'd0, 8'd0};  // U = FE - WLO
-      8'd95: u = {OpMul, 5'd8, 6'd8, 6'd46, 5'd0, 8'd0};  // U = U * INVBIN
-      8'd96: u = {OpLocate, 5'd0, 6'd0, 6'd0, 5'd0, 8'd0};  // i0, W from U
-      8'd97: u = {OpSub, 5'd20, 6'd33, 6'd9, 5'd0, 8'd0};  // W0 = ONE - W
-      8'd98: u = {OpMul, 5'd10, 6'd20, 6'd20, 5'd0, 8'd0};  // X1 = W0 * W0
-      8'd99: u = {OpMul, 5'd11, 6'd9, 6'd9, 5'd0, 8'd0};  // X2 = W * W
-      8'd100: u = {OpAdd, 5'd10, 6'd10, 6'd11, 5'd0, 8'd0};  // X1 = X1 + X2
-      8'd101: u = {OpRecip, 5'd10, 6'd10, 6'd0, 5'd0, 8'd0};  // X1 = 1 / X1
-      8'd102: u = {OpMul, 5'd14, 6'd20, 6'd10, 5'd0, 8'd0};  // F0 = W0 * X1
-      8'd103: u = {OpMul, 5'd15, 6'd9, 6'd10, 5'd0, 8'd0};  // F1 = W * X1
-      8'd104: u = {OpRdbin, 5'd16, 6'd0, 6'd0, 5'd0, 8'd0};  // BS0, BB0, BF0 = bin i0 + 0
-      8'd105: u = {OpMul, 5'd10, 6'd14, 6'd25, 5'd0, 8'd0};  // X1 = F0 * DRE
-      8'd106: u = {OpAdd, 5'd10, 6'd16, 6'd10, 5'd0, 8'd0};  // X1 = BS0 + X1
-      8'd107: u = {OpClamp, 5'd10, 6'd10, 6'd42, 5'd0, 8'd0};  // X1 = clamp(X1, max_s)
-      8'd108: u = {OpMul, 5'd11, 6'd14, 6'd19, 5'd0, 8'd0};  // X2 = F0 * DB
-      8'd109: u = {OpAdd, 5'd11, 6'd17, 6'd11, 5'd0, 8'd0};  // X2 = BB0 + X2
-      8'd110: u = {OpClamp, 5'd11, 6'd11, 6'd43, 5'd0, 8'd0};  // X2 = clamp(X2, max_b)
-      8'd111: u = {OpFmax, 5'd11, 6'd11, 6'd18, 5'd0, 8'd0};  // X2 = max(X2, BF0)
-      8'd112: u = {OpWrbin, 5'd18, 6'd10, 6'd11, 5'd0, 8'd0};  // bin i0 + 0 = X1, X2, floor BF0
-      8'd113: u = {OpRdbin, 5'd16, 6'd0, 6'd0, 5'd1, 8'd0};  // BS0, BB0, BF0 = bin i0 + 1
-      8'd114: u = {OpMul, 5'd10, 6'd15, 6'd25, 5'd0, 8'd0};  // X1 = F1 * DRE
-      8'd115: u = {OpAdd, 5'd10, 6'd16, 6'd10, 5'd0, 8'd0};  // X1 = BS0 + X1
-      8'd116: u = {OpClamp, 5'd10, 6'd10, 6'd42, 5'd0, 8'd0};  // X1 = clamp(X1, max_s)
-      8'd117: u = {OpMul, 5'd11, 6'd15, 6'd19, 5'd0, 8'd0};  // X2 = F1 * DB
-      8'd118: u = {OpAdd, 5'd11, 6'd17, 6'd11, 5'd0, 8'd0};  // X2 = BB0 + X2
-      8'd119: u = {OpClamp, 5'd11, 6'd11, 6'd43, 5'd0, 8'd0};  // X2 = clamp(X2, max_b)
-      8'd120: u = {OpFmax, 5'd11, 6'd11, 6'd18, 5'd0, 8'd0};  // X2 = max(X2, BF0)
-      8'd121: u = {OpWrbin, 5'd18, 6'd10, 6'd11, 5'd1, 8'd0};  // bin i0 + 1 = X1, X2, floor BF0
-      8'd122: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd4, 8'd0};  // UPD
+      8'd100: u = {OpSub, 5'd8, 6'd7, 6'd45, 5'd0, 8'd0};  // U = FE - WLO
+      8'd101: u = {OpMul, 5'd8, 6'd8, 6'd46, 5'd0, 8'd0};  // U = U * INVBIN
+      8'd102: u = {OpLocate, 5'd0, 6'd0, 6'd0, 5'd0, 8'd0};  // i0, W from U
+      8'd103: u = {OpSub, 5'd20, 6'd33, 6'd9, 5'd0, 8'd0};  // W0 = ONE - W
+      8'd104: u = {OpMul, 5'd10, 6'd20, 6'd20, 5'd0, 8'd0};  // X1 = W0 * W0
+      8'd105: u = {OpMul, 5'd11, 6'd9, 6'd9, 5'd0, 8'd0};  // X2 = W * W
+      8'd106: u = {OpAdd, 5'd10, 6'd10, 6'd11, 5'd0, 8'd0};  // X1 = X1 + X2
+      8'd107: u = {OpRecip, 5'd10, 6'd10, 6'd0, 5'd0, 8'd0};  // X1 = 1 / X1
+      8'd108: u = {OpMul, 5'd14, 6'd20, 6'd10, 5'd0, 8'd0};  // F0 = W0 * X1
+      8'd109: u = {OpMul, 5'd15, 6'd9, 6'd10, 5'd0, 8'd0};  // F1 = W * X1
+      8'd110: u = {OpRdbin, 5'd16, 6'd0, 6'd0, 5'd0, 8'd0};  // BS0, BB0, BF0 = bin i0 + 0
+      8'd111: u = {OpMul, 5'd10, 6'd14, 6'd25, 5'd0, 8'd0};  // X1 = F0 * DRE
+      8'd112: u = {OpAdd, 5'd10, 6'd16, 6'd10, 5'd0, 8'd0};  // X1 = BS0 + X1
+      8'd113: u = {OpClamp, 5'd10, 6'd10, 6'd42, 5'd0, 8'd0};  // X1 = clamp(X1, max_s)
+      8'd114: u = {OpMul, 5'd11, 6'd14, 6'd19, 5'd0, 8'd0};  // X2 = F0 * DB
+      8'd115: u = {OpAdd, 5'd11, 6'd17, 6'd11, 5'd0, 8'd0};  // X2 = BB0 + X2
+      8'd116: u = {OpClamp, 5'd11, 6'd11, 6'd43, 5'd0, 8'd0};  // X2 = clamp(X2, max_b)
+      8'd117: u = {OpFmax, 5'd11, 6'd11, 6'd18, 5'd0, 8'd0};  // X2 = max(X2, BF0)
+      8'd118: u = {OpWrbin, 5'd18, 6'd10, 6'd11, 5'd0, 8'd0};  // bin i0 + 0 = X1, X2, floor BF0
+      8'd119: u = {OpRdbin, 5'd16, 6'd0, 6'd0, 5'd1, 8'd0};  // BS0, BB0, BF0 = bin i0 + 1
+      8'd120: u = {OpMul, 5'd10, 6'd15, 6'd25, 5'd0, 8'd0};  // X1 = F1 * DRE
+      8'd121: u = {OpAdd, 5'd10, 6'd16, 6'd10, 5'd0, 8'd0};  // X1 = BS0 + X1
+      8'd122: u = {OpClamp, 5'd10, 6'd10, 6'd42, 5'd0, 8'd0};  // X1 = clamp(X1, max_s)
+      8'd123: u = {OpMul, 5'd11, 6'd15, 6'd19, 5'd0, 8'd0};  // X2 = F1 * DB
+      8'd124: u = {OpAdd, 5'd11, 6'd17, 6'd11, 5'd0, 8'd0};  // X2 = BB0 + X2
+      8'd125: u = {OpClamp, 5'd11, 6'd11, 6'd43, 5'd0, 8'd0};  // X2 = clamp(X2, max_b)
+      8'd126: u = {OpFmax, 5'd11, 6'd11, 6'd18, 5'd0, 8'd0};  // X2 = max(X2, BF0)
+      8'd127: u = {OpWrbin, 5'd18, 6'd10, 6'd11, 5'd1, 8'd0};  // bin i0 + 1 = X1, X2, floor BF0
+      8'd128: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd4, 8'd0};  // UPD
       // LBAD:
-      8'd123: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd0, 8'd0};  // RESTART_SET
-      8'd124: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd0, 8'd125};  // if ALWAYS(ZERO, ZERO) goto FALSE
+      8'd129: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd0, 8'd0};  // RESTART_SET
+      8'd130: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd0, 8'd131};  // if ALWAYS(ZERO, ZERO) goto FALSE
       // FALSE:
-      8'd125: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd6, 8'd0};  // FALSE
+      8'd131: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd6, 8'd0};  // FALSE
       // DAMP:
-      8'd126: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd0, 8'd0};  // RESTART_SET
-      8'd127: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd14, 8'd125};  // if HOLD(ZERO, ZERO) goto FALSE
-      8'd128: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd8, 8'd0};  // LDFE_START
-      8'd129: u = {OpSub, 5'd8, 6'd7, 6'd45, 5'd0, 8'd0};  // U = FE - WLO
-      8'd130: u = {OpMul, 5'd8, 6'd8, 6'd46, 5'd0, 8'd0};  // U = U * INVBIN
-      8'd131: u = {OpLocate, 5'd0, 6'd0, 6'd0, 5'd0, 8'd0};  // i0, W from U
-      8'd132: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd10, 8'd0};  // MOVED0
-      8'd133: u = {OpRdbin, 5'd16, 6'd0, 6'd0, 5'd0, 8'd0};  // BS0, BB0, BF0 = bin i0 + 0
-      8'd134: u = {OpAdd, 5'd10, 6'd17, 6'd44, 5'd0, 8'd0};  // X1 = BB0 + REFLEX
-      8'd135: u = {OpMin, 5'd10, 6'd10, 6'd43, 5'd0, 8'd0};  // X1 = min(X1, max_b)
-      8'd136: u = {OpFmax, 5'd11, 6'd10, 6'd18, 5'd0, 8'd0};  // X2 = max(X1, BF0)
-      8'd137: u = {OpWrbin, 5'd11, 6'd16, 6'd10, 5'd0, 8'd0};  // bin i0 + 0 = BS0, X1, floor X2 (moved: X1 != BB0)
-      8'd138: u = {OpRdbin, 5'd16, 6'd0, 6'd0, 5'd1, 8'd0};  // BS0, BB0, BF0 = bin i0 + 1
-      8'd139: u = {OpAdd, 5'd10, 6'd17, 6'd44, 5'd0, 8'd0};  // X1 = BB0 + REFLEX
-      8'd140: u = {OpMin, 5'd10, 6'd10, 6'd43, 5'd0, 8'd0};  // X1 = min(X1, max_b)
-      8'd141: u = {OpFmax, 5'd11, 6'd10, 6'd18, 5'd0, 8'd0};  // X2 = max(X1, BF0)
-      8'd142: u = {OpWrbin, 5'd11, 6'd16, 6'd10, 5'd1, 8'd0};  // bin i0 + 1 = BS0, X1, floor X2 (moved: X1 != BB0)
-      8'd143: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd5, 8'd0};  // REFL
+      8'd132: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd0, 8'd0};  // RESTART_SET
+      8'd133: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd14, 8'd131};  // if HOLD(ZERO, ZERO) goto FALSE
+      8'd134: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd8, 8'd0};  // LDFE_START
+      8'd135: u = {OpSub, 5'd8, 6'd7, 6'd45, 5'd0, 8'd0};  // U = FE - WLO
+      8'd136: u = {OpMul, 5'd8, 6'd8, 6'd46, 5'd0, 8'd0};  // U = U * INVBIN
+      8'd137: u = {OpLocate, 5'd0, 6'd0, 6'd0, 5'd0, 8'd0};  // i0, W from U
+      8'd138: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd10, 8'd0};  // MOVED0
+      8'd139: u = {OpRdbin, 5'd16, 6'd0, 6'd0, 5'd0, 8'd0};  // BS0, BB0, BF0 = bin i0 + 0
+      8'd140: u = {OpAdd, 5'd10, 6'd17, 6'd44, 5'd0, 8'd0};  // X1 = BB0 + REFLEX
+      8'd141: u = {OpMin, 5'd10, 6'd10, 6'd43, 5'd0, 8'd0};  // X1 = min(X1, max_b)
+      8'd142: u = {OpFmax, 5'd11, 6'd10, 6'd18, 5'd0, 8'd0};  // X2 = max(X1, BF0)
+      8'd143: u = {OpWrbin, 5'd11, 6'd16, 6'd10, 5'd0, 8'd0};  // bin i0 + 0 = BS0, X1, floor X2 (moved: X1 != BB0)
+      8'd144: u = {OpRdbin, 5'd16, 6'd0, 6'd0, 5'd1, 8'd0};  // BS0, BB0, BF0 = bin i0 + 1
+      8'd145: u = {OpAdd, 5'd10, 6'd17, 6'd44, 5'd0, 8'd0};  // X1 = BB0 + REFLEX
+      8'd146: u = {OpMin, 5'd10, 6'd10, 6'd43, 5'd0, 8'd0};  // X1 = min(X1, max_b)
+      8'd147: u = {OpFmax, 5'd11, 6'd10, 6'd18, 5'd0, 8'd0};  // X2 = max(X1, BF0)
+      8'd148: u = {OpWrbin, 5'd11, 6'd16, 6'd10, 5'd1, 8'd0};  // bin i0 + 1 = BS0, X1, floor X2 (moved: X1 != BB0)
+      8'd149: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd5, 8'd0};  // REFL
       // CORR:
-      8'd144: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd9, 8'd0};  // LDFE_CORR
-      8'd145: u = {OpSub, 5'd8, 6'd7, 6'd45, 5'd0, 8'd0};  // U = FE - WLO
-      8'd146: u = {OpMul, 5'd8, 6'd8, 6'd46, 5'd0, 8'd0};  // U = U * INVBIN
-      8'd147: u = {OpLocate, 5'd0, 6'd0, 6'd0, 5'd0, 8'd0};  // i0, W from U
-      8'd148: u = {OpRdbin, 5'd16, 6'd0, 6'd0, 5'd0, 8'd0};  // BS0, BB0, BF0 = bin i0
-      8'd149: u = {OpRdbin, 5'd21, 6'd0, 6'd0, 5'd1, 8'd0};  // BS1, BB1, BF1 = bin i0 + 1
-      8'd150: u = {OpSub, 5'd10, 6'd21, 6'd16, 5'd0, 8'd0};  // X1 = BS1 - BS0
-      8'd151: u = {OpMul, 5'd10, 6'd9, 6'd10, 5'd0, 8'd0};  // X1 = W * X1
-      8'd152: u = {OpAdd, 5'd5, 6'd16, 6'd10, 5'd0, 8'd0};  // CS = BS0 + X1
-      8'd153: u = {OpSub, 5'd11, 6'd22, 6'd17, 5'd0, 8'd0};  // X2 = BB1 - BB0
-      8'd154: u = {OpMul, 5'd11, 6'd9, 6'd11, 5'd0, 8'd0};  // X2 = W * X2
-      8'd155: u = {OpAdd, 5'd6, 6'd17, 6'd11, 5'd0, 8'd0};  // CB = BB0 + X2
-      8'd156: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd7, 8'd0};  // CORR
+      8'd150: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd9, 8'd0};  // LDFE_CORR
+      8'd151: u = {OpSub, 5'd8, 6'd7, 6'd45, 5'd0, 8'd0};  // U = FE - WLO
+      8'd152: u = {OpMul, 5'd8, 6'd8, 6'd46, 5'd0, 8'd0};  // U = U * INVBIN
+      8'd153: u = {OpLocate, 5'd0, 6'd0, 6'd0, 5'd0, 8'd0};  // i0, W from U
+      8'd154: u = {OpRdbin, 5'd16, 6'd0, 6'd0, 5'd0, 8'd0};  // BS0, BB0, BF0 = bin i0
+      8'd155: u = {OpRdbin, 5'd21, 6'd0, 6'd0, 5'd1, 8'd0};  // BS1, BB1, BF1 = bin i0 + 1
+      8'd156: u = {OpSub, 5'd10, 6'd21, 6'd16, 5'd0, 8'd0};  // X1 = BS1 - BS0
+      8'd157: u = {OpMul, 5'd10, 6'd9, 6'd10, 5'd0, 8'd0};  // X1 = W * X1
+      8'd158: u = {OpAdd, 5'd5, 6'd16, 6'd10, 5'd0, 8'd0};  // CS = BS0 + X1
+      8'd159: u = {OpSub, 5'd11, 6'd22, 6'd17, 5'd0, 8'd0};  // X2 = BB1 - BB0
+      8'd160: u = {OpMul, 5'd11, 6'd9, 6'd11, 5'd0, 8'd0};  // X2 = W * X2
+      8'd161: u = {OpAdd, 5'd6, 6'd17, 6'd11, 5'd0, 8'd0};  // CB = BB0 + X2
+      8'd162: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd7, 8'd0};  // CORR
       default: u = {OpAct, 5'd0, 6'd0, 6'd0, AFalse, 8'd0};
     endcase
     prog = u;

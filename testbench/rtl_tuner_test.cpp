@@ -38,6 +38,11 @@ typedef F::slow_t S;
 typedef F::freq_t Fq;
 
 constexpr long kPeriodClocks = 800;  // 40 MHz, 20 us
+// The block's worst case (doc/rtl.md): a step that refreshes the rate, ends
+// a period and a block and runs the longest look (the clamped update), 132
+// clocks before the look's program and 608 in it; the correction after it
+// 34. With the clock from done_o back to idle: 775 < 800.
+constexpr long kStepClocksMax = 740, kCorrClocksMax = 34;
 
 // The Verilated block with its own context (the default one dangles
 // across tests), and the TunerT interface on it.
@@ -207,6 +212,7 @@ class RtlTuner {
 struct Figures {
   long steps = 0, mismatches = 0;
   long max_step_clocks = 0, max_total_clocks = 0;  // a step; a step and its correction
+  long max_corr_clocks = 0;
   long looks = 0, updates = 0, reflexes = 0;
   long step_clamps = 0;  // updates whose step was clamped to max_step
   long no_shrink = 0;    // looks whose shrink was zero (too noisy: no update)
@@ -258,6 +264,7 @@ class Pair {
     ++f_.steps;
     f_.max_step_clocks = std::max(f_.max_step_clocks, step_clocks);
     f_.max_total_clocks = std::max(f_.max_total_clocks, step_clocks + corr_clocks);
+    f_.max_corr_clocks = std::max(f_.max_corr_clocks, corr_clocks);
     bool bad = uh != ur || atmd_raw(ch.stiffness) != atmd_raw(cr.stiffness) ||
                atmd_raw(ch.beta) != atmd_raw(cr.beta);
     if (bad) report(bad, "step");
@@ -378,6 +385,13 @@ Figures replay(const Recording& r) {
   return p.fig();
 }
 
+// Every step within the stated worst case, and with its correction within the period.
+void expect_within_budget(const Figures& f) {
+  EXPECT_LE(f.max_step_clocks, kStepClocksMax);
+  EXPECT_LE(f.max_corr_clocks, kCorrClocksMax);
+  EXPECT_LT(f.max_total_clocks + 1, kPeriodClocks);
+}
+
 void print(const char* name, const Figures& f) {
   std::printf(
       "%s: %ld steps, %ld mismatches; looks %ld, updates %ld, reflexes %ld; clocks per step "
@@ -402,7 +416,7 @@ TEST_P(RtlTunerReplay, MatchesHlsEveryStep) {
   EXPECT_EQ(f.mismatches, 0);
   EXPECT_GE(f.looks, 5);
   EXPECT_GE(f.updates, 3);
-  EXPECT_LT(f.max_total_clocks, kPeriodClocks);
+  expect_within_budget(f);
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -428,7 +442,7 @@ TEST(RtlTunerReplaySteps, FrequencySteps) {
   EXPECT_EQ(f.mismatches, 0);
   EXPECT_GE(f.looks, 10);
   EXPECT_GE(f.updates, 5);
-  EXPECT_LT(f.max_total_clocks, kPeriodClocks);
+  expect_within_budget(f);
 }
 
 // ---------------------------------------------------------------------------
@@ -598,7 +612,7 @@ TEST(RtlTunerRandom, MatchesHlsUnderAdversarialStimuli) {
   EXPECT_GE(p.hls().debug().look_saturations, 1);  // E past slow_t: the restart
   EXPECT_GE(fig.no_shrink, 1);
   EXPECT_GE(fig.step_clamps, 1);
-  EXPECT_LT(fig.max_total_clocks, kPeriodClocks);
+  expect_within_budget(fig);
 }
 
 }  // namespace
