@@ -450,15 +450,19 @@ TEST(RtlTunerReplaySteps, FrequencySteps) {
 // ---------------------------------------------------------------------------
 
 // A tuner configuration on a 2 kHz sample rate (40 samples a period at 50
-// Hz), so that short lock-ins look, update and react within few steps.
+// Hz), so that short lock-ins look, update and react within few steps; its
+// phase rate Ts 2^48 is past UQ34.30 and saturates (the top bit set: the
+// multiplier's unsigned correction). Or at 20 kHz (400 samples a period),
+// the rate in range, still with its top bit.
 Cfg fast_config(std::mt19937_64& rng, bool relative, int bins) {
   atmd::LoopSetup s = rig({0.0, 0.01, 0.0, 1.0},
                           relative ? atmd::Measurement::Relative : atmd::Measurement::Absolute);
   atmd_hls::HlsControllerPort p(s.controller);
   Cfg c = p.state().cfg.tuner;
   c.enable = true;
-  c.fs_hz = S(2000.0);
-  c.phase_rate = atmd_hls::TunerFormats::phase_rate_t(std::ldexp(1.0, 48) / 2000.0);
+  const double fs = (rng() % 3 == 0) ? 20000.0 : 2000.0;
+  c.fs_hz = S(fs);
+  c.phase_rate = atmd_hls::TunerFormats::phase_rate_t(std::ldexp(1.0, 48) / fs);
   c.bins = static_cast<uint16_t>(bins);
   c.periods = static_cast<uint16_t>(2 + rng() % 3);
   c.max_periods = static_cast<uint16_t>(c.periods * (4 + rng() % 8));
@@ -575,9 +579,11 @@ TEST(RtlTunerRandom, MatchesHlsUnderAdversarialStimuli) {
       f = fe + 0.3 * (2.0 * u01(rng) - 1.0);
     else if (r < 0.01)
       f = fe + 0.01 * (2.0 * u01(rng) - 1.0);
-    phase += 2.0 * 3.14159265358979 * f / 2000.0;
     Sample s;
     s.fe = Fq(f);
+    // The signal turns at the tuner's own rate (its phase increment at fe).
+    const ap_ufixed<48, 48, AP_RND, AP_SAT> inc = s.fe * cfg.phase_rate;
+    phase += 2.0 * 3.14159265358979 * std::ldexp(static_cast<double>(atmd_raw(inc)), -48);
     const double t1 = a1 * std::cos(phase) + noise * gauss(rng);
     const double t2 = a2 * std::cos(phase + ph2) + noise * gauss(rng);
     s.table_a = F::lpf_state_t(std::max(-7.99, std::min(7.99, t1)));
@@ -585,7 +591,6 @@ TEST(RtlTunerRandom, MatchesHlsUnderAdversarialStimuli) {
     if (u01(rng) < 0.05) {
       // Rounding ties on this sample's lock-in products (the phase the HLS
       // tuner will reach, if the sample is taken).
-      const ap_ufixed<48, 48, AP_RND, AP_SAT> inc = s.fe * cfg.phase_rate;
       const uint64_t ph =
           (p.hls().phase() + static_cast<uint64_t>(atmd_raw(inc))) & ((uint64_t(1) << 48) - 1);
       const atmd_hls::SinCos sc = atmd_hls::sincos_turns(static_cast<uint32_t>(ph >> 16));
