@@ -16,8 +16,8 @@
 // the reflex's floor per bin) with a valid bit per bin (a reset to design
 // clears the table in one clock). The per-look arithmetic, add_damping()
 // and correction_at() are a micro-program (below, PcLook, PcDamp, PcCorr)
-// over a register file of 32 Q20.44 words; the per-sample and per-period
-// work is a fixed sequence of states.
+// over a register file of 32 Q20.44 words (two banks of distributed RAM);
+// the per-sample and per-period work is a fixed sequence of states.
 //
 // Formats (TunerFormats in hls/tuner.hpp, atmd_formats.hpp; why each):
 //   fe, window, tolerance, quarter bin   Q8.32   (40 b, freq_t: +-128 Hz, 2.3e-10 Hz)
@@ -57,14 +57,14 @@
 //
 // Timing (40 MHz, 800 clocks a period). A product is 6 clocks on the unit
 // (7 in the program: its issue), a reciprocal 47 (48), the square root 56
-// beside them, a normalize or a bin read 2, every other step 1. Worst case
-// of one step, step_i to done_o: 740 clocks = 132 before the look's program
+// beside them, a normalize 3, a bin read 2, every other step 1. Worst case
+// of one step, step_i to done_o: 743 clocks = 132 before the look's program
 // (refresh_rate 66: fe x rate, 1/fe, fs x 1/fe, settle x period; the sine
 // 8; five lock-in products 30; the period's two squares 12; the block's
-// growth test 13) + 608 in it (the longest path: q measured, an update whose
+// growth test 13) + 611 in it (the longest path: q measured, an update whose
 // step is clamped to max_step, the split over two bins). correction_at()
 // after it: 34 clocks (it runs whenever corr_fe_i or the table changed, the
-// block otherwise idle). Step and correction: 775 < 800 clocks with the
+// block otherwise idle). Step and correction: 778 < 800 clocks with the
 // clock back to idle (testbench/rtl_tuner_test.cpp checks every step
 // against these bounds). A step without a period end takes at most 107
 // clocks, one that ends a period but no block 119.
@@ -286,7 +286,22 @@ module atmd_tuner #(
   logic               inside_q, updated_q;
 
   // The micro-program's registers
-  logic signed [63:0] rf_q [32];
+  // The register file: 32 Q20.44 words in two banks of distributed RAM
+  // (even and odd registers), one write port each, so that a pair (re, im
+  // of a normalize, stiffness and beta of a bin) is written in one clock;
+  // read at the operand fields a, b, d. No reset: every word is written
+  // before it is read (PREV and LSTEP only count once prev_none is clear,
+  // which the same look's writes precede). The outputs' words are copied
+  // into flops as they are written.
+  logic [63:0]        rf_e [16];
+  logic [63:0]        rf_o [16];
+  logic               w1_en, w2_en;   // this clock's writes (two: different banks)
+  logic [4:0]         w1_a, w2_a;
+  logic signed [63:0] w1_d, w2_d;
+  logic signed [63:0] lere_q, leim_q, noise_q, cs_q, cb_q;
+  logic [1:0]         ms_q;           // a multi-clock operation's step
+  logic [6:0]         npos_q;         // normalize: the leading one
+  logic               nzero_q;
   logic [7:0]         pc_q;
   logic [8:0]         i0_q;             // locate(): the bin below fe
   logic signed [7:0]  ed_q, e0_q, em_q; // normalize exponents
@@ -361,7 +376,7 @@ module atmd_tuner #(
                          OpNormd = 5'd9, OpNorms0 = 5'd10, OpNormc = 5'd11, OpScale = 5'd12,
                          OpScaleq = 5'd13, OpMax0 = 5'd14, OpLocate = 5'd15, OpClamp = 5'd16,
                          OpFmax = 5'd17, OpMin = 5'd18, OpRdbin = 5'd19, OpWrbin = 5'd20,
-                         OpAct = 5'd21;
+                         OpAct = 5'd21, OpNeq = 5'd22;
   // Jump conditions (c of OpJmp)
   localparam logic [4:0] JAlways = 5'd0, JDzero = 5'd1, JAbs = 5'd2, JNoq = 5'd3, JMagz = 5'd4,
                          JSatbad = 5'd5, JNotm = 5'd6, JGe = 5'd7, JShnz = 5'd8, JNotlim = 5'd9,
@@ -373,10 +388,9 @@ module atmd_tuner #(
                          ALdfeStart = 5'd8, ALdfeCorr = 5'd9, AMoved0 = 5'd10;
   // Registers with a fixed role
   localparam logic [4:0] RPrev = 5'd0, RNoise = 5'd2, RLere = 5'd3, RLeim = 5'd4,
-                         RCs = 5'd5, RCb = 5'd6, RFe = 5'd7, RU = 5'd8, RW = 5'd9, RDnre = 5'd16,
-                         RS0re = 5'd19, REnre = 5'd24, REnim = 5'd25, RBb0 = 5'd17, RNre = 5'd28,
-                         RMag = 5'd30, RLere_src = 5'd26, RLeim_src = 5'd27;
-  localparam logic [7:0] PcLook = 8'd0, PcDamp = 8'd132, PcCorr = 8'd150;
+                         RCs = 5'd5, RCb = 5'd6, RFe = 5'd7, RW = 5'd9, RDnre = 5'd16,
+                         RS0re = 5'd19, RNre = 5'd28;
+  localparam logic [7:0] PcLook = 8'd0, PcDamp = 8'd132, PcCorr = 8'd152;
 
   function automatic logic [34:0] prog(input logic [7:0] pc);
     logic [34:0] u;
@@ -417,7 +431,7 @@ module atmd_tuner #(
       8'd30: u = {OpAdd, 5'd25, 6'd10, 6'd11, 5'd0, 8'd0};  // ENIM = X1 + X2
       8'd31: u = {OpScale, 5'd26, 6'd24, 6'd0, 5'd0, 8'd0};  // ERE = ENRE 2^(e0 - ed)
       8'd32: u = {OpScale, 5'd27, 6'd25, 6'd0, 5'd0, 8'd0};  // EIM = ENIM 2^(e0 - ed)
-      8'd33: u = {OpNormc, 5'd0, 6'd0, 6'd0, 5'd0, 8'd0};  // ENRE, ENIM normalized: NRE, NIM, em (zero: |E| = 0)
+      8'd33: u = {OpNormc, 5'd0, 6'd24, 6'd25, 5'd0, 8'd0};  // ENRE, ENIM normalized: NRE, NIM, em (zero: |E| = 0)
       8'd34: u = {OpAdd, 5'd30, 6'd32, 6'd32, 5'd0, 8'd0};  // MAG = ZERO + ZERO
       8'd35: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd4, 8'd40};  // if MAGZ(ZERO, ZERO) goto LQ
       8'd36: u = {OpMul, 5'd10, 6'd28, 6'd28, 5'd0, 8'd0};  // X1 = NRE * NRE
@@ -448,7 +462,7 @@ module atmd_tuner #(
       8'd58: u = {OpSqrt, 5'd0, 6'd31, 6'd0, 5'd0, 8'd0};  // sqrt(Q) started (into SQ)
       // LCHK:
       8'd59: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd5, 8'd129};  // if SATBAD(ZERO, ZERO) goto LBAD
-      8'd60: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd2, 8'd0};  // COMMIT
+      8'd60: u = {OpAct, 5'd0, 6'd26, 6'd27, 5'd2, 8'd0};  // COMMIT: LERE, LEIM = ERE, EIM; looks + 1
       8'd61: u = {OpAdd, 5'd22, 6'd32, 6'd32, 5'd0, 8'd0};  // SHRINK = ZERO + ZERO
       8'd62: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd6, 8'd66};  // if NOTM(ZERO, ZERO) goto LSH
       8'd63: u = {OpMul, 5'd10, 6'd40, 6'd31, 5'd0, 8'd0};  // X1 = NOISEC2 * Q
@@ -473,7 +487,7 @@ module atmd_tuner #(
       8'd79: u = {OpMul, 5'd2, 6'd30, 6'd21, 5'd0, 8'd0};  // NOISE = MAG * SQ
       8'd80: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd0, 8'd132};  // if ALWAYS(ZERO, ZERO) goto DAMP
       // LOK:
-      8'd81: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd3, 8'd0};  // PREVSET
+      8'd81: u = {OpAct, 5'd0, 6'd30, 6'd0, 5'd3, 8'd0};  // PREVSET: PREV = MAG, a previous measurement
       8'd82: u = {OpMul, 5'd23, 6'd39, 6'd22, 5'd0, 8'd0};  // K = STEP * SHRINK
       8'd83: u = {OpSub, 5'd24, 6'd32, 6'd23, 5'd0, 8'd0};  // NK = ZERO - K
       8'd84: u = {OpMul, 5'd25, 6'd26, 6'd24, 5'd0, 8'd0};  // DRE = ERE * NK
@@ -496,7 +510,7 @@ module atmd_tuner #(
       // LLOC:
       8'd100: u = {OpSub, 5'd8, 6'd7, 6'd45, 5'd0, 8'd0};  // U = FE - WLO
       8'd101: u = {OpMul, 5'd8, 6'd8, 6'd46, 5'd0, 8'd0};  // U = U * INVBIN
-      8'd102: u = {OpLocate, 5'd0, 6'd0, 6'd0, 5'd0, 8'd0};  // i0, W from U
+      8'd102: u = {OpLocate, 5'd0, 6'd8, 6'd0, 5'd0, 8'd0};  // i0, W from U
       8'd103: u = {OpSub, 5'd20, 6'd33, 6'd9, 5'd0, 8'd0};  // W0 = ONE - W
       8'd104: u = {OpMul, 5'd10, 6'd20, 6'd20, 5'd0, 8'd0};  // X1 = W0 * W0
       8'd105: u = {OpMul, 5'd11, 6'd9, 6'd9, 5'd0, 8'd0};  // X2 = W * W
@@ -504,24 +518,24 @@ module atmd_tuner #(
       8'd107: u = {OpRecip, 5'd10, 6'd10, 6'd0, 5'd0, 8'd0};  // X1 = 1 / X1
       8'd108: u = {OpMul, 5'd14, 6'd20, 6'd10, 5'd0, 8'd0};  // F0 = W0 * X1
       8'd109: u = {OpMul, 5'd15, 6'd9, 6'd10, 5'd0, 8'd0};  // F1 = W * X1
-      8'd110: u = {OpRdbin, 5'd16, 6'd0, 6'd0, 5'd0, 8'd0};  // BS0, BB0, BF0 = bin i0 + 0
+      8'd110: u = {OpRdbin, 5'd16, 6'd0, 6'd0, 5'd0, 8'd0};  // BS0, BB0 = bin i0 + 0 (its floor: FLOOR)
       8'd111: u = {OpMul, 5'd10, 6'd14, 6'd25, 5'd0, 8'd0};  // X1 = F0 * DRE
       8'd112: u = {OpAdd, 5'd10, 6'd16, 6'd10, 5'd0, 8'd0};  // X1 = BS0 + X1
       8'd113: u = {OpClamp, 5'd10, 6'd10, 6'd42, 5'd0, 8'd0};  // X1 = clamp(X1, max_s)
       8'd114: u = {OpMul, 5'd11, 6'd14, 6'd19, 5'd0, 8'd0};  // X2 = F0 * DB
       8'd115: u = {OpAdd, 5'd11, 6'd17, 6'd11, 5'd0, 8'd0};  // X2 = BB0 + X2
       8'd116: u = {OpClamp, 5'd11, 6'd11, 6'd43, 5'd0, 8'd0};  // X2 = clamp(X2, max_b)
-      8'd117: u = {OpFmax, 5'd11, 6'd11, 6'd18, 5'd0, 8'd0};  // X2 = max(X2, BF0)
-      8'd118: u = {OpWrbin, 5'd18, 6'd10, 6'd11, 5'd0, 8'd0};  // bin i0 + 0 = X1, X2, floor BF0
-      8'd119: u = {OpRdbin, 5'd16, 6'd0, 6'd0, 5'd1, 8'd0};  // BS0, BB0, BF0 = bin i0 + 1
+      8'd117: u = {OpFmax, 5'd11, 6'd11, 6'd47, 5'd0, 8'd0};  // X2 = max(X2, the floor read)
+      8'd118: u = {OpWrbin, 5'd0, 6'd10, 6'd11, 5'd2, 8'd0};  // bin i0 + 0 = X1, X2, the floor read
+      8'd119: u = {OpRdbin, 5'd16, 6'd0, 6'd0, 5'd1, 8'd0};  // BS0, BB0 = bin i0 + 1 (its floor: FLOOR)
       8'd120: u = {OpMul, 5'd10, 6'd15, 6'd25, 5'd0, 8'd0};  // X1 = F1 * DRE
       8'd121: u = {OpAdd, 5'd10, 6'd16, 6'd10, 5'd0, 8'd0};  // X1 = BS0 + X1
       8'd122: u = {OpClamp, 5'd10, 6'd10, 6'd42, 5'd0, 8'd0};  // X1 = clamp(X1, max_s)
       8'd123: u = {OpMul, 5'd11, 6'd15, 6'd19, 5'd0, 8'd0};  // X2 = F1 * DB
       8'd124: u = {OpAdd, 5'd11, 6'd17, 6'd11, 5'd0, 8'd0};  // X2 = BB0 + X2
       8'd125: u = {OpClamp, 5'd11, 6'd11, 6'd43, 5'd0, 8'd0};  // X2 = clamp(X2, max_b)
-      8'd126: u = {OpFmax, 5'd11, 6'd11, 6'd18, 5'd0, 8'd0};  // X2 = max(X2, BF0)
-      8'd127: u = {OpWrbin, 5'd18, 6'd10, 6'd11, 5'd1, 8'd0};  // bin i0 + 1 = X1, X2, floor BF0
+      8'd126: u = {OpFmax, 5'd11, 6'd11, 6'd47, 5'd0, 8'd0};  // X2 = max(X2, the floor read)
+      8'd127: u = {OpWrbin, 5'd0, 6'd10, 6'd11, 5'd3, 8'd0};  // bin i0 + 1 = X1, X2, the floor read
       8'd128: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd4, 8'd0};  // UPD
       // LBAD:
       8'd129: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd0, 8'd0};  // RESTART_SET
@@ -534,33 +548,35 @@ module atmd_tuner #(
       8'd134: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd8, 8'd0};  // LDFE_START
       8'd135: u = {OpSub, 5'd8, 6'd7, 6'd45, 5'd0, 8'd0};  // U = FE - WLO
       8'd136: u = {OpMul, 5'd8, 6'd8, 6'd46, 5'd0, 8'd0};  // U = U * INVBIN
-      8'd137: u = {OpLocate, 5'd0, 6'd0, 6'd0, 5'd0, 8'd0};  // i0, W from U
+      8'd137: u = {OpLocate, 5'd0, 6'd8, 6'd0, 5'd0, 8'd0};  // i0, W from U
       8'd138: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd10, 8'd0};  // MOVED0
-      8'd139: u = {OpRdbin, 5'd16, 6'd0, 6'd0, 5'd0, 8'd0};  // BS0, BB0, BF0 = bin i0 + 0
+      8'd139: u = {OpRdbin, 5'd16, 6'd0, 6'd0, 5'd0, 8'd0};  // BS0, BB0 = bin i0 + 0 (its floor: FLOOR)
       8'd140: u = {OpAdd, 5'd10, 6'd17, 6'd44, 5'd0, 8'd0};  // X1 = BB0 + REFLEX
       8'd141: u = {OpMin, 5'd10, 6'd10, 6'd43, 5'd0, 8'd0};  // X1 = min(X1, max_b)
-      8'd142: u = {OpFmax, 5'd11, 6'd10, 6'd18, 5'd0, 8'd0};  // X2 = max(X1, BF0)
-      8'd143: u = {OpWrbin, 5'd11, 6'd16, 6'd10, 5'd0, 8'd0};  // bin i0 + 0 = BS0, X1, floor X2 (moved: X1 != BB0)
-      8'd144: u = {OpRdbin, 5'd16, 6'd0, 6'd0, 5'd1, 8'd0};  // BS0, BB0, BF0 = bin i0 + 1
-      8'd145: u = {OpAdd, 5'd10, 6'd17, 6'd44, 5'd0, 8'd0};  // X1 = BB0 + REFLEX
-      8'd146: u = {OpMin, 5'd10, 6'd10, 6'd43, 5'd0, 8'd0};  // X1 = min(X1, max_b)
-      8'd147: u = {OpFmax, 5'd11, 6'd10, 6'd18, 5'd0, 8'd0};  // X2 = max(X1, BF0)
-      8'd148: u = {OpWrbin, 5'd11, 6'd16, 6'd10, 5'd1, 8'd0};  // bin i0 + 1 = BS0, X1, floor X2 (moved: X1 != BB0)
-      8'd149: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd5, 8'd0};  // REFL
+      8'd142: u = {OpNeq, 5'd0, 6'd10, 6'd17, 5'd0, 8'd0};  // moved |= X1 != BB0
+      8'd143: u = {OpFmax, 5'd11, 6'd10, 6'd47, 5'd0, 8'd0};  // X2 = max(X1, the floor read)
+      8'd144: u = {OpWrbin, 5'd11, 6'd16, 6'd10, 5'd0, 8'd0};  // bin i0 + 0 = BS0, X1, floor X2
+      8'd145: u = {OpRdbin, 5'd16, 6'd0, 6'd0, 5'd1, 8'd0};  // BS0, BB0 = bin i0 + 1 (its floor: FLOOR)
+      8'd146: u = {OpAdd, 5'd10, 6'd17, 6'd44, 5'd0, 8'd0};  // X1 = BB0 + REFLEX
+      8'd147: u = {OpMin, 5'd10, 6'd10, 6'd43, 5'd0, 8'd0};  // X1 = min(X1, max_b)
+      8'd148: u = {OpNeq, 5'd0, 6'd10, 6'd17, 5'd0, 8'd0};  // moved |= X1 != BB0
+      8'd149: u = {OpFmax, 5'd11, 6'd10, 6'd47, 5'd0, 8'd0};  // X2 = max(X1, the floor read)
+      8'd150: u = {OpWrbin, 5'd11, 6'd16, 6'd10, 5'd1, 8'd0};  // bin i0 + 1 = BS0, X1, floor X2
+      8'd151: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd5, 8'd0};  // REFL
       // CORR:
-      8'd150: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd9, 8'd0};  // LDFE_CORR
-      8'd151: u = {OpSub, 5'd8, 6'd7, 6'd45, 5'd0, 8'd0};  // U = FE - WLO
-      8'd152: u = {OpMul, 5'd8, 6'd8, 6'd46, 5'd0, 8'd0};  // U = U * INVBIN
-      8'd153: u = {OpLocate, 5'd0, 6'd0, 6'd0, 5'd0, 8'd0};  // i0, W from U
-      8'd154: u = {OpRdbin, 5'd16, 6'd0, 6'd0, 5'd0, 8'd0};  // BS0, BB0, BF0 = bin i0
-      8'd155: u = {OpRdbin, 5'd21, 6'd0, 6'd0, 5'd1, 8'd0};  // BS1, BB1, BF1 = bin i0 + 1
-      8'd156: u = {OpSub, 5'd10, 6'd21, 6'd16, 5'd0, 8'd0};  // X1 = BS1 - BS0
-      8'd157: u = {OpMul, 5'd10, 6'd9, 6'd10, 5'd0, 8'd0};  // X1 = W * X1
-      8'd158: u = {OpAdd, 5'd5, 6'd16, 6'd10, 5'd0, 8'd0};  // CS = BS0 + X1
-      8'd159: u = {OpSub, 5'd11, 6'd22, 6'd17, 5'd0, 8'd0};  // X2 = BB1 - BB0
-      8'd160: u = {OpMul, 5'd11, 6'd9, 6'd11, 5'd0, 8'd0};  // X2 = W * X2
-      8'd161: u = {OpAdd, 5'd6, 6'd17, 6'd11, 5'd0, 8'd0};  // CB = BB0 + X2
-      8'd162: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd7, 8'd0};  // CORR
+      8'd152: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd9, 8'd0};  // LDFE_CORR
+      8'd153: u = {OpSub, 5'd8, 6'd7, 6'd45, 5'd0, 8'd0};  // U = FE - WLO
+      8'd154: u = {OpMul, 5'd8, 6'd8, 6'd46, 5'd0, 8'd0};  // U = U * INVBIN
+      8'd155: u = {OpLocate, 5'd0, 6'd8, 6'd0, 5'd0, 8'd0};  // i0, W from U
+      8'd156: u = {OpRdbin, 5'd16, 6'd0, 6'd0, 5'd0, 8'd0};  // BS0, BB0 = bin i0
+      8'd157: u = {OpRdbin, 5'd21, 6'd0, 6'd0, 5'd1, 8'd0};  // BS1, BB1 = bin i0 + 1
+      8'd158: u = {OpSub, 5'd10, 6'd21, 6'd16, 5'd0, 8'd0};  // X1 = BS1 - BS0
+      8'd159: u = {OpMul, 5'd10, 6'd9, 6'd10, 5'd0, 8'd0};  // X1 = W * X1
+      8'd160: u = {OpAdd, 5'd5, 6'd16, 6'd10, 5'd0, 8'd0};  // CS = BS0 + X1
+      8'd161: u = {OpSub, 5'd11, 6'd22, 6'd17, 5'd0, 8'd0};  // X2 = BB1 - BB0
+      8'd162: u = {OpMul, 5'd11, 6'd9, 6'd11, 5'd0, 8'd0};  // X2 = W * X2
+      8'd163: u = {OpAdd, 5'd6, 6'd17, 6'd11, 5'd0, 8'd0};  // CB = BB0 + X2
+      8'd164: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd7, 8'd0};  // CORR
       default: u = {OpAct, 5'd0, 6'd0, 6'd0, AFalse, 8'd0};
     endcase
     prog = u;
@@ -591,7 +607,8 @@ module atmd_tuner #(
                                               input logic signed [63:0] mb,
                                               input logic signed [63:0] rb,
                                               input logic signed [63:0] wl,
-                                              input logic signed [63:0] ib);
+                                              input logic signed [63:0] ib,
+                                              input logic signed [63:0] fl);
     case (i)
       5'd1: cst = SOne;
       5'd2: cst = SC50;
@@ -607,17 +624,24 @@ module atmd_tuner #(
       5'd12: cst = rb;
       5'd13: cst = wl;
       5'd14: cst = ib;
+      5'd15: cst = fl;
       default: cst = 64'sd0;
     endcase
   endfunction
-  logic signed [63:0] opa, opb, opd;
+  // The floor of the bin read last (the RAM's word holds until the next read).
+  logic signed [63:0] floor_rd;
+  assign floor_rd = rd_valid_q ? $signed(ram_rdata[63:0]) : NoFloor;
+  logic signed [63:0] opa, opb, opd, rfa, rfb, rfd;
+  assign rfa = ua[0] ? rf_o[ua[4:1]] : rf_e[ua[4:1]];
+  assign rfb = ub[0] ? rf_o[ub[4:1]] : rf_e[ub[4:1]];
+  assign rfd = ud[0] ? rf_o[ud[4:1]] : rf_e[ud[4:1]];
   assign opa = ua[5] ? cst(ua[4:0], cfg_k2_n_i, cfg_m2_n_i, cfg_c2_n_i, cfg_step_i, cfg_noise_c2_i,
                            cfg_max_step_i, cfg_max_s_i, cfg_max_b_i, cfg_reflex_beta_i, wlo_s,
-                           cfg_inv_bin_i) : rf_q[ua[4:0]];
+                           cfg_inv_bin_i, floor_rd) : rfa;
   assign opb = ub[5] ? cst(ub[4:0], cfg_k2_n_i, cfg_m2_n_i, cfg_c2_n_i, cfg_step_i, cfg_noise_c2_i,
                            cfg_max_step_i, cfg_max_s_i, cfg_max_b_i, cfg_reflex_beta_i, wlo_s,
-                           cfg_inv_bin_i) : rf_q[ub[4:0]];
-  assign opd = rf_q[ud];
+                           cfg_inv_bin_i, floor_rd) : rfb;
+  assign opd = rfd;
 
   // scale_pow2<S>(opa, k): c = 0 by e0 - ed, c = 1 by em ({saturated, value})
   logic signed [64:0] sc_out;
@@ -667,8 +691,8 @@ module atmd_tuner #(
         nsel_im = {sum_q[1][75], sum_q[1]};
       end
       default: begin
-        nsel_re = {{13{rf_q[REnre][63]}}, rf_q[REnre]};
-        nsel_im = {{13{rf_q[REnim][63]}}, rf_q[REnim]};
+        nsel_re = {{13{opa[63]}}, opa};
+        nsel_im = {{13{opb[63]}}, opb};
       end
     endcase
     nabs_re = nre_q[76] ? 77'(-nre_q) : nre_q;
@@ -676,10 +700,11 @@ module atmd_tuner #(
     nmax = nabs_re > nabs_im ? nabs_re : nabs_im;
     npos = lead1({51'd0, nmax});
     nzero = nmax == 77'd0;
-    nsh = 8'sd44 - $signed({1'b0, npos});
-    nexp = $signed({1'b0, npos}) - ((op == OpNormc) ? 8'sd44 : 8'sd47);
-    nout_re = nzero ? 64'sd0 : norm_shift(nre_q, nsh);
-    nout_im = nzero ? 64'sd0 : norm_shift(nim_q, nsh);
+    // (the leading one registered: npos_q, nzero_q, a clock after the pair)
+    nsh = 8'sd44 - $signed({1'b0, npos_q});
+    nexp = $signed({1'b0, npos_q}) - ((op == OpNormc) ? 8'sd44 : 8'sd47);
+    nout_re = nzero_q ? 64'sd0 : norm_shift(nre_q, nsh);
+    nout_im = nzero_q ? 64'sd0 : norm_shift(nim_q, nsh);
   end
 
   // scale_pow2<S>(table_sq, -2 e0): UQ46.78 to Q20.44, saturating
@@ -705,7 +730,7 @@ module atmd_tuner #(
   logic signed [63:0] lu, ltop, luc, lw;
   logic [8:0]         lk, lbm2;
   always_comb begin
-    lu = rf_q[RU];
+    lu = opa;  // U
     ltop = {11'd0, bins_q - 9'd1, 44'd0};
     luc = lu < 64'sd0 ? 64'sd0 : (lu > ltop ? ltop : lu);
     lbm2 = bins_q - 9'd2;
@@ -813,7 +838,7 @@ module atmd_tuner #(
     ram_re = 1'b0;
     ram_waddr = bin_addr;
     ram_raddr = bin_addr;
-    ram_wdata = {opa, opb, opd};
+    ram_wdata = {opa, opb, uc[1] ? floor_rd : opd};
     rs_en = 1'b0;
     rs_settle = '0;
     case (state_q)
@@ -951,6 +976,139 @@ module atmd_tuner #(
   end
 
   // ---------------------------------------------------------------------------
+  // The register file's writes: at most two a clock, one in each bank
+  // ---------------------------------------------------------------------------
+  logic [4:0] norm_base;
+  assign norm_base = (op == OpNormc) ? RNre : ((op == OpNorms0) ? RS0re : RDnre);
+  always_comb begin
+    w1_en = 1'b0;
+    w1_a = ud;
+    w1_d = '0;
+    w2_en = 1'b0;
+    w2_a = ud + 5'd1;
+    w2_d = '0;
+    case (state_q)
+      StMicro: begin
+        case (op)
+          OpAdd: begin
+            w1_en = 1'b1;
+            w1_d = add64(opa, opb);
+          end
+          OpSub: begin
+            w1_en = 1'b1;
+            w1_d = sub64(opa, opb);
+          end
+          OpSqwait: begin
+            w1_en = !sq_busy;
+            w1_d = sq_y;
+          end
+          OpScale: begin
+            w1_en = 1'b1;
+            w1_d = sc_out[63:0];
+          end
+          OpScaleq: begin
+            w1_en = 1'b1;
+            w1_d = qn;
+          end
+          OpMax0: begin
+            w1_en = 1'b1;
+            w1_d = opa < 64'sd0 ? 64'sd0 : opa;
+          end
+          OpLocate: begin
+            w1_en = 1'b1;
+            w1_a = RW;
+            w1_d = lw;
+          end
+          OpClamp: begin
+            w1_en = 1'b1;
+            w1_d = clamp64(opa, opb);
+          end
+          OpFmax: begin
+            w1_en = 1'b1;
+            w1_d = opa < opb ? opb : opa;
+          end
+          OpMin: begin
+            w1_en = 1'b1;
+            w1_d = opa > opb ? opb : opa;
+          end
+          OpAct: begin
+            case (uc)
+              ACommit: begin  // last_error = E
+                w1_en = 1'b1;
+                w1_a = RLere;
+                w1_d = opa;
+                w2_en = 1'b1;
+                w2_a = RLeim;
+                w2_d = opb;
+              end
+              APrevset: begin  // prev_error = |E|
+                w1_en = 1'b1;
+                w1_a = RPrev;
+                w1_d = opa;
+              end
+              ALdfeStart: begin
+                w1_en = 1'b1;
+                w1_a = RFe;
+                w1_d = {{12{fe_start_q[39]}}, fe_start_q, 12'd0};
+              end
+              ALdfeCorr: begin
+                w1_en = 1'b1;
+                w1_a = RFe;
+                w1_d = {{12{corr_fe_i[39]}}, corr_fe_i, 12'd0};
+              end
+              default: ;
+            endcase
+          end
+          default: ;
+        endcase
+      end
+      StMwait: begin
+        case (op)
+          OpMul, OpMuli, OpRecip: begin
+            w1_en = u_done;
+            if (op == OpMul) w1_d = sat64(u_ps >>> 44);
+            else if (op == OpMuli) w1_d = sat64(u_ps);
+            else w1_d = u_y;
+          end
+          OpRdbin: begin  // stiffness and beta of the bin read (0, 0 if never written)
+            w1_en = 1'b1;
+            w1_a = rd_dst_q;
+            w1_d = rd_valid_q ? $signed(ram_rdata[191:128]) : 64'sd0;
+            w2_en = 1'b1;
+            w2_a = rd_dst_q + 5'd1;
+            w2_d = rd_valid_q ? $signed(ram_rdata[127:64]) : 64'sd0;
+          end
+          default: begin  // a normalize's pair
+            w1_en = ms_q == 2'd1;
+            w1_a = norm_base;
+            w1_d = nout_re;
+            w2_en = ms_q == 2'd1;
+            w2_a = norm_base + 5'd1;
+            w2_d = nout_im;
+          end
+        endcase
+      end
+      default: ;
+    endcase
+  end
+
+  logic        we_e, we_o, w1_e, w2_e;
+  logic [3:0]  wa_e, wa_o;
+  logic [63:0] wd_e, wd_o;
+  assign w1_e = w1_en && !w1_a[0];
+  assign w2_e = w2_en && !w2_a[0];
+  assign we_e = w1_e || w2_e;
+  assign wa_e = w1_e ? w1_a[4:1] : w2_a[4:1];
+  assign wd_e = w1_e ? w1_d : w2_d;
+  assign we_o = (w1_en && w1_a[0]) || (w2_en && w2_a[0]);
+  assign wa_o = (w1_en && w1_a[0]) ? w1_a[4:1] : w2_a[4:1];
+  assign wd_o = (w1_en && w1_a[0]) ? w1_d : w2_d;
+  always_ff @(posedge clk_i) begin
+    if (we_e) rf_e[wa_e] <= wd_e;
+    if (we_o) rf_o[wa_o] <= wd_o;
+  end
+
+  // ---------------------------------------------------------------------------
   // The sequence
   // ---------------------------------------------------------------------------
   always_ff @(posedge clk_i or negedge rst_ni) begin
@@ -995,7 +1153,14 @@ module atmd_tuner #(
       clamped_in_q <= 1'b0;
       inside_q <= 1'b0;
       updated_q <= 1'b0;
-      for (int k = 0; k < 32; k++) rf_q[k] <= '0;
+      lere_q <= '0;
+      leim_q <= '0;
+      noise_q <= '0;
+      cs_q <= '0;
+      cb_q <= '0;
+      ms_q <= '0;
+      npos_q <= '0;
+      nzero_q <= 1'b0;
       pc_q <= '0;
       i0_q <= '0;
       ed_q <= '0;
@@ -1062,8 +1227,8 @@ module atmd_tuner #(
             state_q <= StSave;
           end else if (idle_corr) begin
             if (!enable_q) begin
-              rf_q[RCs] <= '0;
-              rf_q[RCb] <= '0;
+              cs_q <= '0;
+              cb_q <= '0;
               corr_fe_q <= corr_fe_i;
               corr_dirty_q <= 1'b0;
             end else begin
@@ -1191,16 +1356,14 @@ module atmd_tuner #(
               pc_q <= pc_q;
               state_q <= StMwait;
             end
-            OpAdd: rf_q[ud] <= add64(opa, opb);
-            OpSub: rf_q[ud] <= sub64(opa, opb);
             OpSqwait: begin
               if (sq_busy) pc_q <= pc_q;
-              else rf_q[ud] <= sq_y;
             end
             OpJmp: if (jump) pc_q <= ut;
             OpNormd, OpNorms0, OpNormc: begin
               nre_q <= nsel_re;
               nim_q <= nsel_im;
+              ms_q <= '0;
               if (op == OpNormd) begin
                 sat_q <= 1'b0;
                 bad_q <= 1'b0;
@@ -1212,18 +1375,11 @@ module atmd_tuner #(
             end
             OpScale: begin
               // c = 0: by e0 - ed; c = 1: by em
-              rf_q[ud] <= sc_out[63:0];
               sat_q <= sat_q | sc_out[64];
             end
-            OpScaleq: rf_q[ud] <= qn;
-            OpMax0: rf_q[ud] <= opa < 64'sd0 ? 64'sd0 : opa;
             OpLocate: begin
               i0_q <= lk;
-              rf_q[RW] <= lw;
             end
-            OpClamp: rf_q[ud] <= clamp64(opa, opb);
-            OpFmax: rf_q[ud] <= opa < opb ? opb : opa;
-            OpMin: rf_q[ud] <= opa > opb ? opb : opa;
             OpRdbin: begin
               rd_valid_q <= valid_q[bin_addr];
               rd_dst_q <= ud;
@@ -1232,19 +1388,16 @@ module atmd_tuner #(
             end
             OpWrbin: begin
               valid_q[bin_addr] <= 1'b1;
-              if (opb != rf_q[RBb0]) moved_q <= 1'b1;
               corr_dirty_q <= 1'b1;
             end
+            OpNeq: if (opa != opb) moved_q <= 1'b1;
             OpAct: begin
               case (uc)
                 ACommit: begin
-                  rf_q[RLere] <= rf_q[RLere_src];
-                  rf_q[RLeim] <= rf_q[RLeim_src];
                   if (looks_q != 32'hffffffff) looks_q <= looks_q + 32'd1;
                 end
                 APrevset: begin
                   prev_none_q <= 1'b0;
-                  rf_q[RPrev] <= rf_q[RMag];
                 end
                 AUpd: begin
                   if (updates_q != 32'hffffffff) updates_q <= updates_q + 32'd1;
@@ -1264,9 +1417,7 @@ module atmd_tuner #(
                   corr_dirty_q <= 1'b0;
                   state_q <= StIdle;
                 end
-                ALdfeStart: rf_q[RFe] <= {{12{fe_start_q[39]}}, fe_start_q, 12'd0};
                 ALdfeCorr: begin
-                  rf_q[RFe] <= {{12{corr_fe_i[39]}}, corr_fe_i, 12'd0};
                   corr_fe_q <= corr_fe_i;
                 end
                 AMoved0: moved_q <= 1'b0;
@@ -1279,41 +1430,33 @@ module atmd_tuner #(
         StMwait: begin
           case (op)
             OpMul, OpMuli, OpRecip: if (u_done) begin
-              if (op == OpMul) rf_q[ud] <= sat64(u_ps >>> 44);
-              else if (op == OpMuli) rf_q[ud] <= sat64(u_ps);
-              else begin
-                rf_q[ud] <= u_y;
-                bad_q <= bad_q | u_bad;
-              end
+              if (op == OpRecip) bad_q <= bad_q | u_bad;
               pc_q <= pc_q + 8'd1;
               state_q <= StMicro;
             end
             OpRdbin: begin
-              rf_q[rd_dst_q] <= rd_valid_q ? $signed(ram_rdata[191:128]) : 64'sd0;
-              rf_q[rd_dst_q + 5'd1] <= rd_valid_q ? $signed(ram_rdata[127:64]) : 64'sd0;
-              rf_q[rd_dst_q + 5'd2] <= rd_valid_q ? $signed(ram_rdata[63:0]) : NoFloor;
               pc_q <= pc_q + 8'd1;
               state_q <= StMicro;
             end
-            default: begin  // the normalizes
-              if (op == OpNormc) begin
-                rf_q[RNre] <= nout_re;
-                rf_q[RNre + 5'd1] <= nout_im;
-                magz_q <= nzero;
-                em_q <= nzero ? 8'sd0 : nexp;
-              end else if (op == OpNorms0) begin
-                rf_q[RS0re] <= nout_re;
-                rf_q[RS0re + 5'd1] <= nout_im;
-                tmoves_q <= !nzero;
-                e0_q <= nzero ? 8'sd0 : nexp;
+            default: begin  // the normalizes: the leading one, then the pair written
+              if (ms_q == 2'd0) begin
+                npos_q <= npos;
+                nzero_q <= nzero;
+                ms_q <= 2'd1;
               end else begin
-                rf_q[RDnre] <= nout_re;
-                rf_q[RDnre + 5'd1] <= nout_im;
-                dzero_q <= nzero;
-                ed_q <= nzero ? 8'sd0 : nexp;
+                if (op == OpNormc) begin
+                  magz_q <= nzero_q;
+                  em_q <= nzero_q ? 8'sd0 : nexp;
+                end else if (op == OpNorms0) begin
+                  tmoves_q <= !nzero_q;
+                  e0_q <= nzero_q ? 8'sd0 : nexp;
+                end else begin
+                  dzero_q <= nzero_q;
+                  ed_q <= nzero_q ? 8'sd0 : nexp;
+                end
+                pc_q <= pc_q + 8'd1;
+                state_q <= StMicro;
               end
-              pc_q <= pc_q + 8'd1;
-              state_q <= StMicro;
             end
           endcase
         end
@@ -1323,6 +1466,14 @@ module atmd_tuner #(
         end
         default: state_q <= StIdle;
       endcase
+      // The outputs' words, copied as the program writes them.
+      if (w1_en) begin
+        if (w1_a == RLere) lere_q <= w1_d;
+        if (w1_a == RNoise) noise_q <= w1_d;
+        if (w1_a == RCs) cs_q <= w1_d;
+        if (w1_a == RCb) cb_q <= w1_d;
+      end
+      if (w2_en && w2_a == RLeim) leim_q <= w2_d;
       // TunerT::restart(settle): the lock-in from the start.
       if (rs_en) begin
         for (int k = 0; k < 4; k++) begin
@@ -1348,8 +1499,8 @@ module atmd_tuner #(
   assign updated_o = updated_q;
   assign step_clocks_o = step_clocks_q;
   assign corr_valid_o = state_q == StIdle && !idle_corr;
-  assign corr_stiff_o = rf_q[RCs];
-  assign corr_beta_o = rf_q[RCb];
+  assign corr_stiff_o = cs_q;
+  assign corr_beta_o = cb_q;
   assign tab_ack_o = tab_ack_q;
   assign tab_stiff_o = tab_stiff_q;
   assign tab_beta_o = tab_beta_q;
@@ -1358,9 +1509,9 @@ module atmd_tuner #(
   assign updates_o = updates_q;
   assign reflexes_o = reflexes_q;
   assign looks_o = looks_q;
-  assign last_error_re_o = rf_q[RLere];
-  assign last_error_im_o = rf_q[RLeim];
-  assign last_noise_o = rf_q[RNoise];
+  assign last_error_re_o = lere_q;
+  assign last_error_im_o = leim_q;
+  assign last_noise_o = noise_q;
 
   // ---------------------------------------------------------------------------
   // Assertions (simulation only: atmd_assert.svh)
@@ -1372,6 +1523,8 @@ module atmd_tuner #(
   // The unit is started only when idle (its own assertion checks it too).
   `ATMD_ASSERT(TunerUnitIdleAtStart, u_start |-> !u_busy, clk_i, rst_ni)
   // A bin accessed by the program is within the table.
+  // Two writes a clock only into different banks.
+  `ATMD_ASSERT(TunerRfBanks, w1_en && w2_en |-> w1_a[0] != w2_a[0], clk_i, rst_ni)
   `ATMD_ASSERT(TunerBinInRange, (ram_re || ram_we) && state_q == StMicro |-> bin_addr < bins_q,
                clk_i, rst_ni)
 
