@@ -236,30 +236,36 @@ module atmd_tuner #(
       t = {r[76], r} <<< sh[6:0];
     end else begin
       s = 7'(-sh);
-      t = ({r[76], r} + (78'sd1 <<< (s - 7'd1))) >>> s;
+      t = ($signed({r[76], r}) + (78'sd1 <<< (s - 7'd1))) >>> s;
     end
     norm_shift = t[63:0];
   endfunction
   /* verilator lint_on UNUSEDSIGNAL */
   // scale_pow2<S>(x, k) for x in S: left saturates, right rounds half up.
+  // scale_pow2<S>(x, k) for x in S: left saturates, right rounds half up.
+  // {over, value}, at 65 bits: left, r 2^k fits iff shifting back restores
+  // r; right, (r + 2^(s-1)) >> s = ((r >> (s-1)) + 1) >> 1 (0 from s = 64).
+  /* verilator lint_off UNUSEDSIGNAL */
   function automatic logic signed [64:0] scale64(input logic signed [63:0] r, input logic signed [7:0] k);
-    // {over, value}
-    logic signed [127:0] w;
+    logic signed [63:0] l, back;
+    logic signed [64:0] h;
     logic [6:0] s;
     logic over;
-    over = 1'b0;
+    l = '0;
+    back = '0;
+    h = '0;
+    s = 7'(-k);
     if (!k[7]) begin
-      w = 128'(r) <<< k[6:0];
-      if (k >= 8'sd63) over = r != 64'sd0;
-      else over = w > 128'(SMax) || w < -128'sh8000000000000000;
-      scale64 = over ? {1'b1, (r > 64'sd0) ? SMax : SMin} : {1'b0, w[63:0]};
+      l = r <<< k[5:0];
+      back = l >>> k[5:0];
+      over = (k >= 8'sd63) ? r != 64'sd0 : back != r;
+      scale64 = over ? {1'b1, (r > 64'sd0) ? SMax : SMin} : {1'b0, l};
     end else begin
-      s = 7'(-k);
-      if (s >= 7'd64) w = '0;
-      else w = (128'(r) + (128'sd1 <<< (s - 7'd1))) >>> s;
-      scale64 = {1'b0, w[63:0]};
+      h = ($signed({r[63], r}) >>> (s - 7'd1)) + 65'sd1;
+      scale64 = (s >= 7'd64) ? 65'sd0 : {1'b0, h[64:1]};
     end
   endfunction
+  /* verilator lint_on UNUSEDSIGNAL */
 
   // ---------------------------------------------------------------------------
   // State (TunerT's members)
@@ -707,22 +713,30 @@ module atmd_tuner #(
     nout_im = nzero_q ? 64'sd0 : norm_shift(nim_q, nsh);
   end
 
-  // scale_pow2<S>(table_sq, -2 e0): UQ46.78 to Q20.44, saturating
+  // scale_pow2<S>(table_sq, -2 e0): UQ46.78 to Q20.44, saturating. The
+  // overflow tests by the leading one (no 124-bit shifter for them): left by
+  // sh, x 2^sh >= 2^63 iff lead + sh >= 63; right by s, rounded half up,
+  // y = x >> (s - 1), (y + 1) / 2 > SMax iff y >= 2^64 - 1.
   logic signed [7:0]  qsh;
-  logic [6:0]         qs;
-  logic [124:0]       qr;
+  logic [6:0]         qs, qlead;
+  /* verilator lint_off UNUSEDSIGNAL */
+  logic [123:0]       qy;  // only its low 65 bits: the rest is the leading one's test
+  logic [64:0]        qr;  // < 2^63 + 1: bit 64 is 0
+  /* verilator lint_on UNUSEDSIGNAL */
+  logic               qbig;
   logic signed [63:0] qn;
   always_comb begin
     qsh = -(e0_q <<< 1) - 8'sd34;
     qs = 7'(-qsh);
-    qr = '0;
+    qlead = lead1({4'd0, table_sq_q});
+    qy = table_sq_q >> (qs - 7'd1);
+    qr = ({1'b0, qy[63:0]} + 65'd1) >> 1;
+    qbig = table_sq_q != 124'd0 && {1'b0, qlead} >= {1'b0, qs} + 8'd64;
     if (!qsh[7]) begin
-      if (qsh >= 8'sd63 ? table_sq_q != 124'd0 : (table_sq_q >> (7'd63 - qsh[6:0])) != 124'd0)
-        qn = SMax;
-      else qn = 64'(table_sq_q << qsh[6:0]);
+      if (table_sq_q != 124'd0 && {1'b0, qlead} + {1'b0, qsh[6:0]} >= 8'd63) qn = SMax;
+      else qn = $signed(table_sq_q[63:0] << qsh[6:0]);
     end else begin
-      qr = ({1'b0, table_sq_q} + (125'd1 << (qs - 7'd1))) >> qs;
-      qn = (qr > 125'(SMax)) ? SMax : qr[63:0];
+      qn = (qbig || qy[64] || qr[63]) ? SMax : $signed(qr[63:0]);
     end
   end
 
@@ -753,7 +767,7 @@ module atmd_tuner #(
     inc_r = 66'(rate_p >>> 62);
     inc_d = inc_r < 66'sd0 ? 48'd0 : (inc_r > 66'sh0ffffffffffff ? 48'hffffffffffff : inc_r[47:0]);
     fs_over_fe = sat64(u_ps >>> 44);
-    per_r = ({fs_over_fe[63], fs_over_fe} + 65'sd8796093022208) >>> 44;
+    per_r = ($signed({fs_over_fe[63], fs_over_fe}) + 65'sd8796093022208) >>> 44;
     period_d = per_r < 65'sd0 ? 16'd0 : (per_r > 65'sd65535 ? 16'hffff : per_r[15:0]);
   end
 

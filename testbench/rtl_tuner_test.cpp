@@ -621,3 +621,47 @@ TEST(RtlTunerRandom, MatchesHlsUnderAdversarialStimuli) {
 }
 
 }  // namespace
+
+namespace {
+
+// Full-scale signals over long periods (20 kHz: 400 samples at 50 Hz) and
+// long lock-ins: the lock-in sums reach 2^62 and more (the normalize's
+// largest right shifts), with every sign of their parts (phases all round).
+TEST(RtlTunerRandom, LargeSumsOfEitherSign) {
+  std::mt19937_64 rng(7);
+  Pair p;
+  Cfg cfg = fast_config(rng, true, 21);
+  cfg.fs_hz = S(20000.0);
+  cfg.phase_rate = atmd_hls::TunerFormats::phase_rate_t(std::ldexp(1.0, 48) / 20000.0);
+  cfg.periods = 4;
+  cfg.max_periods = 64;
+  cfg.settle_periods = 0;
+  cfg.growth = atmd_hls::TunerFormats::growth_t(9.0);  // no reflex
+  p.configure(cfg);
+  double phase = 0.0;
+  const Fq fe(50.0);
+  const ap_ufixed<48, 48, AP_RND, AP_SAT> inc = fe * cfg.phase_rate;
+  for (int run = 0; run < 6; ++run) {
+    const double ph1 = 0.785 * (2 * run + 1), ph2 = ph1 + 0.3 * run;
+    const double a1 = run % 2 ? 7.9 : 3.0, a2 = run % 3 ? 7.9 : 0.5;
+    for (long k = 0; k < 30000; ++k) {
+      phase += 2.0 * 3.14159265358979 * std::ldexp(static_cast<double>(atmd_raw(inc)), -48);
+      Sample s;
+      s.fe = fe;
+      s.table_a = F::lpf_state_t(a1 * std::cos(phase + ph1));
+      s.absorber_a = F::lpf_state_t(a2 * std::cos(phase + ph2));
+      s.engaged = true;
+      s.limited = false;
+      s.beta_clamped = false;
+      p.step(s, fe);
+    }
+    p.reset_to_design();
+  }
+  p.compare_table("end");
+  print("large sums", p.fig());
+  EXPECT_EQ(p.fig().mismatches, 0);
+  EXPECT_GE(p.fig().looks, 20);
+  expect_within_budget(p.fig());
+}
+
+}  // namespace
