@@ -226,22 +226,20 @@ module atmd_tuner #(
   endfunction
   /* verilator lint_on UNUSEDSIGNAL */
   // shift_raw<S>(raw, sh) for a 77-bit signed raw whose shift cannot
-  // overflow (normalize: the larger lands in [1, 2]): left by sh >= 0,
-  // right by -sh rounded half up.
+  // overflow (normalize: the larger lands in [1, 2]), to 2^(44 - p): left
+  // for p <= 44, right rounded half up above.
   /* verilator lint_off UNUSEDSIGNAL */
-  function automatic logic signed [63:0] norm_shift(input logic signed [76:0] r, input logic signed [7:0] sh);
-    logic signed [77:0] t;
-    logic [6:0] s;
-    if (!sh[7]) begin
-      t = {r[76], r} <<< sh[6:0];
-    end else begin
-      s = 7'(-sh);
-      t = ($signed({r[76], r}) + (78'sd1 <<< (s - 7'd1))) >>> s;
-    end
-    norm_shift = t[63:0];
+  function automatic logic signed [63:0] norm_shift(input logic signed [76:0] r, input logic [6:0] p);
+    // One right shifter for both directions: y = floor(r 2^(45 - p)), and
+    // (y + 1) / 2 is r 2^(44 - p) exact for p <= 44 (y even) and rounded
+    // half up for p > 44 (y = r >> (p - 45)).
+    logic signed [121:0] y;
+    logic signed [65:0]  h;
+    y = $signed({r, 45'd0}) >>> p;
+    h = $signed(y[65:0]) + 66'sd1;
+    norm_shift = h[64:1];
   endfunction
   /* verilator lint_on UNUSEDSIGNAL */
-  // scale_pow2<S>(x, k) for x in S: left saturates, right rounds half up.
   // scale_pow2<S>(x, k) for x in S: left saturates, right rounds half up.
   // {over, value}, at 65 bits: left, r 2^k fits iff shifting back restores
   // r; right, (r + 2^(s-1)) >> s = ((r >> (s-1)) + 1) >> 1 (0 from s = 64).
@@ -681,7 +679,7 @@ module atmd_tuner #(
   logic [76:0]        nabs_re, nabs_im, nmax;
   logic [6:0]         npos;
   logic               nzero;
-  logic signed [7:0]  nsh, nexp;
+  logic signed [7:0]  nexp;
   logic signed [63:0] nout_re, nout_im;
   logic signed [75:0] d_re, d_im;
   assign d_re = cfg_relative_i ? sub76(sum_q[2], sum_q[0]) : sum_q[2];
@@ -707,10 +705,9 @@ module atmd_tuner #(
     npos = lead1({51'd0, nmax});
     nzero = nmax == 77'd0;
     // (the leading one registered: npos_q, nzero_q, a clock after the pair)
-    nsh = 8'sd44 - $signed({1'b0, npos_q});
     nexp = $signed({1'b0, npos_q}) - ((op == OpNormc) ? 8'sd44 : 8'sd47);
-    nout_re = nzero_q ? 64'sd0 : norm_shift(nre_q, nsh);
-    nout_im = nzero_q ? 64'sd0 : norm_shift(nim_q, nsh);
+    nout_re = nzero_q ? 64'sd0 : norm_shift(nre_q, npos_q);
+    nout_im = nzero_q ? 64'sd0 : norm_shift(nim_q, npos_q);
   end
 
   // scale_pow2<S>(table_sq, -2 e0): UQ46.78 to Q20.44, saturating. The
