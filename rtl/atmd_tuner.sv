@@ -133,8 +133,8 @@ module atmd_tuner #(
   // Table access, one bin at a time, while busy_o is low: tab_we_i loads
   // (the value clamped to the table's bounds, the floor cleared, the lock-in
   // restarted: load_table() one bin at a time), tab_re_i reads (save_table());
-  // tab_ack_o two clocks later, tab_stiff_o, tab_beta_o held. Bins at or
-  // past bins_o are ignored.
+  // tab_ack_o a clock (load) or two (read) later, tab_stiff_o, tab_beta_o
+  // held. Bins at or past bins_o are ignored (a read gives 0, 0).
   input  logic               tab_we_i,
   input  logic               tab_re_i,
   input  logic         [8:0] tab_bin_i,
@@ -859,7 +859,7 @@ module atmd_tuner #(
             ram_we = tab_bin_i < bins_q;
             ram_waddr = tab_bin_i;
             ram_wdata = {clamp64(tab_stiff_i, cfg_max_s_i), clamp64(tab_beta_i, cfg_max_b_i), NoFloor};
-            rs_en = 1'b1;
+            rs_en = tab_bin_i < bins_q;
           end else if (tab_re_i) begin
             ram_re = 1'b1;
             ram_raddr = tab_bin_i;
