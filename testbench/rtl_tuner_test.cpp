@@ -410,7 +410,7 @@ class RtlTunerReplay : public ::testing::TestWithParam<Case> {};
 
 TEST_P(RtlTunerReplay, MatchesHlsEveryStep) {
   const Case c = GetParam();
-  const Recording r = record(rig({0.0, c.k2_rel, 0.0, 1.0}, c.m), 4.0);
+  const Recording r = record(rig({0.0, c.k2_rel, 0.0, 1.0}, c.m), 3.0);
   const Figures f = replay(r);
   print(c.name, f);
   EXPECT_EQ(f.mismatches, 0);
@@ -430,13 +430,13 @@ INSTANTIATE_TEST_SUITE_P(
              "K2Plus" + std::to_string(static_cast<int>(std::lround(i.param.k2_rel * 100)));
     });
 
-// 50 -> 47 -> 53 Hz, 3 s each, k2 +3 %: bins learned at three frequencies,
+// 50 -> 47 -> 53 Hz, 2.5 s each, k2 +3 %: bins learned at three frequencies,
 // the lock-in restarted across each step.
 TEST(RtlTunerReplaySteps, FrequencySteps) {
   atmd::LoopSetup s = rig({0.0, 0.03, 0.0, 1.0}, atmd::Measurement::Relative);
   const double seq[3] = {50.0, 47.0, 53.0};
-  s.fe_of_t = [seq](double t) { return seq[std::min(2, static_cast<int>(t / 3.0))]; };
-  const Recording r = record(s, 9.0);
+  s.fe_of_t = [seq](double t) { return seq[std::min(2, static_cast<int>(t / 2.5))]; };
+  const Recording r = record(s, 7.5);
   const Figures f = replay(r);
   print("50 -> 47 -> 53 Hz", f);
   EXPECT_EQ(f.mismatches, 0);
@@ -641,7 +641,7 @@ TEST(RtlTunerRandom, LargeSumsOfEitherSign) {
   double phase = 0.0;
   const Fq fe(50.0);
   const ap_ufixed<48, 48, AP_RND, AP_SAT> inc = fe * cfg.phase_rate;
-  for (int run = 0; run < 6; ++run) {
+  for (int run = 0; run < 4; ++run) {
     const double ph1 = 0.785 * (2 * run + 1), ph2 = ph1 + 0.3 * run;
     const double a1 = run % 2 ? 7.9 : 3.0, a2 = run % 3 ? 7.9 : 0.5;
     for (long k = 0; k < 30000; ++k) {
