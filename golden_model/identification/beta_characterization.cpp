@@ -60,6 +60,13 @@ BetaPoint characterize_at(const LoopSetup& base, double fe,
   s.control = true;
   ControllerConfig cfg = s.controller;
   cfg.feedback = Feedback::Position;
+  // The design's beta is measured with the self-tuner off: a tuner on would
+  // move the gains under the search (and learn corrections to each trial
+  // beta), so the fit would describe neither the design nor the plant. With
+  // tuner_enable in the configuration it found beta up to 2.2 Ns/m off -c2
+  // and a flat eq. 9 (-7.57 + 0.047 (fe - 50)), and the tuner-on table then
+  // dipped to 29.7 dB at 50.5 Hz after 3 s.
+  cfg.tuner_enable = false;
   const double r = fe / cfg.fa_hz;
   const GuardResult guard = stability_beta_min(cfg, 0.0, cfg.k2 * (r * r - 1.0));
   BetaPoint pt;

@@ -12,6 +12,8 @@
 //   b_next = b - Re(conj(v) a(b)) / |v|^2,  v = (a(b) - a(b_prev)) / (b - b_prev).
 // Each setting is written to the running controller as a configuration change
 // and measured after it settles, as on the real rig.
+// The self-tuner is off throughout, whatever the configuration says: the
+// characterization measures the design's beta, not a learned correction.
 #include <functional>
 #include <vector>
 
