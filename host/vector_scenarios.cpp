@@ -8,6 +8,7 @@
 
 #include "host/hls_controller_port.hpp"
 #include "host/register_map.hpp"
+#include "identification/absorber_identification.hpp"
 #include "io/errors.hpp"
 #include "sim/closed_loop.hpp"
 
@@ -47,7 +48,9 @@ std::int32_t reference_code(long k, double f_hz, double Ts, double amplitude = 0
 
 atmd::LoopSetup rig() {
   atmd::LoopSetup s;
-  s.controller.beta_poly = {-7.0, -0.3};  // the characterized eq. 9
+  // The absorber as commissioning identifies it (eq. 8 and the damping fit
+  // on noisy bench sweeps), not the plant's own k2, m2 and c2.
+  s.controller = atmd::identified_controller(s.controller, s.rig);
   return s;
 }
 

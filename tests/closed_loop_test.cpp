@@ -22,7 +22,10 @@ std::filesystem::path temp_out(const std::string& name) {
   return d;
 }
 
-// One characterization shared by the tests below (3 s of simulation).
+// One characterization shared by the tests below (3 s of simulation). The
+// perfect model on purpose (LoopSetup{}: the design k2, fa): these tests check
+// what the law and the chain compensation reach when the model is right; the
+// identified model's figures are the scenarios' (`atmd scenario attenuation`).
 const BetaCharacterization& characterization() {
   static const BetaCharacterization bc = characterize_beta(LoopSetup{}, {});
   return bc;

@@ -184,7 +184,15 @@ double recovery_s(const LoopRun& active, const LoopRun& passive, double t_event,
 
 TEST(Faults, GridStepsAndRampsRecoverTheAttenuationWithinAStatedTime) {
   for (const char* name : {"frequency-steps", "grid-ramp"}) {
-    const atmd_hls::ScenarioLoop sc = atmd_hls::scenario_loop(name);
+    atmd_hls::ScenarioLoop sc = atmd_hls::scenario_loop(name);
+    // The perfect model on purpose (the design absorber, the plant's c2 as
+    // eq. 9): the bounds are on the recovery, and with the identified absorber
+    // the steady state at 47 and 53 Hz is itself only 41-47 dB, model-limited.
+    const ControllerConfig design;
+    sc.setup.controller.k2 = design.k2;
+    sc.setup.controller.fa_hz = design.fa_hz;
+    sc.setup.controller.guard_c2 = design.guard_c2;
+    sc.setup.controller.beta_poly = {-7.0, -0.3};
     const LoopRun active = run(sc.setup, sc.seconds);
     LoopSetup ps = sc.setup;
     ps.control = false;

@@ -16,6 +16,8 @@
 namespace atmd {
 namespace {
 
+// The perfect model on purpose: HLS vs float within 1/3 dB needs the 60-100
+// dB a right model reaches, where the formats' effect shows.
 const std::vector<double>& characterized_beta() {
   static const std::vector<double> b = [] {
     const BetaCharacterization bc = characterize_beta(LoopSetup{}, {});

@@ -63,7 +63,7 @@ void check(const F::freq_t& fe, const CoreConfigT<F>& cfg, const char* what) {
 std::vector<atmd::ControllerConfig> variants() {
   std::vector<atmd::ControllerConfig> v;
   atmd::LoopSetup rig;
-  rig.controller.beta_poly = {-7.0, -0.3};
+  rig.controller.beta_poly = {-7.0, -0.3};  // the design values: bit level, any valid set
   for (auto fb : {atmd::Feedback::Position, atmd::Feedback::Acceleration})
     for (auto m : {atmd::Measurement::Relative, atmd::Measurement::Absolute}) {
       atmd::ControllerConfig c = rig.controller;

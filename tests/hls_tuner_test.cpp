@@ -62,6 +62,7 @@ TEST(HlsTuner, SineCosineSourceWithinItsStatedBound) {
 
 LoopSetup rig(const PlantPerturbation& p, Measurement m, double fe) {
   LoopSetup s;
+  // The perfect model on purpose: the plant error is the test's own perturbation.
   s.controller.beta_poly = {-7.0, -0.3};
   s.controller.tuner_enable = true;
   s.controller.measurement = m;
@@ -339,7 +340,7 @@ struct Pair {
 
 ControllerConfig tuner_config() {
   ControllerConfig c;
-  c.beta_poly = {-7.0, -0.3};
+  c.beta_poly = {-7.0, -0.3};  // the design values: a valid configuration is all it needs
   c.tuner_enable = true;
   return c;
 }

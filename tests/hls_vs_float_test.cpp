@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "host/float_compare.hpp"
+#include "identification/absorber_identification.hpp"
 #include "sim/loop_setup.hpp"
 
 namespace atmd {
@@ -15,7 +16,9 @@ namespace {
 
 LoopSetup rig() {
   LoopSetup s;
-  s.controller.beta_poly = {-7.0, -0.3};  // what the characterization finds
+  // The identified absorber (eq. 8 on noisy bench sweeps), not the plant's:
+  // the budget holds for the model a real controller starts from.
+  s.controller = identified_controller(s.controller, s.rig);
   return s;
 }
 

@@ -24,6 +24,7 @@ TEST(PlantError, StableOverTenPercentInM2K2C2AndAttenuationPrinted) {
     for (double dk : {0.9, 1.0, 1.1})
       for (double dc : {0.9, 1.0, 1.1}) {
         LoopSetup s;
+        // The perfect model on purpose: the plant error is the grid's own.
         s.controller.beta_poly = {-7.0, -0.3};
         s.rig.m2 *= dm;
         s.rig.k2 *= dk;

@@ -31,6 +31,7 @@ TEST(Robustness, PerfectlyTunedCurrentOfTheNominalRig) {
 
 TEST(Robustness, HardCornersReachSixtyDecibelsWithTheTuner) {
   LoopSetup base;
+  // The perfect model on purpose: the plant error is the corners' own.
   base.controller.beta_poly = {-7.0, -0.3};
   const std::vector<PlantPerturbation> plants = {{0.0, 0.1, 0.0, 1.0},   {-0.1, 0.0, 0.1, 0.7},
                                                  {0.1, -0.1, -0.1, 1.3}, {0.0, -0.1, 0.0, 0.7},

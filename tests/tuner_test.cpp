@@ -26,6 +26,7 @@ constexpr double kBlockS = 0.2;  // attenuation measured in 10-period blocks at 
 
 LoopSetup rig(double fe, const PlantPerturbation& p, bool tuner = true) {
   LoopSetup s;
+  // The perfect model on purpose: the plant error is the test's own perturbation.
   s.controller.beta_poly = {-7.0, -0.3};  // the nominal characterization
   s.controller.tuner_enable = tuner;
   s.rig = perturbed(s.rig, p);
