@@ -44,6 +44,7 @@ ScenarioContext make_context(const CommonOptions& c) {
   if (ec) throw InputError(c.out + ": cannot create output folder: " + ec.message());
   ctx.progress = !c.json && !c.no_progress && ProgressBar::stderr_is_terminal();
   ctx.threads = c.threads;
+  ctx.configured_absorber = c.configured_absorber;
   return ctx;
 }
 
@@ -375,7 +376,7 @@ ScenarioResult hls_attenuation(const ScenarioContext& ctx) {
   ScenarioResult r;
   r.name = "hls";
   LoopSetup s = loop_setup(ctx.cfg, PlantKind::Rig);
-  s.controller.beta_poly = characterized_beta_poly(ctx);
+  s.controller = rig_commissioned_controller(ctx);
   std::ostringstream t;
   t << "HLS core (fixed point) vs float controller\n";
   // Bit accuracy on the Fig. 20 sweep, same ADC inputs.
@@ -532,7 +533,11 @@ int run_vectors(const CommonOptions& c, const std::string& action,
 int run_hls_study(const CommonOptions& c) {
   const ScenarioContext ctx = make_context(c);
   LoopSetup s = loop_setup(ctx.cfg, PlantKind::Rig);
-  s.controller.beta_poly = {-7.0, -0.3};  // the characterized eq. 9 (see `atmd scenario beta`)
+  // The perfect model on purpose (the configured k2, fa and the plant's c2 as
+  // eq. 9): the study isolates what the formats cost in attenuation (80-100
+  // dB), which an identified model's ~40 dB cap (`atmd scenario attenuation`)
+  // would hide.
+  s.controller.beta_poly = {-7.0, -0.3};
   const auto rows = atmd_hls::word_length_study(s, ctx.threads);
   ScenarioResult r;
   r.name = "hls_word_length_study";

@@ -15,6 +15,7 @@ struct CommonOptions {
   bool json = false;
   bool no_progress = false;
   int threads = 2;
+  bool configured_absorber = false;  // ScenarioContext::configured_absorber
 };
 
 struct FrfOptions {

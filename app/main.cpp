@@ -27,6 +27,9 @@ int main(int argc, char** argv) {
         ->capture_default_str()
         ->check(CLI::Range(1, 64));
     sub->add_flag("--no-progress", common.no_progress, "never draw progress bars");
+    sub->add_flag("--configured-absorber", common.configured_absorber,
+                  "rig controller with the configuration's k2 and fa_hz (the default rig's own: "
+                  "the perfect model) instead of the added-mass identification's");
   };
 
   std::vector<std::string> names;

@@ -153,7 +153,7 @@ ScenarioResult rtl_loop_result(const ScenarioContext& ctx, double sweep_s) {
   // words would refuse it inside the workers).
   if (s.controller.tuner_enable)
     throw InputError(std::string("rtl loop: ") + atmd_hls::kRtlNoTuner);
-  s.controller.beta_poly = characterized_beta_poly(ctx);
+  s.controller = rig_commissioned_controller(ctx);
   std::ostringstream t;
   t << "RTL in the loop (Verilated atmd_core drives the rig plant; the HLS core alongside)\n";
   // Attenuation table: the RTL's must equal the HLS core's exactly.

@@ -4,6 +4,7 @@
 #include <map>
 #include <mutex>
 
+#include "identification/absorber_identification.hpp"
 #include "io/progress.hpp"
 #include "scenarios/scenario_impl.hpp"
 
@@ -15,7 +16,8 @@ template <class Make>
 const BetaCharacterization& cached(PlantKind kind, const ScenarioContext& ctx, Make make) {
   static std::mutex mu;
   static std::map<std::pair<int, std::string>, BetaCharacterization> cache;
-  const auto key = std::make_pair(static_cast<int>(kind), commented_config(ctx.cfg));
+  const auto key = std::make_pair(static_cast<int>(kind) + (ctx.configured_absorber ? 2 : 0),
+                                  commented_config(ctx.cfg));
   std::lock_guard<std::mutex> lock(mu);
   auto it = cache.find(key);
   if (it != cache.end()) return it->second;
@@ -23,9 +25,15 @@ const BetaCharacterization& cached(PlantKind kind, const ScenarioContext& ctx, M
 }
 }  // namespace
 
+ControllerConfig rig_identified_controller(const ScenarioContext& ctx) {
+  if (ctx.configured_absorber) return ctx.cfg.rig_controller;
+  return identified_controller(ctx.cfg.rig_controller, ctx.cfg.rig);
+}
+
 const BetaCharacterization& rig_beta_characterization(const ScenarioContext& ctx) {
   return cached(PlantKind::Rig, ctx, [&] {
     LoopSetup s = loop_setup(ctx.cfg, PlantKind::Rig);
+    s.controller = rig_identified_controller(ctx);
     BetaCharacterizationOptions opt;
     opt.threads = ctx.threads;
     ProgressBar bar("beta characterization", 21, ctx.progress);
@@ -46,6 +54,12 @@ std::vector<double> to_vector(const Eigen::VectorXd& c) {
 
 std::vector<double> characterized_beta_poly(const ScenarioContext& ctx) {
   return to_vector(rig_beta_characterization(ctx).fit.coefficients);
+}
+
+ControllerConfig rig_commissioned_controller(const ScenarioContext& ctx) {
+  ControllerConfig c = rig_identified_controller(ctx);
+  c.beta_poly = characterized_beta_poly(ctx);
+  return c;
 }
 
 const BetaCharacterization& engine_beta_characterization(const ScenarioContext& ctx) {

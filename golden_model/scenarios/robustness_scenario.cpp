@@ -19,7 +19,7 @@ ScenarioResult run_robustness(const ScenarioContext& ctx) {
   ScenarioResult r;
   r.name = "robustness";
   LoopSetup base = loop_setup(ctx.cfg, PlantKind::Rig);
-  base.controller.beta_poly = characterized_beta_poly(ctx);
+  base.controller = rig_commissioned_controller(ctx);
   const std::vector<PlantPerturbation> plants = robustness_grid();
   const std::vector<double> freqs = {45.0, 47.5, 50.0, 52.5, 55.0};
   const std::vector<Measurement> meas = {Measurement::Relative, Measurement::Absolute};

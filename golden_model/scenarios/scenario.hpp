@@ -18,6 +18,11 @@ struct ScenarioContext {
   std::filesystem::path out_dir = "out";
   bool progress = false;  // draw progress bars on stderr
   int threads = 2;
+  // The rig controller keeps the configuration's k2 and fa_hz instead of
+  // the added-mass identification's (scenarios/beta_source.hpp): for the
+  // default rig the plant's own values, the perfect model. For tests that
+  // want it and for comparison; never the default.
+  bool configured_absorber = false;
 };
 
 struct ScenarioResult {

@@ -43,9 +43,9 @@ ScenarioResult run_attenuation(const ScenarioContext& ctx, double lo, double hi,
   ScenarioResult r;
   r.name = name;
   LoopSetup base = loop_setup(ctx.cfg, PlantKind::Rig);
+  base.controller = rig_commissioned_controller(ctx);
   base.controller.window_lo_hz = lo;
   base.controller.window_hi_hz = hi;
-  base.controller.beta_poly = characterized_beta_poly(ctx);
   const std::vector<double> freqs = frequency_grid(lo, hi, 0.5);
   SteadyStateOptions opt;
   opt.threads = ctx.threads;
@@ -53,7 +53,11 @@ ScenarioResult run_attenuation(const ScenarioContext& ctx, double lo, double hi,
   t << "Rig steady-state attenuation at fe vs passive TMD (coil open), window " << fmt(lo, 1) << "-"
     << fmt(hi, 1) << " Hz, measured frequency, accel noise "
     << ctx.cfg.boundary.accel.noise_ug_per_rthz << " ug/rtHz, " << ctx.cfg.boundary.accel_adc.bits
-    << "-bit ADC, beta from characterization\n";
+    << "-bit ADC, k2 " << fmt(base.controller.k2, 1) << " N/m and fa "
+    << fmt(base.controller.fa_hz, 4) << " Hz "
+    << (ctx.configured_absorber ? "as configured" : "identified (eq. 8)")
+    << ", beta from characterization" << (base.controller.tuner_enable ? ", self-tuner on" : "")
+    << "\n";
   const auto csv = ctx.out_dir / (name + ".csv");
   CsvWriter w(csv,
               {"fe_hz", "relative_att_db", "relative_att_rms_db", "absolute_att_db",

@@ -30,8 +30,8 @@ ScenarioResult run_stepped(const ScenarioContext& ctx, Feedback fb) {
   const bool pos = fb == Feedback::Position;
   r.name = pos ? "fig14" : "fig15";
   LoopSetup act = loop_setup(ctx.cfg, PlantKind::Rig);
+  act.controller = rig_commissioned_controller(ctx);
   act.controller.feedback = fb;
-  act.controller.beta_poly = characterized_beta_poly(ctx);
   const double step_s = 5.0, duration = 60.0;
   act.fe_of_t = [=](double t) { return 45.0 + std::min(std::floor(t / step_s), 10.0); };
   LoopSetup pas = act;
@@ -160,7 +160,7 @@ ScenarioResult run_fig20(const ScenarioContext& ctx) {
   ScenarioResult r;
   r.name = "fig20";
   LoopSetup rel = loop_setup(ctx.cfg, PlantKind::Rig);
-  rel.controller.beta_poly = characterized_beta_poly(ctx);
+  rel.controller = rig_commissioned_controller(ctx);
   rel.controller.measurement = Measurement::Relative;
   const double f0 = 40.0, f1 = 60.0, duration = 60.0;
   rel.fe_of_t = [=](double t) { return f0 + (f1 - f0) * std::min(t, duration) / duration; };
