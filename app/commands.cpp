@@ -45,6 +45,12 @@ ScenarioContext make_context(const CommonOptions& c) {
   ctx.progress = !c.json && !c.no_progress && ProgressBar::stderr_is_terminal();
   ctx.threads = c.threads;
   ctx.configured_absorber = c.configured_absorber;
+  if (c.hls_core) {
+    ctx.robustness_controller = [](const ControllerConfig& cfg) {
+      return std::make_unique<atmd_hls::HlsControllerPort>(cfg);
+    };
+    ctx.robustness_controller_name = "HLS core (fixed point, its tuner)";
+  }
   return ctx;
 }
 

@@ -16,6 +16,7 @@ struct CommonOptions {
   bool no_progress = false;
   int threads = 2;
   bool configured_absorber = false;  // ScenarioContext::configured_absorber
+  bool hls_core = false;             // ScenarioContext::robustness_controller: the HLS core
 };
 
 struct FrfOptions {

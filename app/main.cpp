@@ -30,6 +30,9 @@ int main(int argc, char** argv) {
     sub->add_flag("--configured-absorber", common.configured_absorber,
                   "rig controller with the configuration's k2 and fa_hz (the default rig's own: "
                   "the perfect model) instead of the added-mass identification's");
+    sub->add_flag("--hls-core", common.hls_core,
+                  "robustness scenario: the HLS core (fixed point, its tuner) as the controller "
+                  "under test instead of the float one");
   };
 
   std::vector<std::string> names;

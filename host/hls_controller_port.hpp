@@ -7,6 +7,7 @@
 
 #include "atmd_core.hpp"
 #include "host/pack_config.hpp"
+#include "host/tuner_config.hpp"
 #include "sim/closed_loop.hpp"
 
 namespace atmd_hls {
@@ -15,7 +16,7 @@ template <class F>
 class HlsControllerPortT final : public atmd::ControllerPort {
  public:
   explicit HlsControllerPortT(const atmd::ControllerConfig& cfg)
-      : state_(std::make_unique<CoreStateT<F> >()), config_(pack_config<F>(cfg)) {
+      : state_(std::make_unique<CoreStateT<F> >()), config_(pack_config<F>(cfg)), physical_(cfg) {
     core_reset(config_, *state_);
   }
   // Core reset: states cleared, the configuration in force kept.
@@ -26,8 +27,16 @@ class HlsControllerPortT final : public atmd::ControllerPort {
   }
   void reconfigure(const atmd::ControllerConfig& cfg) override {
     config_ = pack_config<F>(cfg);
+    physical_ = cfg;
     write_ = true;
   }
+  // The core's table at fe in the float controller's units.
+  atmd::TunerCorrection learned_correction(double fe_hz) override {
+    const TunerUnits u = tuner_units(physical_);
+    const TunerBinT<F> b = state_->tuner.correction_at(typename F::freq_t(fe_hz));
+    return {b.stiffness.to_double() / u.stiffness, b.beta.to_double() / u.beta};
+  }
+  long tuner_updates() override { return static_cast<long>(state_->tuner.updates()); }
   // A raw register-level write, valid or not: the core checks it (tests of
   // invalid writes, which a ControllerConfig cannot even hold).
   void write_config(const CoreConfigT<F>& c) {
@@ -72,6 +81,7 @@ class HlsControllerPortT final : public atmd::ControllerPort {
  private:
   std::unique_ptr<CoreStateT<F> > state_;
   CoreConfigT<F> config_;
+  atmd::ControllerConfig physical_;  // the last configuration given (the tuner's units)
   CoreOutputs out_{};
   CoreStatus status_{};
   CoreTraceT<F> trace_{};

@@ -59,13 +59,14 @@ struct TunedRun {
 
 // The same run with the tuner off or on: the same noise, the same window,
 // so that with no update both give the very same figure.
-TunedRun run_tuned(const LoopSetup& s0, double fe, const RobustnessOptions& opt, bool tuner) {
+TunedRun run_tuned(const LoopSetup& s0, double fe, const RobustnessOptions& opt, bool tuner,
+                   const ControllerFactory& make) {
   LoopSetup s = s0;
   s.fe_of_t = [fe](double) { return fe; };
   s.start_steady = true;
   s.controller.tuner_enable = tuner;
-  auto port = std::make_unique<FloatControllerPort>(s.controller);
-  FloatControllerPort* fc = port.get();
+  std::unique_ptr<ControllerPort> port = make(s.controller);
+  ControllerPort* fc = port.get();
   ClosedLoop loop(s, std::move(port));
   const double Ts = s.controller.Ts;
   const long n_settle = std::lround(opt.settle_s / Ts);
@@ -82,10 +83,10 @@ TunedRun run_tuned(const LoopSetup& s0, double fe, const RobustnessOptions& opt,
   // Stable: the exact sampled-data loop of the true plant with the learned
   // set has every eigenvalue inside the unit circle (the simulated response
   // alone cannot tell a slowly growing mode from a converging tuner).
-  const TunerCorrection learned = fc->controller().tuner().correction_at(fe);
+  const TunerCorrection learned = fc->learned_correction(fe);
   r.stable =
       std::isfinite(after.rms()) && SampledLoopModel(s, fe, learned).spectral_radius(fe) < 1.0;
-  r.updates = fc->controller().tuner().updates();
+  r.updates = fc->tuner_updates();
   return r;
 }
 
@@ -96,7 +97,8 @@ std::vector<RobustnessPoint> robustness_runs(const LoopSetup& base,
                                              const std::vector<double>& freqs,
                                              const std::vector<Measurement>& measurements,
                                              const RobustnessOptions& opt,
-                                             const std::function<void(size_t, size_t)>& progress) {
+                                             const std::function<void(size_t, size_t)>& progress,
+                                             const ControllerFactory& make) {
   const size_t per_plant_fe = measurements.size();
   std::vector<RobustnessPoint> out(plants.size() * freqs.size() * per_plant_fe);
   const size_t jobs = plants.size() * freqs.size();
@@ -122,10 +124,10 @@ std::vector<RobustnessPoint> robustness_runs(const LoopSetup& base,
       r.feasible = needed <= opt.feasible_current_a;
       LoopSetup a = s;
       a.controller.measurement = measurements[m];
-      const TunedRun off = run_tuned(a, fe, opt, false);
+      const TunedRun off = run_tuned(a, fe, opt, false, make);
       r.att_off_db = 20.0 * std::log10(a_passive / off.a1_amp);
       r.i_peak_off_a = off.i_peak;
-      const TunedRun on = run_tuned(a, fe, opt, true);
+      const TunedRun on = run_tuned(a, fe, opt, true, make);
       r.att_on_db = 20.0 * std::log10(a_passive / on.a1_amp);
       r.i_peak_on_a = on.i_peak;
       r.stable = on.stable;

@@ -52,9 +52,12 @@ struct RobustnessPoint {
   long tuner_updates = 0;
 };
 
+// `make` builds the controller under test for the tuner-off and -on runs
+// (the float one by default; the HLS core from host/, its tuner included).
 std::vector<RobustnessPoint> robustness_runs(
     const LoopSetup& base, const std::vector<PlantPerturbation>& plants,
     const std::vector<double>& freqs, const std::vector<Measurement>& measurements,
-    const RobustnessOptions& opt, const std::function<void(size_t, size_t)>& progress = {});
+    const RobustnessOptions& opt, const std::function<void(size_t, size_t)>& progress = {},
+    const ControllerFactory& make = float_controller_factory());
 
 }  // namespace atmd

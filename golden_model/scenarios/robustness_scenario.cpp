@@ -26,8 +26,9 @@ ScenarioResult run_robustness(const ScenarioContext& ctx) {
   RobustnessOptions opt;
   opt.threads = ctx.threads;
   ProgressBar bar("robustness", plants.size() * freqs.size(), ctx.progress);
-  const std::vector<RobustnessPoint> pts =
-      robustness_runs(base, plants, freqs, meas, opt, [&](size_t d, size_t) { bar.update(d); });
+  const std::vector<RobustnessPoint> pts = robustness_runs(
+      base, plants, freqs, meas, opt, [&](size_t d, size_t) { bar.update(d); },
+      ctx.robustness_controller ? ctx.robustness_controller : float_controller_factory());
   bar.finish();
 
   const auto csv = ctx.out_dir / "robustness.csv";
@@ -47,7 +48,8 @@ ScenarioResult run_robustness(const ScenarioContext& ctx) {
   double worst_on = kInf, worst_off = kInf, i_max = 0.0;
   long feasible = 0, infeasible = 0, unstable = 0;
   std::ostringstream t;
-  t << "Rig attenuation at fe vs the same plant's passive TMD, " << plants.size()
+  t << "Rig attenuation at fe vs the same plant's passive TMD, " << ctx.robustness_controller_name
+    << ", " << plants.size()
     << " plants (m2, k2, Kf -10/0/+10 %, c2 x0.7/1/1.3; the controller keeps its model), "
        "tuner off and on measured over the same second after "
     << fmt(opt.settle_s, 0) << " s from the design values\n"

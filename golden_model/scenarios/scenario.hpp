@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/steady_state.hpp"
 #include "config/project_config.hpp"
 
 namespace atmd {
@@ -23,6 +24,10 @@ struct ScenarioContext {
   // default rig the plant's own values, the perfect model. For tests that
   // want it and for comparison; never the default.
   bool configured_absorber = false;
+  // The controller under test in the robustness scenario (empty: the float
+  // controller; the CLI's --hls-core gives the HLS core, tuner included).
+  ControllerFactory robustness_controller;
+  std::string robustness_controller_name = "float controller";
 };
 
 struct ScenarioResult {

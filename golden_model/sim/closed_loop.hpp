@@ -21,6 +21,9 @@ class ControllerPort {
   virtual ControllerOutputs step(const ControllerInputs& in) = 0;
   // Configuration write in mid-run (InputError if rejected).
   virtual void reconfigure(const ControllerConfig& cfg) = 0;
+  // What its self-tuner has learned, for reports (none without a tuner).
+  virtual TunerCorrection learned_correction(double /*fe_hz*/) { return {}; }
+  virtual long tuner_updates() { return 0; }
 };
 
 class FloatControllerPort final : public ControllerPort {
@@ -28,6 +31,10 @@ class FloatControllerPort final : public ControllerPort {
   explicit FloatControllerPort(const ControllerConfig& cfg) : c_(cfg) {}
   ControllerOutputs step(const ControllerInputs& in) override { return c_.step(in); }
   void reconfigure(const ControllerConfig& cfg) override { c_.reconfigure(cfg); }
+  TunerCorrection learned_correction(double fe_hz) override {
+    return c_.tuner().correction_at(fe_hz);
+  }
+  long tuner_updates() override { return c_.tuner().updates(); }
   Controller& controller() { return c_; }
 
  private:
