@@ -44,7 +44,7 @@ ScenarioContext make_context(const CommonOptions& c) {
   if (ec) throw InputError(c.out + ": cannot create output folder: " + ec.message());
   ctx.progress = !c.json && !c.no_progress && ProgressBar::stderr_is_terminal();
   ctx.threads = c.threads;
-  ctx.configured_absorber = c.configured_absorber;
+  ctx.configured_absorber = !c.identified_absorber;
   if (c.hls_core) {
     ctx.robustness_controller = [](const ControllerConfig& cfg) {
       return std::make_unique<atmd_hls::HlsControllerPort>(cfg);

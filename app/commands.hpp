@@ -15,7 +15,7 @@ struct CommonOptions {
   bool json = false;
   bool no_progress = false;
   int threads = 2;
-  bool configured_absorber = false;  // ScenarioContext::configured_absorber
+  bool identified_absorber = false;  // !ScenarioContext::configured_absorber
   bool hls_core = false;             // ScenarioContext::robustness_controller: the HLS core
 };
 

@@ -27,9 +27,10 @@ int main(int argc, char** argv) {
         ->capture_default_str()
         ->check(CLI::Range(1, 64));
     sub->add_flag("--no-progress", common.no_progress, "never draw progress bars");
-    sub->add_flag("--configured-absorber", common.configured_absorber,
-                  "rig controller with the configuration's k2 and fa_hz (the default rig's own: "
-                  "the perfect model) instead of the added-mass identification's");
+    sub->add_flag("--identified-absorber", common.identified_absorber,
+                  "rig controller with the added-mass identification's k2 and fa_hz (noisy "
+                  "synthetic bench sweeps) instead of the configuration's (for the default "
+                  "rig the plant's own: the perfect model)");
     sub->add_flag("--hls-core", common.hls_core,
                   "robustness scenario: the HLS core (fixed point, its tuner) as the controller "
                   "under test instead of the float one");

@@ -19,11 +19,14 @@ struct ScenarioContext {
   std::filesystem::path out_dir = "out";
   bool progress = false;  // draw progress bars on stderr
   int threads = 2;
-  // The rig controller keeps the configuration's k2 and fa_hz instead of
-  // the added-mass identification's (scenarios/beta_source.hpp): for the
-  // default rig the plant's own values, the perfect model. For tests that
-  // want it and for comparison; never the default.
-  bool configured_absorber = false;
+  // The rig controller keeps the configuration's k2 and fa_hz (true; for
+  // the default rig the plant's own values, the perfect model) or takes the
+  // added-mass identification's (false; scenarios/beta_source.hpp: the
+  // plant's truth never reaches the controller). The default stays the
+  // configured absorber until the self-tuner, on by default, recovers what
+  // the identification's error costs (issue 12); `--identified-absorber`
+  // runs every rig scenario on the identified one.
+  bool configured_absorber = true;
   // The controller under test in the robustness scenario (empty: the float
   // controller; the CLI's --hls-core gives the HLS core, tuner included).
   ControllerFactory robustness_controller;
