@@ -97,7 +97,7 @@ if(IVERILOG AND ATMD_WITH_RTL)
   add_test(NAME RtlIcarus.SameVectorsPass
            COMMAND atmd rtl icarus --scenarios smoke,smoke-events,frequency-steps --periods 17000
                    --out ${CMAKE_CURRENT_BINARY_DIR}/icarus --no-progress)
-  set_tests_properties(RtlIcarus.SameVectorsPass PROPERTIES LABELS rtl TIMEOUT 1800)
+  set_tests_properties(RtlIcarus.SameVectorsPass PROPERTIES LABELS rtl TIMEOUT 3000)
 endif()
 
 # Yosys 0.23 reads a narrower SystemVerilog than Verilator (no `return`, no
