@@ -13,7 +13,7 @@ set(ATMD_PKG_RTL ${CMAKE_SOURCE_DIR}/rtl/generated/atmd_pkg.sv)
 set(ATMD_RECIPROCAL_RTL ${CMAKE_SOURCE_DIR}/rtl/atmd_wide_mul.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_reciprocal.sv)
 # The slow path's shared multiplier and reciprocal (period meter, coefficient engine).
 set(ATMD_WIDE_UNIT_RTL ${ATMD_RECIPROCAL_RTL} ${CMAKE_SOURCE_DIR}/rtl/atmd_wide_unit.sv)
-# The self-tuner (not in the core yet): its own wide unit, the sine ROM, the
+# The self-tuner: its own wide unit, the sine ROM, the
 # square root and the table RAM.
 set(ATMD_TUNER_RTL
     ${ATMD_WIDE_UNIT_RTL} ${CMAKE_SOURCE_DIR}/rtl/atmd_ram_1r1w.sv
@@ -29,4 +29,5 @@ set(ATMD_CORE_RTL
     ${CMAKE_SOURCE_DIR}/rtl/atmd_axil_skid.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_axil_regs.sv
     ${CMAKE_SOURCE_DIR}/rtl/atmd_reference_prefilter.sv
     ${CMAKE_SOURCE_DIR}/rtl/atmd_sensor_monitor.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_reset_sync.sv
-    ${CMAKE_SOURCE_DIR}/rtl/atmd_core.sv)
+    ${CMAKE_SOURCE_DIR}/rtl/atmd_tuner_sine.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_tuner_sqrt.sv
+    ${CMAKE_SOURCE_DIR}/rtl/atmd_tuner.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_tuner_slew.sv ${CMAKE_SOURCE_DIR}/rtl/atmd_core.sv)

@@ -270,6 +270,23 @@ const std::vector<StatusRegister>& status_registers() {
       {"watchdog", 0x048, 24, "uint",
        "read/write: strobe watchdog timeout [clocks], 4000 after reset, 0 off; not part of the "
        "configuration"},
+      // The self-tuner's host commands and status (hls/atmd_core.hpp core_tuner_*).
+      {"tuner_ctrl", kRegTunerCtrl, 3, "bits",
+       "write 1 freeze, 2 unfreeze, 3 reset to design, 4 read bin tuner_bin into tuner_stiffness "
+       "and tuner_beta, 5 load them into it (other values SLVERR); taken between the tuner's "
+       "steps, in order with them; reads 1 while a command waits"},
+      {"tuner_bin", kRegTunerBin, 9, "uint", "read/write: the table bin of commands 4 and 5"},
+      {"tuner_stiffness", kRegTunerStiffness, 64, "Q20.44",
+       "read/write: a bin's stiffness correction [gamma_n units] (command 4 reads it, 5 loads it)"},
+      {"tuner_beta", kRegTunerBeta, 64, "Q20.44",
+       "read/write: a bin's beta correction [beta_n units]"},
+      {"tuner_updates", kRegTunerUpdates, 32, "uint", "the tuner's table updates (saturating)"},
+      {"tuner_reflexes", 0x06C, 32, "uint", "growth reflexes that changed the table (saturating)"},
+      {"tuner_looks", 0x070, 32, "uint", "completed looks (saturating)"},
+      {"tuner_status", 0x074, 11, "bits", "bins [8:0] of the table, 9 frozen, 10 a command waits"},
+      {"tuner_error_re", 0x078, 64, "Q20.44", "the last look's error E, real part"},
+      {"tuner_error_im", 0x080, 64, "Q20.44", "the last look's error E, imaginary part"},
+      {"tuner_noise", 0x088, 64, "Q20.44", "the last look's noise ratio q"},
   };
   return r;
 }
@@ -351,6 +368,8 @@ const char* kCfgBitFields[] = {"position_feedback", "relative", "vcm", "chain_co
 // output is.
 bool core_reads_field(const std::string& name) {
   if (name == "theta0") return true;
+  // The self-tuner's absorber values (with_shared_tuner_fields): in flops too.
+  if (name == "k2_n" || name == "m2_n" || name == "c2_n") return true;
   for (const EngineInputField& e : kEngineInputs)
     if (name == e.field) return false;
   return true;
@@ -402,7 +421,8 @@ std::string rtl_package_sv() {
     if (f.width > 32) core[k + 1] = mask[k + 1];
   }
   o << "\n  // Bits kept in flops in the configuration in force (atmd_config_store):\n"
-    << "  // all but the engine's inputs, which its input banks hold.\n"
+    << "  // all but the engine's inputs, which its input banks hold (k2_n, m2_n\n"
+    << "  // and c2_n are in both: the tuner reads them).\n"
     << "  localparam logic [CfgBits-1:0] CfgCoreMask = " << words_literal(core) << ";\n";
   // The low words of fields wider than 32 bits (their high word follows):
   // a COMMIT with only one of the two written since the last is refused.
@@ -500,6 +520,9 @@ std::string regmap_c_header() {
       << " */\n";
   o << "\n#define ATMD_CTRL_COMMIT 0x1u\n#define ATMD_CTRL_RESTART 0x2u\n#define ATMD_CTRL_LOAD "
        "0x4u\n\n";
+  o << "#define ATMD_TUNER_FREEZE 0x1u\n#define ATMD_TUNER_UNFREEZE 0x2u\n"
+       "#define ATMD_TUNER_RESET_TO_DESIGN 0x3u\n#define ATMD_TUNER_READ_BIN 0x4u\n"
+       "#define ATMD_TUNER_LOAD_BIN 0x5u\n\n";
   int bit = 0;
   for (const auto& b : status_bits())
     o << "#define ATMD_STATUS_" << upper(b.first) << " (1u << " << bit++ << ") /* " << b.second
@@ -568,7 +591,8 @@ std::string driver_fields_header() {
     << "#define ATMD_TRACE_REGISTERS(X) \\\n";
   std::vector<const StatusRegister*> trace;
   for (const StatusRegister& r : status_registers())
-    if (r.format[0] == 'Q' || r.format[0] == 'U') trace.push_back(&r);
+    if ((r.format[0] == 'Q' || r.format[0] == 'U') && std::string(r.name).rfind("tuner_", 0) != 0)
+      trace.push_back(&r);  // the tuner's registers are not the trace
   for (size_t k = 0; k < trace.size(); ++k)
     o << "  X(" << trace[k]->name << ", 0x" << hex(trace[k]->address, 3) << "u, " << trace[k]->width
       << ", " << format_frac(trace[k]->format) << ", " << (trace[k]->format[0] == 'Q' ? 1 : 0)

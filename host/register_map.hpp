@@ -15,10 +15,15 @@
 
 namespace atmd_hls {
 
-inline constexpr std::uint32_t kRegId = 0x000;       // RO 'ATMD'
-inline constexpr std::uint32_t kRegVersion = 0x004;  // RO map version
-inline constexpr std::uint32_t kRegCtrl = 0x008;     // WO, self-clearing bits
-inline constexpr std::uint32_t kRegStatus = 0x00C;   // RO flags
+inline constexpr std::uint32_t kRegId = 0x000;              // RO 'ATMD'
+inline constexpr std::uint32_t kRegVersion = 0x004;         // RO map version
+inline constexpr std::uint32_t kRegCtrl = 0x008;            // WO, self-clearing bits
+inline constexpr std::uint32_t kRegStatus = 0x00C;          // RO flags
+inline constexpr std::uint32_t kRegTunerCtrl = 0x04C;       // WO commands, reads pending
+inline constexpr std::uint32_t kRegTunerBin = 0x050;        // RW bin of a read / load
+inline constexpr std::uint32_t kRegTunerStiffness = 0x058;  // RW 64 b Q20.44
+inline constexpr std::uint32_t kRegTunerBeta = 0x060;       // RW 64 b Q20.44
+inline constexpr std::uint32_t kRegTunerUpdates = 0x068;    // RO
 inline constexpr std::uint32_t kRegConfigBase = 0x100;
 inline constexpr std::uint32_t kIdValue = 0x41544D44;  // "ATMD"
 // 2: reference prefilter, sensor monitor; 3: shadow locked while a COMMIT

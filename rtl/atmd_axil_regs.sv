@@ -28,7 +28,7 @@
 // (pass_done_i, about CfgWords clocks), so that when the master has its
 // response the command has been taken; no write is taken while a pass runs.
 //
-// 64-bit values (FE, PERIOD, GP, GV, BETA): reading the low word latches the
+// 64-bit values (FE, PERIOD, GP, GV, BETA, the tuner's): reading the low word latches the
 // high word; reading that register's high word next returns the latched
 // half, so an update between the two reads cannot tear the value. A high
 // word read without its low word first returns the live half.
@@ -84,7 +84,27 @@ module atmd_axil_regs #(
   input  logic [31:0]               periods_i,
   input  logic [15:0]               overruns_i,
   input  logic [5:0]                reason_i,
-  output logic [23:0]               wd_timeout_o  // the WATCHDOG register
+  output logic [23:0]               wd_timeout_o,  // the WATCHDOG register
+  // The self-tuner: TUNER_CTRL's command (one clock; refused while one
+  // waits), TUNER_BIN and the data registers TUNER_STIFFNESS, TUNER_BETA
+  // (a read command's result written back: tuner_rd_we_i), its status.
+  output logic                      tuner_cmd_o,
+  output logic [2:0]                tuner_op_o,   // 0 freeze .. 4 load (TUNER_CTRL - 1)
+  output logic [8:0]                tuner_bin_o,
+  output logic [63:0]               tuner_stiff_o,
+  output logic [63:0]               tuner_beta_o,
+  input  logic                      tuner_pend_i,
+  input  logic                      tuner_rd_we_i,
+  input  logic [63:0]               tuner_rd_stiff_i,
+  input  logic [63:0]               tuner_rd_beta_i,
+  input  logic [8:0]                tuner_bins_i,
+  input  logic                      tuner_frozen_i,
+  input  logic [31:0]               tuner_updates_i,
+  input  logic [31:0]               tuner_reflexes_i,
+  input  logic [31:0]               tuner_looks_i,
+  input  logic [63:0]               tuner_err_re_i,
+  input  logic [63:0]               tuner_err_im_i,
+  input  logic [63:0]               tuner_noise_i
 );
 
 
@@ -96,6 +116,10 @@ module atmd_axil_regs #(
   logic               commit_q, restart_q, load_q;
   logic [atmd_pkg::CfgWords-1:0] written_q;
   logic [23:0]         wd_timeout_q;
+  logic                tuner_cmd_q;
+  logic [2:0]          tuner_op_q;
+  logic [8:0]          tuner_bin_q;
+  logic [63:0]         tuner_stiff_q, tuner_beta_q;
 
   // Configuration word index of a word address, and whether it is one.
   function automatic logic [9:0] cfg_word(input logic [11:2] word_addr);
@@ -207,8 +231,18 @@ module atmd_axil_regs #(
       written_q <= '0;
       wd_timeout_q <= atmd_pkg::WatchdogDefault;
       bwait_q <= 1'b0;
+      tuner_cmd_q <= 1'b0;
+      tuner_op_q <= '0;
+      tuner_bin_q <= '0;
+      tuner_stiff_q <= '0;
+      tuner_beta_q <= '0;
     end else begin
       if (clear_written_i) written_q <= '0;
+      tuner_cmd_q <= 1'b0;
+      if (tuner_rd_we_i) begin
+        tuner_stiff_q <= tuner_rd_stiff_i;
+        tuner_beta_q <= tuner_rd_beta_i;
+      end
       commit_q <= 1'b0;
       restart_q <= 1'b0;
       load_q <= 1'b0;
@@ -227,6 +261,32 @@ module atmd_axil_regs #(
         end else if (aw_word == atmd_pkg::RegWatchdogAddr[11:2]) begin
           for (int k = 0; k < 3; k++) begin
             if (w_strb[k]) wd_timeout_q[8*k +: 8] <= w_data[8*k +: 8];
+          end
+        end else if (aw_word == atmd_pkg::RegTunerBinAddr[11:2]) begin
+          if (w_strb[0]) tuner_bin_q[7:0] <= w_data[7:0];
+          if (w_strb[1]) tuner_bin_q[8] <= w_data[8];
+        end else if (aw_word[11:4] == atmd_pkg::RegTunerStiffnessAddr[11:4]) begin
+          // TUNER_STIFFNESS (0x058, 0x05C) and TUNER_BETA (0x060, 0x064)
+          for (int k = 0; k < 4; k++) begin
+            if (w_strb[k]) begin
+              case (aw_word[3:2])
+                2'd2: tuner_stiff_q[8*k +: 8] <= w_data[8*k +: 8];
+                2'd3: tuner_stiff_q[32 + 8*k +: 8] <= w_data[8*k +: 8];
+                2'd0: tuner_beta_q[8*k +: 8] <= w_data[8*k +: 8];
+                default: tuner_beta_q[32 + 8*k +: 8] <= w_data[8*k +: 8];
+              endcase
+            end
+          end
+        end else if (aw_word == atmd_pkg::RegTunerCtrlAddr[11:2]) begin
+          // 1 freeze, 2 unfreeze, 3 reset to design, 4 read a bin, 5 load
+          // it; refused while one waits (tuner_pend_i, or taken last clock).
+          if (!w_strb[0] || w_data[2:0] == 3'd0) begin
+            // no command
+          end else if (w_data[2:0] <= 3'd5 && !tuner_pend_i && !tuner_cmd_q) begin
+            tuner_cmd_q <= 1'b1;
+            tuner_op_q <= w_data[2:0] - 3'd1;
+          end else begin
+            bresp_q <= RespSlvErr;
           end
         end else if (aw_word == atmd_pkg::RegCtrlAddr[11:2]) begin
           // Commands: COMMIT (1), RESTART (2), RESTART | LOAD (6), none (0);
@@ -298,6 +358,26 @@ module atmd_axil_regs #(
           rd = beta_i[31:0];
           snap_d = beta_i[63:32];
         end
+        atmd_pkg::RegTunerStiffnessAddr: begin
+          rd = tuner_stiff_q[31:0];
+          snap_d = tuner_stiff_q[63:32];
+        end
+        atmd_pkg::RegTunerBetaAddr: begin
+          rd = tuner_beta_q[31:0];
+          snap_d = tuner_beta_q[63:32];
+        end
+        atmd_pkg::RegTunerErrorReAddr: begin
+          rd = tuner_err_re_i[31:0];
+          snap_d = tuner_err_re_i[63:32];
+        end
+        atmd_pkg::RegTunerErrorImAddr: begin
+          rd = tuner_err_im_i[31:0];
+          snap_d = tuner_err_im_i[63:32];
+        end
+        atmd_pkg::RegTunerNoiseAddr: begin
+          rd = tuner_noise_i[31:0];
+          snap_d = tuner_noise_i[63:32];
+        end
         default: begin
           snap_take = 1'b0;
           case (ar_addr)
@@ -315,6 +395,18 @@ module atmd_axil_regs #(
             atmd_pkg::RegStrobeOverrunsAddr: rd = {16'd0, overruns_i};
             atmd_pkg::RegConfigRejectReasonAddr: rd = {26'd0, reason_i};
             atmd_pkg::RegWatchdogAddr: rd = {8'd0, wd_timeout_q};
+            atmd_pkg::RegTunerCtrlAddr: rd = {31'd0, tuner_pend_i || tuner_cmd_q};
+            atmd_pkg::RegTunerBinAddr: rd = {23'd0, tuner_bin_q};
+            atmd_pkg::RegTunerStiffnessAddr + 12'h4: rd = snap_hit ? snap_q : tuner_stiff_q[63:32];
+            atmd_pkg::RegTunerBetaAddr + 12'h4: rd = snap_hit ? snap_q : tuner_beta_q[63:32];
+            atmd_pkg::RegTunerUpdatesAddr: rd = tuner_updates_i;
+            atmd_pkg::RegTunerReflexesAddr: rd = tuner_reflexes_i;
+            atmd_pkg::RegTunerLooksAddr: rd = tuner_looks_i;
+            atmd_pkg::RegTunerStatusAddr:
+              rd = {21'd0, tuner_pend_i || tuner_cmd_q, tuner_frozen_i, tuner_bins_i};
+            atmd_pkg::RegTunerErrorReAddr + 12'h4: rd = snap_hit ? snap_q : tuner_err_re_i[63:32];
+            atmd_pkg::RegTunerErrorImAddr + 12'h4: rd = snap_hit ? snap_q : tuner_err_im_i[63:32];
+            atmd_pkg::RegTunerNoiseAddr + 12'h4: rd = snap_hit ? snap_q : tuner_noise_i[63:32];
             default: rd_ok = 1'b0;
           endcase
         end
@@ -363,6 +455,11 @@ module atmd_axil_regs #(
   assign load_o    = load_q;
   assign written_o = written_q;
   assign wd_timeout_o = wd_timeout_q;
+  assign tuner_cmd_o = tuner_cmd_q;
+  assign tuner_op_o = tuner_op_q;
+  assign tuner_bin_o = tuner_bin_q;
+  assign tuner_stiff_o = tuner_stiff_q;
+  assign tuner_beta_o = tuner_beta_q;
 
 `ifdef FORMAL
   // Properties, proved by induction (scripts/formal.sh), for any master:

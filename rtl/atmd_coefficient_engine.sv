@@ -31,8 +31,10 @@
 //   compare A, B (two 32-bit compares) or a configuration bit -> pc
 //   The tuner's correction (corr_stiff_i, corr_beta_i: operands
 //   EngineCorrStiff, EngineCorrBeta, Q20.44 in gamma_n and beta_n units;
-//   zero gives the design set) is taken with fe_i at a start and read
-//   through the frequency's source, told apart by the operand's low bits.
+//   zero gives the design set) is taken with fe_i at a start, and again at
+//   corr_we_i until the run has read it (the core's slew is computed after
+//   the start), and read through the frequency's source, told apart by the
+//   operand's low bits.
 // start_i (re)starts a run with fe_i; the results hold until the next start
 // (the output formats converted a clock after their words are written).
 // Every instruction takes the clocks it took before (cycles_o is the HLS
@@ -48,6 +50,10 @@ module atmd_coefficient_engine (
   input  logic signed [39:0]        fe_i,       // Q8.32 Hz
   input  logic signed [63:0]        corr_stiff_i,  // tuner correction, Q20.44 [gamma_n units]
   input  logic signed [63:0]        corr_beta_i,   // tuner correction, Q20.44 [beta_n units]
+  // The correction, taken again while a run has not read it yet (the core's
+  // slew is computed after the run's start: its program reads the
+  // correction only in the design gains, far into the run).
+  input  logic                      corr_we_i,
   input  logic [`ATMD_CFG_BITS-1:0] cfg_i,      // configuration in force (its bits and theta0)
   input  logic                      cfg_we_i,   // a configuration word for the staged bank
   input  logic [6:0]                cfg_word_i,
@@ -58,6 +64,9 @@ module atmd_coefficient_engine (
   // it is lent only between operations (op_wait_o low).
   input  logic                      hold_i,
   output logic                      op_wait_o,  // an operation started, not yet done
+  // The instruction at pc reads the tuner's correction (a run; the core
+  // holds it there, hold_i, until the correction is final).
+  output logic                      corr_operand_o,
   output logic                      unit_start_o,
   output logic                      unit_recip_o,
   output logic signed [63:0]        unit_a_o,
@@ -513,8 +522,6 @@ module atmd_coefficient_engine (
       cycles_q <= '0;
       acc_q <= '0;
       fe_q <= '0;
-      corr_stiff_q <= '0;
-      corr_beta_q <= '0;
       bad_q <= 1'b0;
       wait_q <= 1'b0;
     end else if (start_i) begin
@@ -524,8 +531,6 @@ module atmd_coefficient_engine (
       cycle_q <= '0;
       acc_q <= '0;
       fe_q <= fe_i;
-      corr_stiff_q <= corr_stiff_i;
-      corr_beta_q <= corr_beta_i;
       bad_q <= 1'b0;
     end else if (hold_i) begin
       // lent to the meter: everything stands still
@@ -548,6 +553,37 @@ module atmd_coefficient_engine (
       end
     end
   end
+
+  // The correction: at a start, or written again before the run reads it
+  // (corr_read_q: an instruction with a correction operand has run).
+  /* verilator lint_off UNUSEDSIGNAL */
+  logic corr_read_q;  // read by EngineCorrBeforeRead
+  /* verilator lint_on UNUSEDSIGNAL */
+  logic corr_operand;
+  assign corr_operand = (src_a_q[1:0] == SrcFe &&
+                         (ia[3:0] == 4'(atmd_pkg::EngineCorrStiff) ||
+                          ia[3:0] == 4'(atmd_pkg::EngineCorrBeta))) ||
+                        (src_b_q[1:0] == SrcFe &&
+                         (ib[3:0] == 4'(atmd_pkg::EngineCorrStiff) ||
+                          ib[3:0] == 4'(atmd_pkg::EngineCorrBeta)));
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      corr_stiff_q <= '0;
+      corr_beta_q <= '0;
+      corr_read_q <= 1'b0;
+    end else begin
+      if (start_i || corr_we_i) begin
+        corr_stiff_q <= corr_stiff_i;
+        corr_beta_q <= corr_beta_i;
+      end
+      if (start_i) corr_read_q <= 1'b0;
+      else if (running_q && !hold_i && corr_operand) corr_read_q <= 1'b1;
+    end
+  end
+  assign corr_operand_o = running_q && corr_operand;
+  // A late correction reaches the run before it is read.
+  `ATMD_ASSERT(EngineCorrBeforeRead, (corr_we_i && !start_i && running_q) |-> !corr_read_q,
+               clk_i, rst_ni)
 
   // Scratch words are not reset: the program writes each before reading it
   // (tests/hls_coefficient_engine_test.cpp checks this on every run).

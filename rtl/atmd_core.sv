@@ -169,6 +169,25 @@ module atmd_core #(
   logic [atmd_pkg::StatusBits-1:0] status_word;
   logic [15:0]        engine_cycles;
   logic [31:0]        periods_q;
+  // The tuner's job machine (below): its engine start, the job's frequency
+  // and the updates since its period, the correction into the engine.
+  logic               seq_start, seq_busy;
+  logic signed [39:0] j_fe;
+  /* verilator lint_off UNUSEDSIGNAL */
+  logic        [31:0] lag;  // < 12 (CoreTunerJobLag): its low bits
+  /* verilator lint_on UNUSEDSIGNAL */
+  logic signed [63:0] eng_corr_s, eng_corr_b;
+  logic               eng_corr_we, eng_corr_bad_q, eng_corr_final_q, eng_corr_operand;
+  // Host commands to the tuner (atmd_axil_regs' TUNER_CTRL) and its status
+  logic               hc_cmd, hc_busy, hc_rd_we;
+  logic signed [63:0] tab_stiff, tab_beta;
+  logic         [8:0] tun_bins;
+  logic               tun_frozen;
+  logic        [31:0] tun_updates, tun_reflexes, tun_looks;
+  logic signed [63:0] tun_err_re, tun_err_im, tun_noise;
+  logic         [2:0] hc_cmd_op;
+  logic         [8:0] hc_bin;
+  logic signed [63:0] hc_stiff, hc_beta;
 
   atmd_axil_regs u_regs (
     .clk_i, .rst_ni(rst_n),
@@ -185,7 +204,13 @@ module atmd_core #(
     .shadow_lock_i(commit || commit_pending_q), .status_i(status_word), .fe_i(tr_fe_q), .period_i(tr_period_q), .gp_i(tr_gp_q), .gv_i(tr_gv_q),
     .beta_i(tr_beta_q), .cycles_i(engine_cycles), .periods_i(periods_q), .overruns_i(overruns_q),
     .written_o(written), .clear_written_i(clear_written), .reason_i(reason_q),
-    .wd_timeout_o(wd_timeout)
+    .wd_timeout_o(wd_timeout),
+    .tuner_cmd_o(hc_cmd), .tuner_op_o(hc_cmd_op), .tuner_bin_o(hc_bin), .tuner_stiff_o(hc_stiff),
+    .tuner_beta_o(hc_beta), .tuner_pend_i(hc_busy), .tuner_rd_we_i(hc_rd_we),
+    .tuner_rd_stiff_i(tab_stiff), .tuner_rd_beta_i(tab_beta), .tuner_bins_i(tun_bins),
+    .tuner_frozen_i(tun_frozen), .tuner_updates_i(tun_updates), .tuner_reflexes_i(tun_reflexes),
+    .tuner_looks_i(tun_looks), .tuner_err_re_i(tun_err_re), .tuner_err_im_i(tun_err_im),
+    .tuner_noise_i(tun_noise)
   );
 
   // The configuration store: the check pass at a COMMIT, a RESTART | LOAD
@@ -342,7 +367,8 @@ module atmd_core #(
   atmd_coefficient_engine u_engine (
     .clk_i, .rst_ni(rst_n), .start_i(eng_start), .fe_i(eng_fe_in), .cfg_i(eng_cfg),
     .cfg_we_i(eng_cfg_we), .cfg_word_i(eng_cfg_word), .cfg_wdata_i(eng_cfg_wdata),
-    .cfg_swap_i(cfg_apply), .hold_i(mtr_grant), .op_wait_o(eng_op_wait),
+    .cfg_swap_i(cfg_apply), .hold_i(mtr_grant || (eng_corr_operand && !eng_corr_final_q)),
+    .op_wait_o(eng_op_wait), .corr_operand_o(eng_corr_operand),
     .unit_start_o(eng_unit_start), .unit_recip_o(eng_unit_recip), .unit_a_o(eng_unit_a),
     .unit_b_o(eng_unit_b), .unit_bias_o(eng_unit_bias), .unit_f_o(eng_unit_f),
     .unit_done_i(unit_done), .unit_p_i(unit_p), .unit_y_i(unit_y), .unit_bad_i(unit_bad),
@@ -351,10 +377,8 @@ module atmd_core #(
     .gain_o(eng_gain), .gp_o(eng_gp), .gv_o(eng_gv), .gamma_o(eng_gamma), .alpha_o(eng_alpha),
     .beta_o(eng_beta), .clamped_o(eng_clamped), .feasible_o(eng_feasible),
     .math_error_o(eng_math),
-    // The tuner's learned correction: zero (the design set) until the RTL
-    // tuner (hls/tuner.hpp) is ported, the next step; the host refuses a
-    // tuner_enable configuration for the RTL core meanwhile.
-    .corr_stiff_i(64'sd0), .corr_beta_i(64'sd0)
+    // The tuner's slewed correction (the job machine below)
+    .corr_stiff_i(eng_corr_s), .corr_beta_i(eng_corr_b), .corr_we_i(eng_corr_we)
   );
 
   // ---------------------------------------------------------------------------
@@ -409,7 +433,7 @@ module atmd_core #(
   assign apply_commit = resolve && shadow_valid;
   assign request = update && (meter_updated || apply_commit);
   assign load_valid = load && shadow_valid;
-  assign eng_start = eng_boot || restart || request;
+  assign eng_start = eng_boot || restart || request || seq_start;
   // The staged configuration in force (the engine swaps its input bank at
   // the same edge, with its start).
   assign cfg_apply = apply_commit || (restart && load_valid) || eng_boot;
@@ -418,7 +442,8 @@ module atmd_core #(
     if (eng_boot) eng_fe_in = cfg[atmd_pkg::CfgFaHzLsb +: 40];
     else if (restart) eng_fe_in = load_valid ? staged_fa : cfg[atmd_pkg::CfgFaHzLsb +: 40];
     else if (apply_commit) eng_fe_in = meter_valid ? meter_fe : act_fe_q;
-    else eng_fe_in = meter_fe;
+    else if (request) eng_fe_in = meter_fe;
+    else eng_fe_in = j_fe;  // the tuner's own request (seq_start)
   end
 
   // ---------------------------------------------------------------------------
@@ -546,6 +571,10 @@ module atmd_core #(
           if (request) countdown_q <= CoefficientLatency;
           else if (countdown_q != 4'd0 && !late_q) countdown_q <= countdown_q - 4'd1;
         end
+        // The tuner's request of a period `lag` updates ago (none with a
+        // request since): the countdown it would have now.
+        if (seq_start)
+          countdown_q <= CoefficientLatency - 4'(lag) - (update ? 4'd1 : 4'd0);
       end
     end
   end
@@ -587,10 +616,418 @@ module atmd_core #(
         act_beta_q <= eng_beta;
         act_feasible_q <= eng_feasible;
         act_clamped_q <= eng_clamped;
-        act_math_q <= eng_math;
+        act_math_q <= eng_math || eng_corr_bad_q;
       end else begin
         act_math_q <= act_math_q | late;
       end
+    end
+  end
+
+  // ---------------------------------------------------------------------------
+  // Self-tuner (atmd_tuner) and the correction it puts into each set
+  // ---------------------------------------------------------------------------
+  // The HLS core's tuner block (hls/atmd_core.hpp core_step, core_reset) in
+  // its order, per period, as a job run after the fast path's done (it
+  // needs the period's limited and ramp): C: a new estimate's slewed
+  // correction; D: ++slew_periods; with tuner_enable, E: the settled test
+  // on correction_at(fe), F: one TunerT::step (engaged && settled), G: the
+  // tuner's own request (countdown 0, a valid estimate, target != applied
+  // or an update); H: a COMMIT's configure and slewed correction. A RESTART
+  // (or the boot) is core_reset's job: configure, applied =
+  // correction_at(fa), slew_periods = 0. Jobs queue in the order they
+  // happen (a FIFO of JobDepth: a long step, up to 743 clocks, runs past the
+  // next strobe; the next jobs catch up). Requests made at the update (C,
+  // H, RESTART) start the engine there as before; their correction is
+  // written into the run when the job has it (corr_we: the engine's
+  // program reads it only in the design gains; EngineCorrBeforeRead checks
+  // it), a G request starts the engine when the job decides it, its
+  // countdown as the HLS model's (12 less the updates since that period's).
+  // eng_tag_q counts the engine's starts: a job writes to the run it
+  // started only, and a G request is dropped if a later one has started
+  // the engine (its slew still applies, as in the HLS order).
+  localparam int JobDepth = 2;
+  localparam int JobBits = 1 + 40 + 40 + 1 + 1 + 1 + 1 + 1 + 8 + 32 + 1;
+  localparam int FpBits = 48 + 48 + 1 + 1;
+
+  logic               tun_busy, tun_done, tun_updated, tun_corr_valid, tun_configure, tun_step;
+  logic signed [63:0] tun_corr_s, tun_corr_b;
+  logic signed [39:0] tun_corr_fe_q;
+  /* verilator lint_off UNUSEDSIGNAL */
+  logic        [15:0] tun_step_clocks;  // for a waveform
+  /* verilator lint_on UNUSEDSIGNAL */
+  logic               slw_settle, slw_slew, slw_busy, slw_done, slw_settled, slw_bad;
+  logic signed [63:0] slw_s, slw_b;
+  logic signed [39:0] slw_fe;
+
+  // The tuner's configuration, taken from cfg when it is configured (cfg
+  // changes at a COMMIT's copy, while the period's step may still run).
+  logic               tc_enable_q, tc_relative_q;
+  logic        [63:0] tc_phase_rate_q;
+  logic signed [63:0] tc_fs_q, tc_inv_bin_q, tc_step_q, tc_noise_q, tc_max_step_q, tc_max_s_q;
+  logic signed [63:0] tc_max_b_q, tc_reflex_q, tc_k2_q, tc_m2_q, tc_c2_q, tc_slew_q;
+  logic signed [39:0] tc_lo_q, tc_hi_q, tc_tol_q, tc_qbin_q;
+  logic        [15:0] tc_bins_q, tc_periods_q, tc_max_periods_q, tc_settle_q;
+  logic        [31:0] tc_holdoff_q, tc_growth_q;
+  logic               tc_load;
+
+  always_ff @(posedge clk_i or negedge rst_n) begin
+    if (!rst_n) begin
+      {tc_enable_q, tc_relative_q, tc_phase_rate_q} <= '0;
+      {tc_fs_q, tc_inv_bin_q, tc_step_q, tc_noise_q, tc_max_step_q, tc_max_s_q} <= '0;
+      {tc_max_b_q, tc_reflex_q, tc_k2_q, tc_m2_q, tc_c2_q, tc_slew_q} <= '0;
+      {tc_lo_q, tc_hi_q, tc_tol_q, tc_qbin_q} <= '0;
+      {tc_bins_q, tc_periods_q, tc_max_periods_q, tc_settle_q, tc_holdoff_q, tc_growth_q} <= '0;
+    end else if (tc_load) begin
+      tc_enable_q <= cfg[atmd_pkg::CfgTunerEnableLsb];
+      tc_relative_q <= cfg[atmd_pkg::CfgRelativeLsb];
+      tc_phase_rate_q <= cfg[atmd_pkg::CfgTunerPhaseRateLsb +: 64];
+      tc_fs_q <= cfg[atmd_pkg::CfgFsHzLsb +: 64];
+      tc_lo_q <= cfg[atmd_pkg::CfgWindowLoLsb +: 40];
+      tc_hi_q <= cfg[atmd_pkg::CfgWindowHiLsb +: 40];
+      tc_tol_q <= cfg[atmd_pkg::CfgWindowEdgeTolLsb +: 40];
+      tc_qbin_q <= cfg[atmd_pkg::CfgTunerQuarterBinLsb +: 40];
+      tc_inv_bin_q <= cfg[atmd_pkg::CfgTunerInvBinLsb +: 64];
+      tc_bins_q <= cfg[atmd_pkg::CfgTunerBinsLsb +: 16];
+      tc_periods_q <= cfg[atmd_pkg::CfgTunerPeriodsLsb +: 16];
+      tc_max_periods_q <= cfg[atmd_pkg::CfgTunerMaxPeriodsLsb +: 16];
+      tc_settle_q <= cfg[atmd_pkg::CfgTunerSettlePeriodsLsb +: 16];
+      tc_holdoff_q <= cfg[atmd_pkg::CfgTunerHoldoffSamplesLsb +: 32];
+      tc_step_q <= cfg[atmd_pkg::CfgTunerStepLsb +: 64];
+      tc_noise_q <= cfg[atmd_pkg::CfgTunerNoiseC2Lsb +: 64];
+      tc_max_step_q <= cfg[atmd_pkg::CfgTunerMaxStepLsb +: 64];
+      tc_max_s_q <= cfg[atmd_pkg::CfgTunerMaxSLsb +: 64];
+      tc_max_b_q <= cfg[atmd_pkg::CfgTunerMaxBLsb +: 64];
+      tc_reflex_q <= cfg[atmd_pkg::CfgTunerReflexBetaLsb +: 64];
+      tc_growth_q <= cfg[atmd_pkg::CfgTunerGrowthLsb +: 32];
+      tc_k2_q <= cfg[atmd_pkg::CfgK2NLsb +: 64];
+      tc_m2_q <= cfg[atmd_pkg::CfgM2NLsb +: 64];
+      tc_c2_q <= cfg[atmd_pkg::CfgC2NLsb +: 64];
+      tc_slew_q <= cfg[atmd_pkg::CfgTunerSlewStepLsb +: 64];
+    end
+  end
+
+  // Host access (atmd_axil_regs' TUNER_CTRL): one command at a time, taken
+  // by the job machine between jobs (the tuner idle), in its order with them.
+  logic               hc_pend_q;
+  logic         [2:0] hc_op_q;  // 0 freeze, 1 unfreeze, 2 reset to design, 3 read, 4 write
+  always_ff @(posedge clk_i or negedge rst_n) begin
+    if (!rst_n) begin
+      hc_pend_q <= 1'b0;
+      hc_op_q <= '0;
+    end else if (hc_cmd && !hc_pend_q) begin
+      hc_pend_q <= 1'b1;
+      hc_op_q <= hc_cmd_op;
+    end else if (hc_ack) begin
+      hc_pend_q <= 1'b0;
+    end
+  end
+  logic               hc_go, hc_ack;
+  logic               tab_ack;
+
+  // The tuner's controls, driven by the job machine below.
+  logic t_freeze, t_unfreeze, t_reset, t_tab_we, t_tab_re;
+  logic               t_engaged;
+  logic signed [47:0] t_a1, t_a2;
+  logic signed [39:0] t_fe;
+  logic               t_limited, t_clamped;
+
+  atmd_tuner u_tuner (
+    .clk_i, .rst_ni(rst_n),
+    .cfg_enable_i(tc_enable_q), .cfg_relative_i(tc_relative_q), .cfg_phase_rate_i(tc_phase_rate_q),
+    .cfg_fs_hz_i(tc_fs_q), .cfg_window_lo_i(tc_lo_q), .cfg_window_hi_i(tc_hi_q),
+    .cfg_window_edge_tol_i(tc_tol_q), .cfg_quarter_bin_i(tc_qbin_q), .cfg_inv_bin_i(tc_inv_bin_q),
+    .cfg_bins_i(tc_bins_q), .cfg_periods_i(tc_periods_q), .cfg_max_periods_i(tc_max_periods_q),
+    .cfg_settle_periods_i(tc_settle_q), .cfg_holdoff_samples_i(tc_holdoff_q),
+    .cfg_step_i(tc_step_q), .cfg_noise_c2_i(tc_noise_q), .cfg_max_step_i(tc_max_step_q),
+    .cfg_max_s_i(tc_max_s_q), .cfg_max_b_i(tc_max_b_q), .cfg_reflex_beta_i(tc_reflex_q),
+    .cfg_growth_i(tc_growth_q), .cfg_k2_n_i(tc_k2_q), .cfg_m2_n_i(tc_m2_q), .cfg_c2_n_i(tc_c2_q),
+    .configure_i(tun_configure), .freeze_i(t_freeze), .unfreeze_i(t_unfreeze),
+    .reset_to_design_i(t_reset),
+    .step_i(tun_step), .table_a_i(t_a1), .absorber_a_i(t_a2), .fe_i(t_fe), .engaged_i(t_engaged),
+    .limited_i(t_limited), .beta_clamped_i(t_clamped),
+    .busy_o(tun_busy), .done_o(tun_done), .updated_o(tun_updated), .step_clocks_o(tun_step_clocks),
+    .corr_fe_i(tun_corr_fe_q), .corr_valid_o(tun_corr_valid), .corr_stiff_o(tun_corr_s),
+    .corr_beta_o(tun_corr_b),
+    .tab_we_i(t_tab_we), .tab_re_i(t_tab_re), .tab_bin_i(hc_bin), .tab_stiff_i(hc_stiff),
+    .tab_beta_i(hc_beta), .tab_ack_o(tab_ack), .tab_stiff_o(tab_stiff), .tab_beta_o(tab_beta),
+    .bins_o(tun_bins), .frozen_o(tun_frozen), .updates_o(tun_updates), .reflexes_o(tun_reflexes),
+    .looks_o(tun_looks), .last_error_re_o(tun_err_re), .last_error_im_o(tun_err_im),
+    .last_noise_o(tun_noise)
+  );
+
+  // The applied correction (st.applied), slew_periods (saturating at 13:
+  // only min(., 13) is read) and the HLS model's countdown as the jobs see it.
+  logic signed [63:0] app_s_q, app_b_q, tgt_s_q, tgt_b_q;
+  logic         [3:0] sp_q, vcd_q;
+
+  atmd_tuner_slew u_slew (
+    .clk_i, .rst_ni(rst_n), .settle_i(slw_settle), .slew_i(slw_slew), .fe_i(slw_fe),
+    .app_s_i(app_s_q), .app_b_i(app_b_q), .tgt_s_i(tun_corr_s), .tgt_b_i(tun_corr_b),
+    .slew_step_i(tc_slew_q), .periods_i(sp_q), .busy_o(slw_busy), .done_o(slw_done),
+    .settled_o(slw_settled), .app_s_o(slw_s), .app_b_o(slw_b), .bad_o(slw_bad)
+  );
+
+  // A job: queued at the update (a sample's, with what the update knows)
+  // or at a RESTART or the boot (core_reset's); a sample's job gets its
+  // fast path's results at its done (fp_ok). Two entries, a ring.
+  // {reset, fe, fe for H, valid, C, H, engaged at the update, clamped,
+  //  tag, period, host first | fp_ok, a1, a2, limited, full output}
+  logic         [7:0] eng_tag_q;
+  logic [JobBits-1:0] job_q [JobDepth];
+  logic         [1:0] job_n_q;  // jobs queued
+  logic               job_rd_q, job_wr_q, job_last_q;  // ring pointers; the last sample's slot
+  logic               job_push, job_pop, job_reset_push;
+  /* verilator lint_off UNUSEDSIGNAL */
+  logic               job_overflow_q;  // read by CoreTunerJobsKeepUp
+  /* verilator lint_on UNUSEDSIGNAL */
+  logic [JobBits-1:0] job_in, job;
+  logic [FpBits-1:0]  fp_q [JobDepth];
+  logic               fp_ok_q [JobDepth];
+  logic               j_hostfirst, j_reset, j_valid, j_c, j_h, j_eng_u, j_clamped, j_fp_ok;
+  logic               j_limited, j_full;
+  logic signed [39:0] j_hfe;
+  logic signed [47:0] j_a1, j_a2;
+  logic         [7:0] j_tag;
+  logic        [31:0] j_period;
+  logic               eng_start_rt, seq_corr_we, seq_bad, next_is_reset;
+
+  assign job_reset_push = eng_boot || restart;
+  always_comb begin
+    if (job_reset_push)
+      job_in = {1'b1, eng_fe_in, 40'd0, 1'b0, 1'b0, 1'b0, 1'b0, 1'b0, eng_tag_q + 8'd1, periods_q,
+                hc_pend_q};
+    else
+      job_in = {1'b0, meter_fe, meter_valid ? meter_fe : act_fe_q, meter_valid, meter_updated,
+                apply_commit, meter_valid && !meter_lost && !sensor_fault && act_feasible_q,
+                act_clamped_q, eng_start ? eng_tag_q + 8'd1 : eng_tag_q, periods_q + 32'd1,
+                hc_pend_q};
+  end
+  assign job_push = job_reset_push || update;
+  assign job = job_q[job_rd_q];
+  assign {j_reset, j_fe, j_hfe, j_valid, j_c, j_h, j_eng_u, j_clamped, j_tag, j_period,
+          j_hostfirst} = job;
+  assign j_fp_ok = fp_ok_q[job_rd_q];
+  assign {j_a1, j_a2, j_limited, j_full} = fp_q[job_rd_q];
+  assign next_is_reset = job_n_q == 2'd2 && job_q[!job_rd_q][JobBits-1];
+  assign lag = periods_q - j_period;
+
+  always_ff @(posedge clk_i or negedge rst_n) begin
+    if (!rst_n) begin
+      eng_tag_q <= '0;
+      job_n_q <= '0;
+      job_rd_q <= 1'b0;
+      job_wr_q <= 1'b0;
+      job_last_q <= 1'b0;
+      job_overflow_q <= 1'b0;
+      for (int i = 0; i < JobDepth; ++i) begin
+        job_q[i] <= '0;
+        fp_q[i] <= '0;
+        fp_ok_q[i] <= 1'b0;
+      end
+    end else begin
+      if (eng_start) eng_tag_q <= eng_tag_q + 8'd1;
+      if (job_pop) job_rd_q <= !job_rd_q;
+      if (job_push) begin
+        if (job_n_q == 2'(JobDepth) && !job_pop) begin
+          job_overflow_q <= 1'b1;
+        end else begin
+          job_q[job_wr_q] <= job_in;
+          fp_ok_q[job_wr_q] <= 1'b0;
+          job_wr_q <= !job_wr_q;
+          if (!job_reset_push) job_last_q <= job_wr_q;
+        end
+      end
+      if (job_push && !job_pop && !(job_n_q == 2'(JobDepth))) job_n_q <= job_n_q + 2'd1;
+      else if (job_pop && !job_push) job_n_q <= job_n_q - 2'd1;
+      // The fast path's results into their period's job (a RESTART between
+      // its update and its done drops both: no done is taken).
+      if (fp_taken) begin
+        fp_q[job_last_q] <= {fp_a1, fp_a2, fp_limited, fp_on && fp_ramp >= 32'h8000_0000};
+        fp_ok_q[job_last_q] <= 1'b1;
+      end
+    end
+  end
+
+  // The job machine
+  typedef enum logic [4:0] {
+    JIdle, JStart, JCCorr, JCSlew, JInc, JECorr, JESettle, JWaitFp, JStep, JGCorr, JGSlew, JHLoad,
+    JHConf,
+    JHCorr, JHSlew, JEnd, JRWait, JRConf, JRCorr, JHost, JHostWait
+  } job_e;
+  job_e js_q;
+  logic upd_q, greq_q, gbad_q;
+
+  // The tuner's control strobes
+  // The step once the period's fast path results are in (a RESTART that
+  // dropped them: the job ends, the reset's job is next).
+  assign tun_step = js_q == JWaitFp && j_fp_ok;
+  assign t_engaged = j_full && j_eng_u && slw_settled;
+  assign t_a1 = j_a1;
+  assign t_a2 = j_a2;
+  assign t_fe = j_fe;
+  assign t_limited = j_limited;
+  assign t_clamped = j_clamped;
+  // configure: cfg into the tuner's flops, then the strobe once it is idle
+  // (it may be recomputing its correction meanwhile).
+  // (A COMMIT's copy into cfg runs after its update: pass_busy.)
+  assign tc_load = (js_q == JHLoad && !pass_busy) || js_q == JRWait;
+  assign tun_configure = (js_q == JHConf || js_q == JRConf) && !tun_busy;
+  assign hc_go = js_q == JHost && !tun_busy;
+  assign t_freeze = hc_go && hc_op_q == 3'd0;
+  assign t_unfreeze = hc_go && hc_op_q == 3'd1;
+  assign t_reset = hc_go && hc_op_q == 3'd2;
+  assign t_tab_re = hc_go && hc_op_q == 3'd3;
+  assign t_tab_we = hc_go && hc_op_q == 3'd4;
+  assign hc_ack = (hc_go && hc_op_q <= 3'd2) || (js_q == JHostWait && tab_ack);
+
+  assign slw_settle = js_q == JECorr && tun_corr_valid;
+  // G's condition: the target before the step (tgt_q) against applied
+  logic gcond;
+  assign gcond = vcd_q == 4'd0 && j_valid && (tgt_s_q != app_s_q || tgt_b_q != app_b_q || upd_q);
+  assign slw_slew = ((js_q == JCCorr || js_q == JHCorr) && tun_corr_valid) ||
+                    (js_q == JGCorr && tun_corr_valid && gcond);
+  assign slw_fe = j_fe;
+  // The G request's start: no later start since that period's update, and
+  // none in this clock (which would be later still).
+  assign eng_start_rt = eng_boot || restart || request;
+  assign seq_start = js_q == JEnd && greq_q && !j_h && j_tag == eng_tag_q && !eng_start_rt;
+  assign seq_corr_we = ((js_q == JCSlew || js_q == JHSlew) && slw_done && j_tag == eng_tag_q) ||
+                       (js_q == JRCorr && tun_corr_valid && j_tag == eng_tag_q);
+  assign seq_bad = (js_q == JRCorr) ? 1'b0 : slw_bad;
+  assign job_pop = (js_q == JEnd) || (js_q == JRCorr && tun_corr_valid);
+
+  always_ff @(posedge clk_i or negedge rst_n) begin
+    if (!rst_n) begin
+      js_q <= JIdle;
+      tun_corr_fe_q <= '0;
+      {app_s_q, app_b_q, tgt_s_q, tgt_b_q} <= '0;
+      sp_q <= '0;
+      vcd_q <= CoefficientLatency;
+      upd_q <= 1'b0;
+      greq_q <= 1'b0;
+      gbad_q <= 1'b0;
+    end else begin
+      case (js_q)
+        JIdle: begin
+          // A host command taken before the job at the head was queued goes first.
+          if (hc_pend_q && (job_n_q == 2'd0 || j_hostfirst)) js_q <= JHost;
+          else if (job_n_q != 2'd0) js_q <= j_reset ? JRWait : JStart;
+        end
+        JStart: begin
+          if (vcd_q != 4'd0) vcd_q <= vcd_q - 4'd1;
+          greq_q <= 1'b0;
+          tun_corr_fe_q <= j_fe;
+          js_q <= j_c ? JCCorr : JInc;
+        end
+        JCCorr: if (tun_corr_valid) js_q <= JCSlew;
+        JCSlew: if (slw_done) begin
+          app_s_q <= slw_s;  // kept by the block when the distance saturates
+          app_b_q <= slw_b;
+          sp_q <= '0;
+          vcd_q <= CoefficientLatency;
+          js_q <= JInc;
+        end
+        JInc: begin
+          if (sp_q != 4'd13) sp_q <= sp_q + 4'd1;
+          js_q <= tc_enable_q ? JECorr : (j_h ? JHLoad : JEnd);
+        end
+        JECorr: if (tun_corr_valid) begin
+          tgt_s_q <= tun_corr_s;
+          tgt_b_q <= tun_corr_b;
+          js_q <= JESettle;
+        end
+        JESettle: if (slw_done) js_q <= JWaitFp;
+        JWaitFp: begin
+          if (j_fp_ok) js_q <= JStep;
+          else if (next_is_reset) js_q <= JEnd;
+        end
+        JStep: if (tun_done) begin
+          upd_q <= tun_updated;
+          js_q <= JGCorr;
+        end
+        JGCorr: begin
+          if (!gcond) js_q <= j_h ? JHLoad : JEnd;
+          else if (tun_corr_valid) js_q <= JGSlew;
+        end
+        JGSlew: if (slw_done) begin
+          app_s_q <= slw_s;
+          app_b_q <= slw_b;
+          sp_q <= '0;
+          vcd_q <= CoefficientLatency;
+          greq_q <= 1'b1;
+          gbad_q <= slw_bad;
+          js_q <= j_h ? JHLoad : JEnd;
+        end
+        JHLoad: if (!pass_busy) js_q <= JHConf;
+        JHConf: if (!tun_busy) begin
+          tun_corr_fe_q <= j_hfe;
+          js_q <= JHCorr;
+        end
+        JHCorr: if (tun_corr_valid) js_q <= JHSlew;
+        JHSlew: if (slw_done) begin
+          app_s_q <= slw_s;
+          app_b_q <= slw_b;
+          sp_q <= '0;
+          vcd_q <= CoefficientLatency;
+          js_q <= JEnd;
+        end
+        JEnd: js_q <= JIdle;
+        JRWait: js_q <= JRConf;
+        JRConf: if (!tun_busy) begin
+          tun_corr_fe_q <= j_fe;
+          js_q <= JRCorr;
+        end
+        JRCorr: if (tun_corr_valid) begin
+          app_s_q <= tun_corr_s;
+          app_b_q <= tun_corr_b;
+          sp_q <= '0;
+          vcd_q <= CoefficientLatency;
+          js_q <= JIdle;
+        end
+        JHost: if (!tun_busy) js_q <= (hc_op_q >= 3'd3) ? JHostWait : JIdle;
+        JHostWait: if (tab_ack) js_q <= JIdle;
+        default: js_q <= JIdle;
+      endcase
+    end
+  end
+
+  assign seq_busy = js_q != JIdle || job_n_q != 2'd0 || hc_pend_q || tun_busy || slw_busy;
+  assign hc_busy = hc_pend_q;
+  assign hc_rd_we = js_q == JHostWait && tab_ack && hc_op_q == 3'd3;
+
+  // The correction into the engine: at a start (replaced later for a start
+  // at the update) and at a job's write.
+  assign eng_corr_we = seq_corr_we;
+  always_comb begin
+    if (js_q == JRCorr) begin
+      eng_corr_s = tun_corr_s;
+      eng_corr_b = tun_corr_b;
+    end else if (js_q == JCSlew || js_q == JHSlew) begin
+      eng_corr_s = slw_s;
+      eng_corr_b = slw_b;
+    end else begin
+      eng_corr_s = app_s_q;
+      eng_corr_b = app_b_q;
+    end
+  end
+  // The slew's math error goes with the run it wrote to (pending.math_error).
+  // A run started at the update holds at its first correction operand
+  // until its job's last write (C without H, H, the reset's): final.
+  logic seq_corr_final;
+  assign seq_corr_final = seq_corr_we && (js_q == JHSlew || js_q == JRCorr || !j_h);
+  always_ff @(posedge clk_i or negedge rst_n) begin
+    if (!rst_n) begin
+      eng_corr_bad_q <= 1'b0;
+      eng_corr_final_q <= 1'b0;
+    end else if (eng_start_rt) begin
+      eng_corr_bad_q <= 1'b0;
+      eng_corr_final_q <= 1'b0;
+    end else if (seq_start) begin
+      eng_corr_bad_q <= gbad_q;
+      eng_corr_final_q <= 1'b1;
+    end else if (seq_corr_we) begin
+      eng_corr_bad_q <= seq_bad;
+      if (seq_corr_final) eng_corr_final_q <= 1'b1;
     end
   end
 
@@ -710,7 +1147,7 @@ module atmd_core #(
   // Idle (busy_o low, AXI quiet): clocks change no state; benches skip them.
   // Besides these, only the watchdog's clock count changes on an idle clock.
   assign busy_o = busy_q || update_q || eng_busy || boot_q || fp_busy || meter_busy ||
-                  boot_wait_q || load_wait_q || pass_busy || pass_done || copy_done ||
+                  boot_wait_q || load_wait_q || pass_busy || pass_done || copy_done || seq_busy ||
                   (wd_trip_q && dac_o != 16'sd0);
 
   // The watchdog's step, from the code held when it trips.
@@ -778,9 +1215,14 @@ module atmd_core #(
   `ATMD_ASSERT(CoreValidFromDoneOrStep, valid_o |-> $past(fp_taken || wd_step), clk_i, rst_n)
   // The swap countdown never underflows (0 - 1 would be a swap fifteen periods late)
   // nor passes its start.
+  // The tuner's jobs keep up: none is lost, a G request's period is recent.
+  `ATMD_ASSERT(CoreTunerJobsKeepUp, !job_overflow_q, clk_i, rst_n)
+  `ATMD_ASSERT(CoreTunerJobLag, seq_start |-> lag < 32'd11, clk_i, rst_n)
   `ATMD_ASSERT(CoreCountdownInRange, countdown_q <= CoefficientLatency, clk_i, rst_n)
+  // (or a tuner's request from a period before: 12 less the updates since)
   `ATMD_ASSERT(CoreCountdownHoldsAtZero,
-               $past(countdown_q) == 4'd0 |-> (countdown_q == 4'd0 || countdown_q == CoefficientLatency),
+               $past(countdown_q) == 4'd0 |-> (countdown_q == 4'd0 || countdown_q == CoefficientLatency ||
+                                               $past(seq_start)),
                clk_i, rst_n)
   // The sample port and the busy flag are never X (a 4-state simulator's check).
   `ATMD_ASSERT_KNOWN(CoreValidKnown, valid_o, clk_i, rst_n)

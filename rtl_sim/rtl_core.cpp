@@ -183,6 +183,38 @@ void RtlCore::power_on(const atmd_hls::CoreConfig& cfg) {
   axi_write(atmd_hls::kRegCtrl, atmd_hls::kCtrlRestart | atmd_hls::kCtrlLoad);
 }
 
+std::uint64_t RtlCore::axi_read64(std::uint32_t addr) {
+  const std::uint64_t lo = axi_read(addr);
+  return lo | (static_cast<std::uint64_t>(axi_read(addr + 4)) << 32);
+}
+
+void RtlCore::axi_write64(std::uint32_t addr, std::uint64_t v) {
+  axi_write(addr, static_cast<std::uint32_t>(v));
+  axi_write(addr + 4, static_cast<std::uint32_t>(v >> 32));
+}
+
+void RtlCore::tuner_command(std::uint32_t cmd) {
+  if (axi_write(atmd_hls::kRegTunerCtrl, cmd) != 0)
+    throw std::runtime_error("TUNER_CTRL: command refused");
+  int guard = 0;
+  while (axi_read(atmd_hls::kRegTunerCtrl) != 0)
+    if (++guard > 100000) throw std::runtime_error("TUNER_CTRL: command not done");
+}
+
+void RtlCore::tuner_read_bin(int bin, std::int64_t* stiffness, std::int64_t* beta) {
+  axi_write(atmd_hls::kRegTunerBin, static_cast<std::uint32_t>(bin));
+  tuner_command(4);
+  *stiffness = static_cast<std::int64_t>(axi_read64(atmd_hls::kRegTunerStiffness));
+  *beta = static_cast<std::int64_t>(axi_read64(atmd_hls::kRegTunerBeta));
+}
+
+void RtlCore::tuner_load_bin(int bin, std::int64_t stiffness, std::int64_t beta) {
+  axi_write(atmd_hls::kRegTunerBin, static_cast<std::uint32_t>(bin));
+  axi_write64(atmd_hls::kRegTunerStiffness, static_cast<std::uint64_t>(stiffness));
+  axi_write64(atmd_hls::kRegTunerBeta, static_cast<std::uint64_t>(beta));
+  tuner_command(5);
+}
+
 void RtlCore::restart() { axi_write(atmd_hls::kRegCtrl, atmd_hls::kCtrlRestart); }
 
 void RtlCore::commit(const atmd_hls::CoreConfig& cfg) {

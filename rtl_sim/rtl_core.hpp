@@ -48,6 +48,16 @@ class RtlCore {
   int axi_write(std::uint32_t addr, std::uint32_t data, std::uint32_t strb = 0xF);
   std::uint32_t axi_read(std::uint32_t addr, int* resp = nullptr);
 
+  // 64-bit registers: the low word first (it latches the high word).
+  std::uint64_t axi_read64(std::uint32_t addr);
+  void axi_write64(std::uint32_t addr, std::uint64_t v);
+  // The self-tuner over TUNER_CTRL (the HLS core's core_tuner_*): a
+  // command (atmd_regs.h ATMD_TUNER_*), its clocks run until it is done;
+  // a bin read and load (TUNER_BIN, TUNER_STIFFNESS, TUNER_BETA, raw Q20.44).
+  void tuner_command(std::uint32_t cmd);
+  void tuner_read_bin(int bin, std::int64_t* stiffness, std::int64_t* beta);
+  void tuner_load_bin(int bin, std::int64_t stiffness, std::int64_t beta);
+
   // Clocks from the strobe's sampling edge to valid_o, last period.
   [[nodiscard]] int latency_clocks() const { return latency_; }
   [[nodiscard]] std::uint64_t clocks() const { return clocks_; }

@@ -62,6 +62,15 @@ verilate(rtl_tuner_test SOURCES ${ATMD_TUNER_RTL} TOP_MODULE atmd_tuner PREFIX V
          VERILATOR_ARGS ${ATMD_VERILATOR_ARGS} ${ATMD_RTL_INCLUDE})
 gtest_discover_tests(rtl_tuner_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl TIMEOUT 600)
 
+# The core's settled test and slew (atmd_tuner_slew) against hls/atmd_core.hpp.
+add_executable(rtl_tuner_slew_test rtl_tuner_slew_test.cpp)
+target_link_libraries(rtl_tuner_slew_test PRIVATE atmd_hls_host GTest::gtest_main)
+target_include_directories(rtl_tuner_slew_test PRIVATE ${ATMD_HARNESS_INCLUDE})
+verilate(rtl_tuner_slew_test SOURCES ${ATMD_WIDE_UNIT_RTL} ${CMAKE_SOURCE_DIR}/rtl/atmd_tuner_sqrt.sv
+         ${CMAKE_SOURCE_DIR}/rtl/atmd_tuner_slew.sv TOP_MODULE atmd_tuner_slew PREFIX Vatmd_tuner_slew
+         VERILATOR_ARGS ${ATMD_VERILATOR_ARGS} ${ATMD_RTL_INCLUDE})
+gtest_discover_tests(rtl_tuner_slew_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl TIMEOUT 600)
+
 # The whole core: atmd_rtl_core (rtl_sim/).
 add_executable(rtl_core_vectors_test rtl_core_vectors_test.cpp)
 target_link_libraries(rtl_core_vectors_test PRIVATE atmd_rtl_core GTest::gtest_main)
@@ -86,7 +95,7 @@ add_executable(rtl_differential_test rtl_differential_test.cpp)
 target_link_libraries(rtl_differential_test PRIVATE atmd_rtl_core atmd_golden GTest::gtest_main)
 gtest_discover_tests(rtl_differential_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl TIMEOUT 1800)
 
-add_executable(rtl_fault_loop_test rtl_fault_loop_test.cpp)
+add_executable(rtl_fault_loop_test rtl_fault_loop_test.cpp rtl_tuner_loop_test.cpp)
 target_link_libraries(rtl_fault_loop_test PRIVATE atmd_rtl_core atmd_golden GTest::gtest_main)
 gtest_discover_tests(rtl_fault_loop_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl TIMEOUT 1800)
 

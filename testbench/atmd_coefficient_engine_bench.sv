@@ -60,9 +60,9 @@ module atmd_coefficient_engine_bench (
   assign held_o = grant;
 
   atmd_coefficient_engine u_engine (
-    .clk_i, .rst_ni, .start_i, .fe_i, .corr_stiff_i, .corr_beta_i, .cfg_i, .cfg_we_i,
+    .clk_i, .rst_ni, .start_i, .fe_i, .corr_stiff_i, .corr_beta_i, .corr_we_i(1'b0), .cfg_i, .cfg_we_i,
     .cfg_word_i, .cfg_wdata_i, .cfg_swap_i,
-    .hold_i(grant), .op_wait_o(op_wait), .unit_start_o(e_start), .unit_recip_o(e_recip),
+    .hold_i(grant), .op_wait_o(op_wait), .corr_operand_o(), .unit_start_o(e_start), .unit_recip_o(e_recip),
     .unit_a_o(e_a), .unit_b_o(e_b), .unit_bias_o(e_bias), .unit_f_o(e_f), .unit_done_i(done),
     .unit_p_i(p), .unit_y_i(y), .unit_bad_i(bad), .busy_o, .cycles_o, .fe_o, .b0_o, .a1_o,
     .a2_o, .pole_o, .gain_o, .gp_o, .gv_o, .gamma_o, .alpha_o, .beta_o, .clamped_o,

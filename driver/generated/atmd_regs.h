@@ -21,10 +21,27 @@
 #define ATMD_REG_STROBE_OVERRUNS 0x040u /* strobe edges while a sample was in flight (not taken; saturating) */
 #define ATMD_REG_CONFIG_REJECT_REASON 0x044u /* why the last COMMIT or LOAD was rejected: 0 none, 1..N the first failing range rule (table below), 63 a two-word field with only one word written since the last COMMIT */
 #define ATMD_REG_WATCHDOG 0x048u /* read/write: strobe watchdog timeout [clocks], 4000 after reset, 0 off; not part of the configuration */
+#define ATMD_REG_TUNER_CTRL 0x04cu /* write 1 freeze, 2 unfreeze, 3 reset to design, 4 read bin tuner_bin into tuner_stiffness and tuner_beta, 5 load them into it (other values SLVERR); taken between the tuner's steps, in order with them; reads 1 while a command waits */
+#define ATMD_REG_TUNER_BIN 0x050u /* read/write: the table bin of commands 4 and 5 */
+#define ATMD_REG_TUNER_STIFFNESS 0x058u /* read/write: a bin's stiffness correction [gamma_n units] (command 4 reads it, 5 loads it) */
+#define ATMD_REG_TUNER_BETA 0x060u /* read/write: a bin's beta correction [beta_n units] */
+#define ATMD_REG_TUNER_UPDATES 0x068u /* the tuner's table updates (saturating) */
+#define ATMD_REG_TUNER_REFLEXES 0x06cu /* growth reflexes that changed the table (saturating) */
+#define ATMD_REG_TUNER_LOOKS 0x070u /* completed looks (saturating) */
+#define ATMD_REG_TUNER_STATUS 0x074u /* bins [8:0] of the table, 9 frozen, 10 a command waits */
+#define ATMD_REG_TUNER_ERROR_RE 0x078u /* the last look's error E, real part */
+#define ATMD_REG_TUNER_ERROR_IM 0x080u /* the last look's error E, imaginary part */
+#define ATMD_REG_TUNER_NOISE 0x088u /* the last look's noise ratio q */
 
 #define ATMD_CTRL_COMMIT 0x1u
 #define ATMD_CTRL_RESTART 0x2u
 #define ATMD_CTRL_LOAD 0x4u
+
+#define ATMD_TUNER_FREEZE 0x1u
+#define ATMD_TUNER_UNFREEZE 0x2u
+#define ATMD_TUNER_RESET_TO_DESIGN 0x3u
+#define ATMD_TUNER_READ_BIN 0x4u
+#define ATMD_TUNER_LOAD_BIN 0x5u
 
 #define ATMD_STATUS_ACTIVE (1u << 0) /* output ramp > 0 */
 #define ATMD_STATUS_LIMITED (1u << 1) /* the current limit clipped the command */

@@ -28,6 +28,17 @@ package atmd_pkg;
   localparam logic [11:0] RegStrobeOverrunsAddr = 12'h040;
   localparam logic [11:0] RegConfigRejectReasonAddr = 12'h044;
   localparam logic [11:0] RegWatchdogAddr = 12'h048;
+  localparam logic [11:0] RegTunerCtrlAddr = 12'h04c;
+  localparam logic [11:0] RegTunerBinAddr = 12'h050;
+  localparam logic [11:0] RegTunerStiffnessAddr = 12'h058;
+  localparam logic [11:0] RegTunerBetaAddr = 12'h060;
+  localparam logic [11:0] RegTunerUpdatesAddr = 12'h068;
+  localparam logic [11:0] RegTunerReflexesAddr = 12'h06c;
+  localparam logic [11:0] RegTunerLooksAddr = 12'h070;
+  localparam logic [11:0] RegTunerStatusAddr = 12'h074;
+  localparam logic [11:0] RegTunerErrorReAddr = 12'h078;
+  localparam logic [11:0] RegTunerErrorImAddr = 12'h080;
+  localparam logic [11:0] RegTunerNoiseAddr = 12'h088;
   localparam logic [11:0] RegConfigBase = 12'h100;
   localparam logic [23:0] WatchdogDefault = 24'd4000;
   localparam int CfgWords = 105;
@@ -206,7 +217,8 @@ package atmd_pkg;
   };
 
   // Bits kept in flops in the configuration in force (atmd_config_store):
-  // all but the engine's inputs, which its input banks hold.
+  // all but the engine's inputs, which its input banks hold (k2_n, m2_n
+  // and c2_n are in both: the tuner reads them).
   localparam logic [CfgBits-1:0] CfgCoreMask = {
     32'hffffffff,  // word 104
     32'hffffffff,  // word 103
@@ -242,8 +254,8 @@ package atmd_pkg;
     32'hffffffff,  // word 73
     32'h00000000,  // word 72
     32'h00000000,  // word 71
-    32'h00000000,  // word 70
-    32'h00000000,  // word 69
+    32'hffffffff,  // word 70
+    32'hffffffff,  // word 69
     32'h00000000,  // word 68
     32'h00000000,  // word 67
     32'h00000000,  // word 66
@@ -287,10 +299,10 @@ package atmd_pkg;
     32'h00000000,  // word 28
     32'h00000000,  // word 27
     32'h00000000,  // word 26
-    32'h00000000,  // word 25
-    32'h00000000,  // word 24
-    32'h00000000,  // word 23
-    32'h00000000,  // word 22
+    32'hffffffff,  // word 25
+    32'hffffffff,  // word 24
+    32'hffffffff,  // word 23
+    32'hffffffff,  // word 22
     32'h000000ff,  // word 21
     32'hffffffff,  // word 20
     32'h0000ffff,  // word 19
