@@ -22,7 +22,8 @@
 // each period (the engine's run is about 8 400 of its 9 000-clock budget),
 // and the tuner's unit is busy in its step, which this block's results
 // precede (the settled test) or follow (the slew). Clocks: settle 4
-// products + sqrt + 5 = 89; slew 89 + reciprocal + 3 products = 160 at most.
+// products + sqrt + 5 = 90 from the start's clock to done_o; a slew at most 160
+// (a partial one: 90 + reciprocal + 3 products; 155 measured).
 `default_nettype none
 `include "atmd_assert.svh"
 
@@ -124,7 +125,7 @@ module atmd_tuner_slew (
     if (p <= 7'd44) begin
       norm_shift = r <<< (7'd44 - p);
     end else begin
-      t = ({{2{r[63]}}, r} + (66'sd1 <<< (p - 7'd45))) >>> (p - 7'd44);
+      t = ($signed({{2{r[63]}}, r}) + (66'sd1 <<< (p - 7'd45))) >>> (p - 7'd44);  // arithmetic
       norm_shift = t[63:0];  // |.| <= 2: t's top bits are its sign
     end
   endfunction

@@ -50,6 +50,7 @@ class Slew {
   int run(bool slew, std::int64_t fe, std::int64_t as, std::int64_t ab, std::int64_t ts,
           std::int64_t tb, std::int64_t step, int n) {
     Vatmd_tuner_slew& m = *m_;
+    if (m.busy_o) clock();  // the clock of the last run's done_o
     m.settle_i = !slew;
     m.slew_i = slew;
     m.fe_i = static_cast<std::uint64_t>(fe) & ((std::uint64_t(1) << 40) - 1);
@@ -66,7 +67,7 @@ class Slew {
       clock();
       if (++clocks > 1000) throw std::runtime_error("atmd_tuner_slew: no done_o");
     }
-    return clocks;
+    return clocks;  // the results hold; idle again after this clock
   }
   Vatmd_tuner_slew& m() { return *m_; }
 
@@ -136,7 +137,7 @@ TEST(RtlTunerSlew, SettledTestAndSlewMatchTheHlsCore) {
   EXPECT_GT(moved - within, 1000);  // partial steps, through the reciprocal
   EXPECT_GT(within, 1000);
   EXPECT_GT(sat, 0);
-  EXPECT_LE(max_settle, 89);
+  EXPECT_LE(max_settle, 90);  // from the start's clock to done_o
   EXPECT_LE(max_slew, 160);
 }
 
