@@ -65,8 +65,8 @@ struct CoreConfigT {
   // The self-tuner (hls/tuner.hpp; its formats and units there, computed by
   // host/tuner_config.hpp). Its own fields are in the register map (version
   // 4; its copies of core fields are the core's: atmd_core.hpp's
-  // with_shared_tuner_fields). The RTL core has no tuner datapath yet:
-  // host/register_map.cpp's rtl_config_words() refuses tuner.enable.
+  // with_shared_tuner_fields). The RTL core runs it too (rtl/atmd_tuner.sv
+  // in rtl/atmd_core.sv, bit-exact).
   // Disabled (all zero), the core computes exactly the design sets.
   TunerConfigT<F> tuner;
 };

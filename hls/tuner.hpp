@@ -4,7 +4,7 @@
 // of golden_model/controller/tuner.hpp (read its header for the why), step
 // for step, in the core's units and formats. The HLS core runs it every
 // sample (atmd_core.hpp: engagement, freeze, table load and save, and the
-// slewed correction into each new set); the RTL has no tuner yet.
+// slewed correction into each new set); the RTL core runs it too (rtl/atmd_tuner.sv).
 //
 // Hardware mapping. Three rates, three places:
 //  * Per sample, on the fast path's multiply-accumulate unit

@@ -85,8 +85,8 @@ CoreConfigT<F> pack_config(const atmd::ControllerConfig& c, bool enable = true) 
   r.sensor_hold_periods = static_cast<uint16_t>(v.sensor_hold_periods);
   if (!config_valid(r)) throw atmd::InputError("controller: values out of the HLS core's ranges");
   // The self-tuner (hls/tuner.hpp) runs in the HLS core; off, its fields stay
-  // zero and the core computes the design sets bit for bit. The RTL core has
-  // no tuner yet: rtl_config_words() (host/register_map.hpp) refuses it.
+  // zero and the core computes the design sets bit for bit (the RTL core's
+  // tuner too: rtl/atmd_core.sv).
   r.tuner = TunerConfigT<F>();
   if (c.tuner_enable) {
     r.tuner = pack_tuner_config<F>(c, r);

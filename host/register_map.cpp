@@ -224,7 +224,6 @@ int config_word_count() {
 }
 
 std::vector<std::uint32_t> rtl_config_words(const CoreConfig& c) {
-  if (c.tuner.enable) throw atmd::InputError(kRtlNoTuner);
   return config_words(c);
 }
 

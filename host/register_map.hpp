@@ -85,13 +85,10 @@ int config_word_count();
 // The tuner's copies of core fields are not in the map (the core's own
 // fields are; atmd_core.hpp: with_shared_tuner_fields).
 std::vector<std::uint32_t> config_words(const CoreConfig& c);
-// The same for the RTL core, which has no tuner yet: throws
-// atmd::InputError (kRtlNoTuner) for tuner.enable, since it would run
-// differently from the HLS core.
+// The same for the RTL core: since the RTL has the tuner
+// (rtl/atmd_tuner.sv in rtl/atmd_core.sv, bit-exact to the HLS core's), the
+// same words.
 std::vector<std::uint32_t> rtl_config_words(const CoreConfig& c);
-inline constexpr const char* kRtlNoTuner =
-    "tuner_enable: the RTL core has no tuner yet (only the HLS core runs it); "
-    "turn tuner_enable off for the register map, the RTL and its vectors";
 
 // The packed default rig configuration with the output off (ENABLE = 0):
 // the RTL's reset values. Software enables the output.

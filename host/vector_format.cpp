@@ -166,8 +166,6 @@ VectorSet parse_vectors(const std::string& text, const std::string& src) {
     // replay would fail on it later without naming the line.
     try {
       pack_config<DefaultFormats>(s.configs.back());
-      // Vectors are the RTL's references: the RTL core has no tuner yet.
-      if (s.configs.back().tuner_enable) throw atmd::InputError(kRtlNoTuner);
     } catch (const atmd::InputError& e) {
       throw atmd::InputError(where + ": config " + std::to_string(s.configs.size() - 1) + ": " +
                              e.what());

@@ -364,9 +364,6 @@ VectorSet generate_vectors(const std::string& name, std::uint64_t seed, long per
   set.seed = seed;
   set.generator = kGenerator;
   set.configs = p.configs;
-  // Vectors are the RTL's references: the RTL core has no tuner yet.
-  for (const atmd::ControllerConfig& c : p.configs)
-    if (c.tuner_enable) throw atmd::InputError(std::string("vectors ") + name + ": " + kRtlNoTuner);
   set.rows.resize(static_cast<size_t>(n));
   HlsControllerPort hls(p.configs[0]);
   atmd::ClosedLoop loop(p.setup, std::make_unique<atmd::FloatControllerPort>(p.configs[0]));

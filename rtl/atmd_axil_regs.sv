@@ -265,16 +265,21 @@ module atmd_axil_regs #(
         end else if (aw_word == atmd_pkg::RegTunerBinAddr[11:2]) begin
           if (w_strb[0]) tuner_bin_q[7:0] <= w_data[7:0];
           if (w_strb[1]) tuner_bin_q[8] <= w_data[8];
-        end else if (aw_word[11:4] == atmd_pkg::RegTunerStiffnessAddr[11:4]) begin
-          // TUNER_STIFFNESS (0x058, 0x05C) and TUNER_BETA (0x060, 0x064)
+        end else if (aw_word == atmd_pkg::RegTunerStiffnessAddr[11:2] ||
+                     aw_word == atmd_pkg::RegTunerStiffnessAddr[11:2] + 10'd1 ||
+                     aw_word == atmd_pkg::RegTunerBetaAddr[11:2] ||
+                     aw_word == atmd_pkg::RegTunerBetaAddr[11:2] + 10'd1) begin
+          // TUNER_STIFFNESS and TUNER_BETA: low word, then high word at +4
           for (int k = 0; k < 4; k++) begin
             if (w_strb[k]) begin
-              case (aw_word[3:2])
-                2'd2: tuner_stiff_q[8*k +: 8] <= w_data[8*k +: 8];
-                2'd3: tuner_stiff_q[32 + 8*k +: 8] <= w_data[8*k +: 8];
-                2'd0: tuner_beta_q[8*k +: 8] <= w_data[8*k +: 8];
-                default: tuner_beta_q[32 + 8*k +: 8] <= w_data[8*k +: 8];
-              endcase
+              if (aw_word == atmd_pkg::RegTunerStiffnessAddr[11:2])
+                tuner_stiff_q[8*k +: 8] <= w_data[8*k +: 8];
+              else if (aw_word == atmd_pkg::RegTunerStiffnessAddr[11:2] + 10'd1)
+                tuner_stiff_q[32 + 8*k +: 8] <= w_data[8*k +: 8];
+              else if (aw_word == atmd_pkg::RegTunerBetaAddr[11:2])
+                tuner_beta_q[8*k +: 8] <= w_data[8*k +: 8];
+              else
+                tuner_beta_q[32 + 8*k +: 8] <= w_data[8*k +: 8];
             end
           end
         end else if (aw_word == atmd_pkg::RegTunerCtrlAddr[11:2]) begin

@@ -189,8 +189,9 @@ std::uint64_t RtlCore::axi_read64(std::uint32_t addr) {
 }
 
 void RtlCore::axi_write64(std::uint32_t addr, std::uint64_t v) {
-  axi_write(addr, static_cast<std::uint32_t>(v));
-  axi_write(addr + 4, static_cast<std::uint32_t>(v >> 32));
+  if (axi_write(addr, static_cast<std::uint32_t>(v)) != 0 ||
+      axi_write(addr + 4, static_cast<std::uint32_t>(v >> 32)) != 0)
+    throw std::runtime_error("AXI write: SLVERR for a 64-bit register");
 }
 
 void RtlCore::tuner_command(std::uint32_t cmd) {
@@ -202,14 +203,16 @@ void RtlCore::tuner_command(std::uint32_t cmd) {
 }
 
 void RtlCore::tuner_read_bin(int bin, std::int64_t* stiffness, std::int64_t* beta) {
-  axi_write(atmd_hls::kRegTunerBin, static_cast<std::uint32_t>(bin));
+  if (axi_write(atmd_hls::kRegTunerBin, static_cast<std::uint32_t>(bin)) != 0)
+    throw std::runtime_error("TUNER_BIN: SLVERR");
   tuner_command(4);
   *stiffness = static_cast<std::int64_t>(axi_read64(atmd_hls::kRegTunerStiffness));
   *beta = static_cast<std::int64_t>(axi_read64(atmd_hls::kRegTunerBeta));
 }
 
 void RtlCore::tuner_load_bin(int bin, std::int64_t stiffness, std::int64_t beta) {
-  axi_write(atmd_hls::kRegTunerBin, static_cast<std::uint32_t>(bin));
+  if (axi_write(atmd_hls::kRegTunerBin, static_cast<std::uint32_t>(bin)) != 0)
+    throw std::runtime_error("TUNER_BIN: SLVERR");
   axi_write64(atmd_hls::kRegTunerStiffness, static_cast<std::uint64_t>(stiffness));
   axi_write64(atmd_hls::kRegTunerBeta, static_cast<std::uint64_t>(beta));
   tuner_command(5);

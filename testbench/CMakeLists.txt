@@ -95,9 +95,15 @@ add_executable(rtl_differential_test rtl_differential_test.cpp)
 target_link_libraries(rtl_differential_test PRIVATE atmd_rtl_core atmd_golden GTest::gtest_main)
 gtest_discover_tests(rtl_differential_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl TIMEOUT 1800)
 
-add_executable(rtl_fault_loop_test rtl_fault_loop_test.cpp rtl_tuner_loop_test.cpp)
+add_executable(rtl_fault_loop_test rtl_fault_loop_test.cpp)
 target_link_libraries(rtl_fault_loop_test PRIVATE atmd_rtl_core atmd_golden GTest::gtest_main)
 gtest_discover_tests(rtl_fault_loop_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl TIMEOUT 1800)
+
+# The self-tuner in the RTL core, in closed loop beside the HLS core, and its
+# AXI4-Lite commands against core_tuner_* (the same Verilated core).
+add_executable(rtl_tuner_loop_test rtl_tuner_loop_test.cpp)
+target_link_libraries(rtl_tuner_loop_test PRIVATE atmd_rtl_core atmd_golden GTest::gtest_main)
+gtest_discover_tests(rtl_tuner_loop_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl TIMEOUT 900)
 
 # Icarus Verilog, the second simulator, on 51 000 periods of the same vectors
 # (through atmd rtl icarus, so only when atmd has its rtl commands).

@@ -23,7 +23,7 @@ typedef atmd_hls::DefaultFormats F;
 
 TEST(RtlConfigBounds, EveryBoundAsTheHlsCore) {
   // The tuner on in the base: its conditional rules are at stake (the
-  // checker's verdict only; this core's datapath has no tuner yet).
+  // checker's verdict only; the tuner's datapath is not exercised here).
   atmd::ControllerConfig rig = atmd::rig_controller_defaults();
   rig.tuner_enable = true;
   const atmd_hls::CoreConfig base = atmd_hls::pack_config<F>(rig);

@@ -350,24 +350,17 @@ TEST(HlsTunerCoreApi, TunerOffLeavesTheDesignSets) {
   EXPECT_EQ(atmd_raw(off.state().applied.beta), 0);
 }
 
-// The RTL path has no tuner yet: its register words and its vectors refuse a
-// tuner-on configuration by name instead of running something that differs
-// from the HLS core (tests/tuner_test.cpp checks rtl_config_words() too).
-TEST(HlsTunerCoreApi, RtlVectorsRefuseATunerOnConfiguration) {
+// The RTL core has the tuner: a tuner-on vector file is taken and reads
+// back the configuration it was written with (tuner_enable kept).
+TEST(HlsTunerCoreApi, RtlVectorsTakeATunerOnConfiguration) {
   atmd_hls::VectorSet v = atmd_hls::generate_vectors("smoke", 1, 200);
-  const std::string off = atmd_hls::format_vectors(v);
-  EXPECT_NO_THROW(atmd_hls::parse_vectors(off, "off"));
   v.configs[0].tuner_enable = true;
-  try {
-    atmd_hls::parse_vectors(atmd_hls::format_vectors(v), "on");
-    ADD_FAILURE() << "a tuner-on vector file was accepted";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("the RTL core has no tuner yet"), std::string::npos)
-        << e.what();
-  }
+  const atmd_hls::VectorSet back = atmd_hls::parse_vectors(atmd_hls::format_vectors(v), "on");
+  ASSERT_EQ(back.configs.size(), v.configs.size());
+  EXPECT_TRUE(back.configs[0].tuner_enable);
   LoopSetup s;
   s.controller.tuner_enable = true;
-  EXPECT_THROW(atmd_hls::rtl_config_words(atmd_hls::pack_config<F>(s.controller)), InputError);
+  EXPECT_NO_THROW(atmd_hls::rtl_config_words(atmd_hls::pack_config<F>(s.controller)));
 }
 
 }  // namespace

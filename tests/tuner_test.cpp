@@ -334,20 +334,15 @@ TEST(Tuner, PerfectlyTunedCurrentMatchesTheConvergedLoop) {
   }
 }
 
-TEST(Tuner, HlsCoreAcceptsItAndTheRtlPathRefusesIt) {
-  // The HLS core runs the tuner (tests/hls_tuner_core_test.cpp); the RTL has
-  // none yet: its register words and vectors refuse a configuration asking
-  // for one, rather than run an RTL core that differs from the HLS core.
+TEST(Tuner, HlsCoreAndTheRtlPathBothTakeIt) {
+  // The HLS core and the RTL core run the tuner (tests/hls_tuner_core_test.cpp,
+  // testbench/rtl_tuner_loop_test.cpp): the RTL's register words are the
+  // map's, tuner fields included.
   ControllerConfig c;
   c.tuner_enable = true;
   const auto packed = atmd_hls::pack_config<atmd_hls::DefaultFormats>(c);
   EXPECT_TRUE(packed.tuner.enable);
-  try {
-    atmd_hls::rtl_config_words(packed);
-    ADD_FAILURE() << "rtl_config_words accepted tuner_enable";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("the RTL core has no tuner yet"), std::string::npos);
-  }
+  EXPECT_EQ(atmd_hls::rtl_config_words(packed), atmd_hls::config_words(packed));
   c.tuner_enable = false;
   const auto off = atmd_hls::pack_config<atmd_hls::DefaultFormats>(c);
   EXPECT_FALSE(off.tuner.enable);

@@ -149,10 +149,6 @@ ScenarioResult rtl_loop_result(const ScenarioContext& ctx, double sweep_s) {
   ScenarioResult r;
   r.name = "rtl_in_the_loop";
   LoopSetup s = loop_setup(ctx.cfg, PlantKind::Rig);
-  // Before any worker starts: the RTL core has no tuner yet (the register
-  // words would refuse it inside the workers).
-  if (s.controller.tuner_enable)
-    throw InputError(std::string("rtl loop: ") + atmd_hls::kRtlNoTuner);
   s.controller.beta_poly = characterized_beta_poly(ctx);
   std::ostringstream t;
   t << "RTL in the loop (Verilated atmd_core drives the rig plant; the HLS core alongside)\n";
