@@ -14,6 +14,9 @@
 //   atmd_coefficient_engine: started on a new estimate, a COMMIT or a
 //     RESTART; its set is swapped in whole kCoefficientLatency (12) periods
 //     later, at an update (as the HLS model's countdown).
+//   atmd_tuner (tuner_enable): a job per period after the update and the
+//     fast path's done, in the HLS core's order (below: "Self-tuner"); its
+//     slewed correction goes into the engine's run (corr_we_i).
 //   atmd_axil_regs: the shadow configuration (RAM), CTRL, status and trace
 //     reads; atmd_config_store: at a COMMIT or LOAD a pass over the shadow
 //     checks its rules and stages it (the engine's fields into its input

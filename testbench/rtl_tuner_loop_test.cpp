@@ -96,18 +96,19 @@ constexpr std::uint32_t kTunerStatus = 0x074, kTunerLooks = 0x070;
 //     1.8-2.0 s, 59 dB at 4 s: DISABLED_ test below);
 //   then the host commands over AXI4-Lite (TUNER_CTRL, TUNER_BIN,
 //     TUNER_STIFFNESS, TUNER_BETA) and core_tuner_* on the HLS core between
-//     the same two periods: freeze 0.2 s (the frozen bit), unfreeze, every
-//     bin read equal to core_tuner_save's, reset to design 0.1 s (every bin
-//     reads 0), the saved table restored bin by bin (core_tuner_load)
-//     0.2 s. 1.7 s of the Verilated core: about two minutes on a loaded
-//     two-core machine.
+//     the same two periods: freeze 0.1 s (the frozen bit), unfreeze, every
+//     bin read equal to core_tuner_save's, reset to design 0.05 s (every
+//     bin reads 0), the saved table restored bin by bin (core_tuner_load)
+//     0.1 s. 1.45 s of the Verilated core (72 500 periods): 1.5 to 4
+//     minutes on this two-core machine, shared (1.7 s took 4.4 minutes
+//     with two other simulations beside it).
 TEST(RtlTunerLoop, SameCodeAsTheHlsCoreLearningAndUnderHostCommands) {
   Pair p(rig(50.0, 0.03, atmd::Measurement::Relative));
   const double passive = passive_amplitude(p.s, 50.0);
   const double first_db = 20.0 * std::log10(passive / p.run(0.2));
   p.run(0.8);
   const double learned_db = 20.0 * std::log10(passive / p.run(0.2));
-  const std::uint32_t u0 = p.st().tuner.updates();
+  const std::uint32_t u0 = p.st().tuner.updates(), l0 = p.st().tuner.looks();
   EXPECT_LT(first_db, 10.0);  // the design set on this plant
   EXPECT_GE(u0, 2u);
   EXPECT_GE(learned_db, 20.0);
@@ -119,7 +120,7 @@ TEST(RtlTunerLoop, SameCodeAsTheHlsCoreLearningAndUnderHostCommands) {
   atmd_hls::core_tuner_freeze(p.st(), true);
   EXPECT_EQ(p.rtl_reg(kTunerStatus) >> 9 & 1u, 1u);
   EXPECT_TRUE(p.st().tuner.frozen());
-  p.run(0.2);
+  p.run(0.1);
   p.core().tuner_command(2);
   atmd_hls::core_tuner_freeze(p.st(), false);
   EXPECT_EQ(p.rtl_reg(kTunerStatus) >> 9 & 1u, 0u);
@@ -141,7 +142,7 @@ TEST(RtlTunerLoop, SameCodeAsTheHlsCoreLearningAndUnderHostCommands) {
   // Reset to design: the table cleared on both.
   p.core().tuner_command(3);
   atmd_hls::core_tuner_reset_to_design(p.st());
-  p.run(0.1);
+  p.run(0.05);
   for (int b = 0; b < bins; ++b) {
     std::int64_t rs = 1, rb = 1;
     p.core().tuner_read_bin(b, &rs, &rb);
@@ -153,13 +154,13 @@ TEST(RtlTunerLoop, SameCodeAsTheHlsCoreLearningAndUnderHostCommands) {
     p.core().tuner_load_bin(b, atmd_raw(saved[static_cast<size_t>(b)].stiffness),
                             atmd_raw(saved[static_cast<size_t>(b)].beta));
   ASSERT_TRUE(atmd_hls::core_tuner_load(p.st(), saved.data(), bins));
-  p.run(0.2);
+  p.run(0.1);
   std::printf(
       "RTL tuner loop: %ld periods, %ld mismatches (first %ld); %u updates and %u looks "
       "in the first 1.2 s, %u and %u at the end; attenuation %.1f dB in the first 0.2 s, "
       "%.1f dB at 1.0-1.2 s; %d of %d bins learned\n",
-      p.periods, p.mismatches, p.first, u0, p.st().tuner.looks(), p.st().tuner.updates(),
-      p.st().tuner.looks(), first_db, learned_db, learned_bins, bins);
+      p.periods, p.mismatches, p.first, u0, l0, p.st().tuner.updates(), p.st().tuner.looks(),
+      first_db, learned_db, learned_bins, bins);
   EXPECT_EQ(p.mismatches, 0) << "first differing period " << p.first;
   EXPECT_EQ(p.rtl_reg(atmd_hls::kRegTunerUpdates), p.st().tuner.updates());
   EXPECT_EQ(p.rtl_reg(kTunerLooks), p.st().tuner.looks());
