@@ -133,8 +133,8 @@ module atmd_tuner #(
   // Table access, one bin at a time, while busy_o is low: tab_we_i loads
   // (the value clamped to the table's bounds, the floor cleared, the lock-in
   // restarted: load_table() one bin at a time), tab_re_i reads (save_table());
-  // tab_ack_o two clocks later, tab_stiff_o, tab_beta_o held. Bins at or
-  // past bins_o are ignored.
+  // tab_ack_o a clock (load) or two (read) later, tab_stiff_o, tab_beta_o
+  // held. Bins at or past bins_o are ignored (a read gives 0, 0).
   input  logic               tab_we_i,
   input  logic               tab_re_i,
   input  logic         [8:0] tab_bin_i,
@@ -226,40 +226,44 @@ module atmd_tuner #(
   endfunction
   /* verilator lint_on UNUSEDSIGNAL */
   // shift_raw<S>(raw, sh) for a 77-bit signed raw whose shift cannot
-  // overflow (normalize: the larger lands in [1, 2]): left by sh >= 0,
-  // right by -sh rounded half up.
+  // overflow (normalize: the larger lands in [1, 2]), to 2^(44 - p): left
+  // for p <= 44, right rounded half up above.
   /* verilator lint_off UNUSEDSIGNAL */
-  function automatic logic signed [63:0] norm_shift(input logic signed [76:0] r, input logic signed [7:0] sh);
-    logic signed [77:0] t;
-    logic [6:0] s;
-    if (!sh[7]) begin
-      t = {r[76], r} <<< sh[6:0];
-    end else begin
-      s = 7'(-sh);
-      t = ({r[76], r} + (78'sd1 <<< (s - 7'd1))) >>> s;
-    end
-    norm_shift = t[63:0];
+  function automatic logic signed [63:0] norm_shift(input logic signed [76:0] r, input logic [6:0] p);
+    // One right shifter for both directions: y = floor(r 2^(45 - p)), and
+    // (y + 1) / 2 is r 2^(44 - p) exact for p <= 44 (y even) and rounded
+    // half up for p > 44 (y = r >> (p - 45)).
+    logic signed [121:0] y;
+    logic signed [65:0]  h;
+    y = $signed({r, 45'd0}) >>> p;
+    h = $signed(y[65:0]) + 66'sd1;
+    norm_shift = h[64:1];
   endfunction
   /* verilator lint_on UNUSEDSIGNAL */
   // scale_pow2<S>(x, k) for x in S: left saturates, right rounds half up.
+  // {over, value}, at 65 bits: left, r 2^k fits iff shifting back restores
+  // r; right, (r + 2^(s-1)) >> s = ((r >> (s-1)) + 1) >> 1 (0 from s = 64).
+  /* verilator lint_off UNUSEDSIGNAL */
   function automatic logic signed [64:0] scale64(input logic signed [63:0] r, input logic signed [7:0] k);
-    // {over, value}
-    logic signed [127:0] w;
+    logic signed [63:0] l, back;
+    logic signed [64:0] h;
     logic [6:0] s;
     logic over;
-    over = 1'b0;
+    l = '0;
+    back = '0;
+    h = '0;
+    s = 7'(-k);
     if (!k[7]) begin
-      w = 128'(r) <<< k[6:0];
-      if (k >= 8'sd63) over = r != 64'sd0;
-      else over = w > 128'(SMax) || w < -128'sh8000000000000000;
-      scale64 = over ? {1'b1, (r > 64'sd0) ? SMax : SMin} : {1'b0, w[63:0]};
+      l = r <<< k[5:0];
+      back = l >>> k[5:0];
+      over = (k >= 8'sd63) ? r != 64'sd0 : back != r;
+      scale64 = over ? {1'b1, (r > 64'sd0) ? SMax : SMin} : {1'b0, l};
     end else begin
-      s = 7'(-k);
-      if (s >= 7'd64) w = '0;
-      else w = (128'(r) + (128'sd1 <<< (s - 7'd1))) >>> s;
-      scale64 = {1'b0, w[63:0]};
+      h = ($signed({r[63], r}) >>> (s - 7'd1)) + 65'sd1;
+      scale64 = (s >= 7'd64) ? 65'sd0 : {1'b0, h[64:1]};
     end
   endfunction
+  /* verilator lint_on UNUSEDSIGNAL */
 
   // ---------------------------------------------------------------------------
   // State (TunerT's members)
@@ -675,7 +679,7 @@ module atmd_tuner #(
   logic [76:0]        nabs_re, nabs_im, nmax;
   logic [6:0]         npos;
   logic               nzero;
-  logic signed [7:0]  nsh, nexp;
+  logic signed [7:0]  nexp;
   logic signed [63:0] nout_re, nout_im;
   logic signed [75:0] d_re, d_im;
   assign d_re = cfg_relative_i ? sub76(sum_q[2], sum_q[0]) : sum_q[2];
@@ -701,28 +705,35 @@ module atmd_tuner #(
     npos = lead1({51'd0, nmax});
     nzero = nmax == 77'd0;
     // (the leading one registered: npos_q, nzero_q, a clock after the pair)
-    nsh = 8'sd44 - $signed({1'b0, npos_q});
     nexp = $signed({1'b0, npos_q}) - ((op == OpNormc) ? 8'sd44 : 8'sd47);
-    nout_re = nzero_q ? 64'sd0 : norm_shift(nre_q, nsh);
-    nout_im = nzero_q ? 64'sd0 : norm_shift(nim_q, nsh);
+    nout_re = nzero_q ? 64'sd0 : norm_shift(nre_q, npos_q);
+    nout_im = nzero_q ? 64'sd0 : norm_shift(nim_q, npos_q);
   end
 
-  // scale_pow2<S>(table_sq, -2 e0): UQ46.78 to Q20.44, saturating
+  // scale_pow2<S>(table_sq, -2 e0): UQ46.78 to Q20.44, saturating. The
+  // overflow tests by the leading one (no 124-bit shifter for them): left by
+  // sh, x 2^sh >= 2^63 iff lead + sh >= 63; right by s, rounded half up,
+  // y = x >> (s - 1), (y + 1) / 2 > SMax iff y >= 2^64 - 1.
   logic signed [7:0]  qsh;
-  logic [6:0]         qs;
-  logic [124:0]       qr;
+  logic [6:0]         qs, qlead;
+  /* verilator lint_off UNUSEDSIGNAL */
+  logic [123:0]       qy;  // only its low 65 bits: the rest is the leading one's test
+  logic [64:0]        qr;  // < 2^63 + 1: bit 64 is 0
+  /* verilator lint_on UNUSEDSIGNAL */
+  logic               qbig;
   logic signed [63:0] qn;
   always_comb begin
     qsh = -(e0_q <<< 1) - 8'sd34;
     qs = 7'(-qsh);
-    qr = '0;
+    qlead = lead1({4'd0, table_sq_q});
+    qy = table_sq_q >> (qs - 7'd1);
+    qr = ({1'b0, qy[63:0]} + 65'd1) >> 1;
+    qbig = table_sq_q != 124'd0 && {1'b0, qlead} >= {1'b0, qs} + 8'd64;
     if (!qsh[7]) begin
-      if (qsh >= 8'sd63 ? table_sq_q != 124'd0 : (table_sq_q >> (7'd63 - qsh[6:0])) != 124'd0)
-        qn = SMax;
-      else qn = 64'(table_sq_q << qsh[6:0]);
+      if (table_sq_q != 124'd0 && {1'b0, qlead} + {1'b0, qsh[6:0]} >= 8'd63) qn = SMax;
+      else qn = $signed(table_sq_q[63:0] << qsh[6:0]);
     end else begin
-      qr = ({1'b0, table_sq_q} + (125'd1 << (qs - 7'd1))) >> qs;
-      qn = (qr > 125'(SMax)) ? SMax : qr[63:0];
+      qn = (qbig || qy[64] || qr[63]) ? SMax : $signed(qr[63:0]);
     end
   end
 
@@ -753,7 +764,7 @@ module atmd_tuner #(
     inc_r = 66'(rate_p >>> 62);
     inc_d = inc_r < 66'sd0 ? 48'd0 : (inc_r > 66'sh0ffffffffffff ? 48'hffffffffffff : inc_r[47:0]);
     fs_over_fe = sat64(u_ps >>> 44);
-    per_r = ({fs_over_fe[63], fs_over_fe} + 65'sd8796093022208) >>> 44;
+    per_r = ($signed({fs_over_fe[63], fs_over_fe}) + 65'sd8796093022208) >>> 44;
     period_d = per_r < 65'sd0 ? 16'd0 : (per_r > 65'sd65535 ? 16'hffff : per_r[15:0]);
   end
 
@@ -848,7 +859,7 @@ module atmd_tuner #(
             ram_we = tab_bin_i < bins_q;
             ram_waddr = tab_bin_i;
             ram_wdata = {clamp64(tab_stiff_i, cfg_max_s_i), clamp64(tab_beta_i, cfg_max_b_i), NoFloor};
-            rs_en = 1'b1;
+            rs_en = tab_bin_i < bins_q;
           end else if (tab_re_i) begin
             ram_re = 1'b1;
             ram_raddr = tab_bin_i;
