@@ -15,10 +15,15 @@
 
 namespace atmd_hls {
 
-inline constexpr std::uint32_t kRegId = 0x000;       // RO 'ATMD'
-inline constexpr std::uint32_t kRegVersion = 0x004;  // RO map version
-inline constexpr std::uint32_t kRegCtrl = 0x008;     // WO, self-clearing bits
-inline constexpr std::uint32_t kRegStatus = 0x00C;   // RO flags
+inline constexpr std::uint32_t kRegId = 0x000;              // RO 'ATMD'
+inline constexpr std::uint32_t kRegVersion = 0x004;         // RO map version
+inline constexpr std::uint32_t kRegCtrl = 0x008;            // WO, self-clearing bits
+inline constexpr std::uint32_t kRegStatus = 0x00C;          // RO flags
+inline constexpr std::uint32_t kRegTunerCtrl = 0x04C;       // WO commands, reads pending
+inline constexpr std::uint32_t kRegTunerBin = 0x050;        // RW bin of a read / load
+inline constexpr std::uint32_t kRegTunerStiffness = 0x058;  // RW 64 b Q20.44
+inline constexpr std::uint32_t kRegTunerBeta = 0x060;       // RW 64 b Q20.44
+inline constexpr std::uint32_t kRegTunerUpdates = 0x068;    // RO
 inline constexpr std::uint32_t kRegConfigBase = 0x100;
 inline constexpr std::uint32_t kIdValue = 0x41544D44;  // "ATMD"
 // 2: reference prefilter, sensor monitor; 3: shadow locked while a COMMIT
@@ -80,13 +85,10 @@ int config_word_count();
 // The tuner's copies of core fields are not in the map (the core's own
 // fields are; atmd_core.hpp: with_shared_tuner_fields).
 std::vector<std::uint32_t> config_words(const CoreConfig& c);
-// The same for the RTL core, which has no tuner yet: throws
-// atmd::InputError (kRtlNoTuner) for tuner.enable, since it would run
-// differently from the HLS core.
+// The same for the RTL core: since the RTL has the tuner
+// (rtl/atmd_tuner.sv in rtl/atmd_core.sv, bit-exact to the HLS core's), the
+// same words.
 std::vector<std::uint32_t> rtl_config_words(const CoreConfig& c);
-inline constexpr const char* kRtlNoTuner =
-    "tuner_enable: the RTL core has no tuner yet (only the HLS core runs it); "
-    "turn tuner_enable off for the register map, the RTL and its vectors";
 
 // The packed default rig configuration with the output off (ENABLE = 0):
 // the RTL's reset values. Software enables the output.
