@@ -47,6 +47,15 @@ inline constexpr std::uint32_t kCtrlCommit = 1u << 0;
 inline constexpr std::uint32_t kCtrlRestart = 1u << 1;
 inline constexpr std::uint32_t kCtrlLoad = 1u << 2;
 
+// TUNER_CTRL's commands, the value written (it reads 1 until the command is
+// done). 0 and values above kTunerCmdLast are refused with SLVERR.
+inline constexpr std::uint32_t kTunerCmdFreeze = 1;
+inline constexpr std::uint32_t kTunerCmdUnfreeze = 2;
+inline constexpr std::uint32_t kTunerCmdResetToDesign = 3;
+inline constexpr std::uint32_t kTunerCmdReadBin = 4;  // TUNER_BIN's bin to TUNER_STIFFNESS/BETA
+inline constexpr std::uint32_t kTunerCmdLoadBin = 5;  // TUNER_STIFFNESS/BETA to TUNER_BIN's bin
+inline constexpr std::uint32_t kTunerCmdLast = kTunerCmdLoadBin;
+
 struct StatusRegister {
   const char* name;
   std::uint32_t address;

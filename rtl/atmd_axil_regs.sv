@@ -89,7 +89,7 @@ module atmd_axil_regs #(
   // waits), TUNER_BIN and the data registers TUNER_STIFFNESS, TUNER_BETA
   // (a read command's result written back: tuner_rd_we_i), its status.
   output logic                      tuner_cmd_o,
-  output logic [2:0]                tuner_op_o,   // 0 freeze .. 4 load (TUNER_CTRL - 1)
+  output logic [2:0]                tuner_op_o,   // the command, atmd_pkg::TunerCmd*
   output logic [8:0]                tuner_bin_o,
   output logic [63:0]               tuner_stiff_o,
   output logic [63:0]               tuner_beta_o,
@@ -283,13 +283,13 @@ module atmd_axil_regs #(
             end
           end
         end else if (aw_word == atmd_pkg::RegTunerCtrlAddr[11:2]) begin
-          // 1 freeze, 2 unfreeze, 3 reset to design, 4 read a bin, 5 load
-          // it; refused while one waits (tuner_pend_i, or taken last clock).
+          // atmd_pkg::TunerCmd*; refused while one waits (tuner_pend_i, or
+          // taken last clock).
           if (!w_strb[0] || w_data[2:0] == 3'd0) begin
             // no command
-          end else if (w_data[2:0] <= 3'd5 && !tuner_pend_i && !tuner_cmd_q) begin
+          end else if (w_data[2:0] <= atmd_pkg::TunerCmdLast && !tuner_pend_i && !tuner_cmd_q) begin
             tuner_cmd_q <= 1'b1;
-            tuner_op_q <= w_data[2:0] - 3'd1;
+            tuner_op_q <= w_data[2:0];
           end else begin
             bresp_q <= RespSlvErr;
           end
@@ -299,12 +299,13 @@ module atmd_axil_regs #(
           // refused with SLVERR and does nothing.
           if (!w_strb[0] || w_data[2:0] == 3'd0) begin
             // no command
-          end else if (w_data[2:0] == 3'd1 || w_data[2:0] == 3'd2 || w_data[2:0] == 3'd6) begin
-            commit_q <= w_data[0];
-            restart_q <= w_data[1];
-            load_q <= w_data[2];
+          end else if (w_data[2:0] == atmd_pkg::CtrlCommit || w_data[2:0] == atmd_pkg::CtrlRestart ||
+                       w_data[2:0] == (atmd_pkg::CtrlRestart | atmd_pkg::CtrlLoad)) begin
+            commit_q <= w_data[atmd_pkg::CtrlCommitBit];
+            restart_q <= w_data[atmd_pkg::CtrlRestartBit];
+            load_q <= w_data[atmd_pkg::CtrlLoadBit];
             // COMMIT and LOAD answer when the core's check pass is done.
-            if (w_data[0] || w_data[2]) begin
+            if (w_data[atmd_pkg::CtrlCommitBit] || w_data[atmd_pkg::CtrlLoadBit]) begin
               bvalid_q <= 1'b0;
               bwait_q <= 1'b1;
             end

@@ -712,7 +712,8 @@ module atmd_core #(
   // Host access (atmd_axil_regs' TUNER_CTRL): one command at a time, taken
   // by the job machine between jobs (the tuner idle), in its order with them.
   logic               hc_pend_q;
-  logic         [2:0] hc_op_q;  // 0 freeze, 1 unfreeze, 2 reset to design, 3 read, 4 write
+  logic         [2:0] hc_op_q;  // atmd_pkg::TunerCmd*
+  logic               hc_table_op;  // a bin read or load
   always_ff @(posedge clk_i or negedge rst_n) begin
     if (!rst_n) begin
       hc_pend_q <= 1'b0;
@@ -822,7 +823,7 @@ module atmd_core #(
       job_wr_q <= 1'b0;
       job_last_q <= 1'b0;
       job_overflow_q <= 1'b0;
-      for (int i = 0; i < JobDepth; ++i) begin
+      for (int i = 0; i < JobDepth; i++) begin
         job_q[i] <= '0;
         fp_q[i] <= '0;
         fp_ok_q[i] <= 1'b0;
@@ -876,12 +877,14 @@ module atmd_core #(
   assign tc_load = (js_q == JHLoad && !pass_busy) || js_q == JRWait;
   assign tun_configure = (js_q == JHConf || js_q == JRConf) && !tun_busy;
   assign hc_go = js_q == JHost && !tun_busy;
-  assign t_freeze = hc_go && hc_op_q == 3'd0;
-  assign t_unfreeze = hc_go && hc_op_q == 3'd1;
-  assign t_reset = hc_go && hc_op_q == 3'd2;
-  assign t_tab_re = hc_go && hc_op_q == 3'd3;
-  assign t_tab_we = hc_go && hc_op_q == 3'd4;
-  assign hc_ack = (hc_go && hc_op_q <= 3'd2) || (js_q == JHostWait && tab_ack);
+  assign hc_table_op = hc_op_q == atmd_pkg::TunerCmdReadBin || hc_op_q == atmd_pkg::TunerCmdLoadBin;
+  assign t_freeze = hc_go && hc_op_q == atmd_pkg::TunerCmdFreeze;
+  assign t_unfreeze = hc_go && hc_op_q == atmd_pkg::TunerCmdUnfreeze;
+  assign t_reset = hc_go && hc_op_q == atmd_pkg::TunerCmdResetToDesign;
+  assign t_tab_re = hc_go && hc_op_q == atmd_pkg::TunerCmdReadBin;
+  assign t_tab_we = hc_go && hc_op_q == atmd_pkg::TunerCmdLoadBin;
+  // The table commands answer when the table has; the others at once.
+  assign hc_ack = (hc_go && !hc_table_op) || (js_q == JHostWait && tab_ack);
 
   assign slw_settle = js_q == JECorr && tun_corr_valid;
   // G's condition: the target before the step (tgt_q) against applied
@@ -987,7 +990,7 @@ module atmd_core #(
           vcd_q <= CoefficientLatency;
           js_q <= JIdle;
         end
-        JHost: if (!tun_busy) js_q <= (hc_op_q >= 3'd3) ? JHostWait : JIdle;
+        JHost: if (!tun_busy) js_q <= hc_table_op ? JHostWait : JIdle;
         JHostWait: if (tab_ack) js_q <= JIdle;
         default: js_q <= JIdle;
       endcase
@@ -996,7 +999,7 @@ module atmd_core #(
 
   assign seq_busy = js_q != JIdle || job_n_q != 2'd0 || hc_pend_q || tun_busy || slw_busy;
   assign hc_busy = hc_pend_q;
-  assign hc_rd_we = js_q == JHostWait && tab_ack && hc_op_q == 3'd3;
+  assign hc_rd_we = js_q == JHostWait && tab_ack && hc_op_q == atmd_pkg::TunerCmdReadBin;
 
   // The correction into the engine: at a start (replaced later for a start
   // at the update) and at a job's write.

@@ -115,7 +115,7 @@ module atmd_tuner_slew (
   assign mmax = mre > mim ? mre : mim;
   always_comb begin
     lead = 7'h7f;  // none
-    for (int b = 0; b < 65; ++b)
+    for (int b = 0; b < 65; b++)
       if (mmax[b]) lead = 7'(b);
   end
   // raw 2^(44 - p): left exact, right rounded half up (p <= 63: at most 19)

@@ -205,7 +205,7 @@ void RtlCore::tuner_command(std::uint32_t cmd) {
 void RtlCore::tuner_read_bin(int bin, std::int64_t* stiffness, std::int64_t* beta) {
   if (axi_write(atmd_hls::kRegTunerBin, static_cast<std::uint32_t>(bin)) != 0)
     throw std::runtime_error("TUNER_BIN: SLVERR");
-  tuner_command(4);
+  tuner_command(atmd_hls::kTunerCmdReadBin);
   *stiffness = static_cast<std::int64_t>(axi_read64(atmd_hls::kRegTunerStiffness));
   *beta = static_cast<std::int64_t>(axi_read64(atmd_hls::kRegTunerBeta));
 }
@@ -215,7 +215,7 @@ void RtlCore::tuner_load_bin(int bin, std::int64_t stiffness, std::int64_t beta)
     throw std::runtime_error("TUNER_BIN: SLVERR");
   axi_write64(atmd_hls::kRegTunerStiffness, static_cast<std::uint64_t>(stiffness));
   axi_write64(atmd_hls::kRegTunerBeta, static_cast<std::uint64_t>(beta));
-  tuner_command(5);
+  tuner_command(atmd_hls::kTunerCmdLoadBin);
 }
 
 void RtlCore::restart() { axi_write(atmd_hls::kRegCtrl, atmd_hls::kCtrlRestart); }

@@ -33,16 +33,23 @@ void clock(M& m) {
 
 // Asynchronous reset through a real falling edge of rst_ni (at time zero a
 // low rst_ni is no edge, and the registers would keep their random start).
+// For a block without a strobe: its other inputs set by the caller first.
 template <class M>
-void reset(M& m) {
+void pulse_reset(M& m) {
   m.clk_i = 0;
-  m.strobe_i = 0;
   m.rst_ni = 1;
   m.eval();
   m.rst_ni = 0;
   m.eval();
   m.rst_ni = 1;
   m.eval();
+}
+
+// The same with the strobe low (the datapath blocks).
+template <class M>
+void reset(M& m) {
+  m.strobe_i = 0;
+  pulse_reset(m);
 }
 
 }  // namespace atmd_tb

@@ -105,14 +105,16 @@ add_executable(rtl_tuner_loop_test rtl_tuner_loop_test.cpp)
 target_link_libraries(rtl_tuner_loop_test PRIVATE atmd_rtl_core atmd_golden GTest::gtest_main)
 gtest_discover_tests(rtl_tuner_loop_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl TIMEOUT 900)
 
-# Icarus Verilog, the second simulator, on 51 000 periods of the same vectors
-# (through atmd rtl icarus, so only when atmd has its rtl commands).
+# Icarus Verilog, the second simulator, on 12 000 periods of the same vectors
+# (through atmd rtl icarus, so only when atmd has its rtl commands). Interpreted,
+# it runs at about 25-50 periods/s: this CI length keeps it off the critical
+# path of ctest; the 60 000-period run is `atmd rtl icarus --periods 20000` (doc/verification.md).
 find_program(IVERILOG iverilog)
 if(IVERILOG AND ATMD_WITH_RTL)
   add_test(NAME RtlIcarus.SameVectorsPass
-           COMMAND atmd rtl icarus --scenarios smoke,smoke-events,frequency-steps --periods 17000
+           COMMAND atmd rtl icarus --scenarios smoke,smoke-events,frequency-steps --periods 4000
                    --out ${CMAKE_CURRENT_BINARY_DIR}/icarus --no-progress)
-  set_tests_properties(RtlIcarus.SameVectorsPass PROPERTIES LABELS rtl TIMEOUT 3000)
+  set_tests_properties(RtlIcarus.SameVectorsPass PROPERTIES LABELS rtl TIMEOUT 1500)
 endif()
 
 # Yosys 0.23 reads a narrower SystemVerilog than Verilator (no `return`, no

@@ -59,5 +59,40 @@ TEST(RtlDifferential, RandomInputsConfigWritesAndRestartsManySeeds) {
       bus.aw_first, bus.w_first, bus.locked, bus.violations);
 }
 
+TEST(RtlDifferential, TunerJobsMeetCommitsRestartsAndCommands) {
+  // The self-tuner on, looking every 2 to 32 periods (busy_tuner): its jobs
+  // (slews, settled tests, steps, its own set requests) queue behind each
+  // other and meet random COMMITs (some turning the tuner off, some with its
+  // fields out of range), restarts and TUNER_CTRL commands (freeze,
+  // unfreeze, reset to design, save and restore of every bin) wherever the
+  // random stream puts them; every output and trace signal compared every
+  // period, and every bin read against the HLS core's table.
+  const long seeds = std::getenv("ATMD_LONG_RTL") ? 20 : 2;
+  SeedStats s;
+  for (std::uint64_t seed = 101; seed < 101 + static_cast<std::uint64_t>(seeds); ++seed) {
+    const std::string m = run_seed(seed, 60000, s, 20000, RtlCore::Pacing::Fast, nullptr, true);
+    if (!m.empty()) {
+      ADD_FAILURE() << m;
+      break;
+    }
+  }
+  // Measured (2 seeds): 33 % of the periods engaged, yet only a few looks
+  // complete: the events and commands keep restarting the lock-ins (why so
+  // few is open). The bits are compared every period regardless.
+  EXPECT_GT(s.tuner_engaged_periods, s.periods / 5);
+  EXPECT_GE(s.tuner_looks, 1);
+  EXPECT_GE(s.tuner_updates, 1);
+  EXPECT_GT(s.tuner_commands, 20);
+  EXPECT_GT(s.tuner_bins_compared, 100);
+  EXPECT_GT(s.writes, 10);
+  EXPECT_GT(s.rejected, 0);
+  std::printf(
+      "differential, tuner on: %ld seeds, %ld periods, %ld config writes (%ld rejected), %ld "
+      "restarts, %ld looks and %ld updates of the tuner, %ld tuner commands (%ld bins read and "
+      "compared), 0 mismatches; %ld periods engaged, %ld with the window on\n",
+      seeds, s.periods, s.writes, s.rejected, s.restarts, s.tuner_looks, s.tuner_updates,
+      s.tuner_commands, s.tuner_bins_compared, s.tuner_engaged_periods, s.window_on_periods);
+}
+
 }  // namespace
 }  // namespace atmd_tb

@@ -116,12 +116,12 @@ TEST(RtlTunerLoop, SameCodeAsTheHlsCoreLearningAndUnderHostCommands) {
   EXPECT_EQ(p.rtl_reg(kTunerLooks), p.st().tuner.looks());
   EXPECT_EQ(p.mismatches, 0) << "first differing period " << p.first;
   // Freeze
-  p.core().tuner_command(1);
+  p.core().tuner_command(atmd_hls::kTunerCmdFreeze);
   atmd_hls::core_tuner_freeze(p.st(), true);
   EXPECT_EQ(p.rtl_reg(kTunerStatus) >> 9 & 1u, 1u);
   EXPECT_TRUE(p.st().tuner.frozen());
   p.run(0.1);
-  p.core().tuner_command(2);
+  p.core().tuner_command(atmd_hls::kTunerCmdUnfreeze);
   atmd_hls::core_tuner_freeze(p.st(), false);
   EXPECT_EQ(p.rtl_reg(kTunerStatus) >> 9 & 1u, 0u);
   // Save: every bin read over AXI equals the HLS core's saved table.
@@ -140,7 +140,7 @@ TEST(RtlTunerLoop, SameCodeAsTheHlsCoreLearningAndUnderHostCommands) {
   EXPECT_EQ(differ, 0);
   EXPECT_GT(learned_bins, 0);
   // Reset to design: the table cleared on both.
-  p.core().tuner_command(3);
+  p.core().tuner_command(atmd_hls::kTunerCmdResetToDesign);
   atmd_hls::core_tuner_reset_to_design(p.st());
   p.run(0.05);
   for (int b = 0; b < bins; ++b) {

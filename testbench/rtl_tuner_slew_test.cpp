@@ -30,22 +30,11 @@ class Slew {
       : ctx_(std::make_unique<VerilatedContext>()),
         m_(std::make_unique<Vatmd_tuner_slew>(ctx_.get())) {
     Vatmd_tuner_slew& m = *m_;
-    m.clk_i = 0;
     m.settle_i = m.slew_i = 0;
-    m.rst_ni = 1;
-    m.eval();
-    m.rst_ni = 0;
-    m.eval();
-    m.rst_ni = 1;
-    m.eval();
+    atmd_tb::pulse_reset(m);
     clock();
   }
-  void clock() {
-    m_->clk_i = 0;
-    m_->eval();
-    m_->clk_i = 1;
-    m_->eval();
-  }
+  void clock() { atmd_tb::clock(*m_); }
   // One run; the clocks it took.
   int run(bool slew, std::int64_t fe, std::int64_t as, std::int64_t ab, std::int64_t ts,
           std::int64_t tb, std::int64_t step, int n) {

@@ -51,24 +51,15 @@ class RtlTuner {
   RtlTuner()
       : ctx_(std::make_unique<VerilatedContext>()), m_(std::make_unique<Vatmd_tuner>(ctx_.get())) {
     Vatmd_tuner& m = *m_;
-    m.clk_i = 0;
     m.configure_i = m.freeze_i = m.unfreeze_i = m.reset_to_design_i = 0;
     m.step_i = m.tab_we_i = m.tab_re_i = 0;
     m.corr_fe_i = 0;
-    m.rst_ni = 1;
-    m.eval();
-    m.rst_ni = 0;
-    m.eval();
-    m.rst_ni = 1;
-    m.eval();
+    atmd_tb::pulse_reset(m);
     clock();
   }
   Vatmd_tuner& m() { return *m_; }
   void clock() {
-    m_->clk_i = 0;
-    m_->eval();
-    m_->clk_i = 1;
-    m_->eval();
+    atmd_tb::clock(*m_);
     ++clocks_;
   }
   long clocks() const { return clocks_; }

@@ -41,6 +41,18 @@ package atmd_pkg;
   localparam logic [11:0] RegTunerNoiseAddr = 12'h088;
   localparam logic [11:0] RegConfigBase = 12'h100;
   localparam logic [23:0] WatchdogDefault = 24'd4000;
+  localparam logic [2:0] CtrlCommit = 3'h1;
+  localparam int CtrlCommitBit = 0;
+  localparam logic [2:0] CtrlRestart = 3'h2;
+  localparam int CtrlRestartBit = 1;
+  localparam logic [2:0] CtrlLoad = 3'h4;
+  localparam int CtrlLoadBit = 2;
+  localparam logic [2:0] TunerCmdFreeze = 3'd1;
+  localparam logic [2:0] TunerCmdUnfreeze = 3'd2;
+  localparam logic [2:0] TunerCmdResetToDesign = 3'd3;
+  localparam logic [2:0] TunerCmdReadBin = 3'd4;
+  localparam logic [2:0] TunerCmdLoadBin = 3'd5;
+  localparam logic [2:0] TunerCmdLast = 3'd5;
   localparam int CfgWords = 105;
   localparam int CfgBits = 32 * CfgWords;
 
