@@ -4,6 +4,7 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 
 #include "analysis/frf.hpp"
@@ -51,16 +52,19 @@ double perfectly_tuned_current_a(const RigParams& rig, double fe) {
 
 namespace {
 
+constexpr double kNever = std::numeric_limits<double>::infinity();
+
 struct TunedRun {
   double a1_amp = 0.0, i_peak = 0.0;
   bool stable = false;
   long updates = 0;
+  double t40 = kNever, t60 = kNever, first_update = kNever;
 };
 
 // The same run with the tuner off or on: the same noise, the same window,
 // so that with no update both give the very same figure.
 TunedRun run_tuned(const LoopSetup& s0, double fe, const RobustnessOptions& opt, bool tuner,
-                   const ControllerFactory& make) {
+                   const ControllerFactory& make, double a_passive) {
   LoopSetup s = s0;
   s.fe_of_t = [fe](double) { return fe; };
   s.start_steady = true;
@@ -71,11 +75,25 @@ TunedRun run_tuned(const LoopSetup& s0, double fe, const RobustnessOptions& opt,
   const double Ts = s.controller.Ts;
   const long n_settle = std::lround(opt.settle_s / Ts);
   const long n_meas = std::lround(opt.measure_s / Ts);
-  for (long k = 0; k < n_settle; ++k) loop.step();
-  SineFit after;
+  const long per_block = std::max(1L, std::lround(opt.block_s / Ts));
+  SineFit after, block;
   TunedRun r;
-  for (long k = 0; k < n_meas; ++k) {
+  long in_block = 0;
+  for (long k = 0; k < n_settle + n_meas; ++k) {
     const LoopSample& x = loop.step();
+    // Convergence: the attenuation of each block against the passive TMD.
+    block.add(x.phase, x.a1);
+    if (++in_block == per_block) {
+      const double t = static_cast<double>(k + 1) * Ts;
+      const double att = 20.0 * std::log10(a_passive / std::abs(block.amplitude()));
+      if (att >= 40.0 && r.t40 == kNever) r.t40 = t;
+      if (att >= 60.0 && r.t60 == kNever) r.t60 = t;
+      block = SineFit();
+      in_block = 0;
+    }
+    if (r.first_update == kNever && fc->tuner_updates() > 0)
+      r.first_update = static_cast<double>(k + 1) * Ts;
+    if (k < n_settle) continue;
     after.add(x.phase, x.a1);
     r.i_peak = std::max(r.i_peak, std::abs(x.current));
   }
@@ -124,14 +142,17 @@ std::vector<RobustnessPoint> robustness_runs(const LoopSetup& base,
       r.feasible = needed <= opt.feasible_current_a;
       LoopSetup a = s;
       a.controller.measurement = measurements[m];
-      const TunedRun off = run_tuned(a, fe, opt, false, make);
+      const TunedRun off = run_tuned(a, fe, opt, false, make, a_passive);
       r.att_off_db = 20.0 * std::log10(a_passive / off.a1_amp);
       r.i_peak_off_a = off.i_peak;
-      const TunedRun on = run_tuned(a, fe, opt, true, make);
+      const TunedRun on = run_tuned(a, fe, opt, true, make, a_passive);
       r.att_on_db = 20.0 * std::log10(a_passive / on.a1_amp);
       r.i_peak_on_a = on.i_peak;
       r.stable = on.stable;
       r.tuner_updates = on.updates;
+      r.t40_s = on.t40;
+      r.t60_s = on.t60;
+      r.first_update_s = on.first_update;
     }
   };
   parallel_jobs(jobs, opt.threads, run_job, progress);

@@ -34,6 +34,7 @@ struct RobustnessOptions {
   double settle_passive_s = 3.0;  // the passive reference: the attenuation table's settling
   double settle_s = 12.0;         // tuner off and on: convergence from the design values
   double measure_s = 1.0;
+  double block_s = 0.2;  // the convergence times' attenuation blocks
   double feasible_current_a = 0.95;  // points needing more are reported, not judged
   int threads = 2;
 };
@@ -50,6 +51,11 @@ struct RobustnessPoint {
   // set is stable (spectral radius < 1).
   bool stable = false;
   long tuner_updates = 0;
+  // Tuner on, from the design values: the end of the first 0.2 s block
+  // (10 periods at 50 Hz, as tests/tuner_test.cpp) whose attenuation at fe
+  // reaches 40 and 60 dB, and the time of the first update; infinity when
+  // not within the run (settle_s + measure_s).
+  double t40_s = 0.0, t60_s = 0.0, first_update_s = 0.0;
 };
 
 // `make` builds the controller under test for the tuner-off and -on runs

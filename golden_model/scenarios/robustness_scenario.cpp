@@ -34,19 +34,27 @@ ScenarioResult run_robustness(const ScenarioContext& ctx) {
   const auto csv = ctx.out_dir / "robustness.csv";
   CsvWriter w(csv,
               {"m2_rel", "k2_rel", "kf_rel", "c2_scale", "fe_hz", "absolute", "current_needed_a",
-               "att_off_db", "att_on_db", "i_peak_off_a", "i_peak_on_a", "stable", "tuner_updates"},
+               "att_off_db", "att_on_db", "i_peak_off_a", "i_peak_on_a", "stable", "tuner_updates",
+               "t40_s", "t60_s", "first_update_s"},
               {"Rig attenuation at fe on perturbed plants, self-tuner off and on"});
   for (const auto& p : pts)
     w.row(p.plant.m2_rel, p.plant.k2_rel, p.plant.kf_rel, p.plant.c2_scale, p.fe_hz,
           p.measurement == Measurement::Absolute ? 1.0 : 0.0, p.current_needed_a, p.att_off_db,
           p.att_on_db, p.i_peak_off_a, p.i_peak_on_a, p.stable ? 1.0 : 0.0,
-          static_cast<double>(p.tuner_updates));
+          static_cast<double>(p.tuner_updates), p.t40_s, p.t60_s, p.first_update_s);
   w.commit();
   r.files.push_back(csv.string());
 
   constexpr double kInf = std::numeric_limits<double>::infinity();
   double worst_on = kInf, worst_off = kInf, i_max = 0.0;
   long feasible = 0, infeasible = 0, unstable = 0;
+  // Convergence from the design values, tuner on, over the feasible points.
+  double slowest40 = 0.0, slowest60 = 0.0;
+  std::string slow40_at, slow60_at;
+  auto at = [](const RobustnessPoint& p) {
+    return p.plant.label() + " " + fmt(p.fe_hz, 1) + " Hz " + to_string(p.measurement);
+  };
+  auto secs = [](double t) { return std::isfinite(t) ? fmt(t, 1) : std::string("never"); };
   std::ostringstream t;
   t << "Rig attenuation at fe vs the same plant's passive TMD, " << ctx.robustness_controller_name
     << ", " << plants.size()
@@ -55,12 +63,12 @@ ScenarioResult run_robustness(const ScenarioContext& ctx) {
     << fmt(opt.settle_s, 0) << " s from the design values\n"
     << "  worst case over the plants whose perfectly tuned state needs <= "
     << fmt(opt.feasible_current_a, 2) << " A:\n"
-    << "    meas      fe[Hz]  plants  off[dB]  on[dB]  worst plant (on)           over-limit: "
-       "n  on-min[dB]  |i|pk[A]\n";
+    << "    meas      fe[Hz]  plants  off[dB]  on[dB]  t40max[s]  t60max[s]  worst plant (on)      "
+       "     over-limit: n  on-min[dB]  |i|pk[A]\n";
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
   for (Measurement m : meas)
     for (double fe : freqs) {
-      double off = kInf, on = kInf, lim_on = kInf, lim_i = 0.0;
+      double off = kInf, on = kInf, lim_on = kInf, lim_i = 0.0, t40 = 0.0, t60 = 0.0;
       long n = 0, n_lim = 0;
       std::string worst;
       for (const auto& p : pts) {
@@ -70,6 +78,16 @@ ScenarioResult run_robustness(const ScenarioContext& ctx) {
         if (p.feasible) {
           ++n;
           off = std::min(off, p.att_off_db);
+          t40 = std::max(t40, p.t40_s);
+          t60 = std::max(t60, p.t60_s);
+          if (p.t40_s > slowest40 || slow40_at.empty()) {
+            slowest40 = p.t40_s;
+            slow40_at = at(p);
+          }
+          if (p.t60_s > slowest60 || slow60_at.empty()) {
+            slowest60 = p.t60_s;
+            slow60_at = at(p);
+          }
           if (p.att_on_db < on) {
             on = p.att_on_db;
             worst = p.plant.label();
@@ -85,7 +103,8 @@ ScenarioResult run_robustness(const ScenarioContext& ctx) {
       worst_on = std::min(worst_on, on);
       worst_off = std::min(worst_off, off);
       t << "    " << to_string(m) << (m == Measurement::Relative ? "  " : "  ") << fmt(fe, 1)
-        << "    " << n << "      " << fmt(off, 1) << "    " << fmt(on, 1) << "   " << worst << "   "
+        << "    " << n << "      " << fmt(off, 1) << "    " << fmt(on, 1) << "    " << secs(t40)
+        << "       " << secs(t60) << "       " << worst << "   "
         << n_lim << "  " << (n_lim ? fmt(lim_on, 1) : "-") << "  " << (n_lim ? fmt(lim_i, 3) : "-")
         << "\n";
       rows.push_back({{"measurement", to_string(m)},
@@ -94,6 +113,8 @@ ScenarioResult run_robustness(const ScenarioContext& ctx) {
                       {"worst_off_db", off},
                       {"worst_on_db", on},
                       {"worst_plant", worst},
+                      {"slowest_t40_s", t40},
+                      {"slowest_t60_s", t60},
                       {"over_limit_plants", n_lim},
                       {"over_limit_min_on_db", n_lim ? lim_on : 0.0},
                       {"over_limit_current_peak_a", lim_i}});
@@ -102,7 +123,10 @@ ScenarioResult run_robustness(const ScenarioContext& ctx) {
   t << "  worst attenuation, tuner on: " << fmt(worst_on, 1) << " dB (off: " << fmt(worst_off, 1)
     << " dB) over " << feasible << " points; " << infeasible
     << " points need more than the limit allows; peak current " << fmt(i_max, 3) << " A (limit "
-    << fmt(limit, 2) << " A); " << unstable << " runs with a growing response\n";
+    << fmt(limit, 2) << " A); " << unstable << " runs with a growing response\n"
+    << "  slowest convergence from the design values, tuner on, feasible points: 40 dB after "
+    << secs(slowest40) << " s (" << slow40_at << "), 60 dB after " << secs(slowest60) << " s ("
+    << slow60_at << ")\n";
   r.text = t.str();
   r.summary["worst_attenuation_db"] = worst_on;
   r.summary["worst_attenuation_off_db"] = worst_off;
@@ -110,6 +134,11 @@ ScenarioResult run_robustness(const ScenarioContext& ctx) {
   r.summary["over_limit_points"] = infeasible;
   r.summary["current_peak_a"] = i_max;
   r.summary["unstable_runs"] = unstable;
+  // Infinite (JSON null): a feasible point that never got there in the run.
+  r.summary["slowest_t40_s"] = slowest40;
+  r.summary["slowest_t40_point"] = slow40_at;
+  r.summary["slowest_t60_s"] = slowest60;
+  r.summary["slowest_t60_point"] = slow60_at;
   r.summary["rows"] = rows;
   // The current is commanded through a limit of i_limit_a; the amplifier's
   // measured current may overshoot it by its small tracking error.
