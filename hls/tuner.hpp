@@ -52,6 +52,9 @@
 //
 // Arithmetic identical to the float tuner except where the float divides:
 //  * "limited > samples / 100" is the exact integer test 100 limited > samples;
+//  * the refused young lock-in's test (tuner.hpp, "Transients"), (since -
+//    samples) Ts < holdoff_s, is the integer since < holdoff_samples +
+//    samples (holdoff_samples = ceil(holdoff_s / Ts): the same verdict);
 //  * u = (fe - lo) / bin is (fe - lo) inv_bin (inv_bin = 1 / bin_hz rounded,
 //    exact for the default 0.5 Hz);
 //  * E, q, the step's clamp factor, Dbeta = Im(d) / w_n and the split's
@@ -369,6 +372,7 @@ class TunerT {
     phase_ = 0;
     reflexes_ = updates_ = looks_ = 0;
     engaged_samples_ = 0;
+    since_event_ = 0;
     prev_none_ = true;
     prev_error_ = 0;
     last_step_ = 0;
@@ -492,6 +496,7 @@ class TunerT {
       return false;
     }
     if (engaged_samples_ < 0xffffffffu) ++engaged_samples_;
+    if (since_event_ < 0xffffffffu) ++since_event_;
     phase_ = (phase_ + inc_) & ((uint64_t(1) << kPhaseBits) - 1);
     if (settle_ > 0) {
       --settle_;
@@ -586,6 +591,7 @@ class TunerT {
     }
   }
   void restart(uint32_t settle) {
+    since_event_ = 0;
     acc_[0].re = acc_[0].im = acc_[1].re = acc_[1].im = 0;
     sum_[0].re = sum_[0].im = sum_[1].re = sum_[1].im = 0;
     table_sq_ = 0;
@@ -594,6 +600,13 @@ class TunerT {
     n_ = periods_ = 0;
     block_n_ = blocks_ = 0;
     settle_ = settle;
+  }
+  // A fresh lock-in that is not an event (the noise gate's own restarts):
+  // the time since the last event goes on.
+  void look_again() {
+    const uint32_t since = since_event_;
+    restart(0);
+    since_event_ = since;
   }
   // On an fe update (not per sample in hardware): the phase increment
   // round(fe Ts 2^48) and the period round(fs / fe).
@@ -713,7 +726,11 @@ class TunerT {
 #endif
     if (shrink == 0) {
       if (was_limited) return add_damping(fe_start_, period);
-      if (last_look) restart(0);
+      // Longest lock-in, or one that began within the holdoff after an
+      // event (its start in the transient, tuner.hpp): a fresh lock-in.
+      // 64 bits: holdoff + samples may pass 2^32 (no wrap).
+      const bool young = uint64_t(since_event_) < uint64_t(cfg_.holdoff_samples) + samples_;
+      if (last_look || young) look_again();
       return false;
     }
     restart(cfg_.settle_periods * period);
@@ -773,6 +790,7 @@ class TunerT {
   power_t block_power_, prev_block_power_;
   uint32_t limited_, samples_;
   uint32_t engaged_samples_;
+  uint32_t since_event_;  // engaged samples since the last restart for a cause (an event)
   uint32_t reflexes_, updates_, looks_;
   bool prev_none_;  // no completed measurement since the last freeze/reset
   S prev_error_, last_step_;

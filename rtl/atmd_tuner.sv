@@ -69,6 +69,13 @@
 // against these bounds). A step without a period end takes at most 107
 // clocks, one that ends a period but no block 119.
 //
+// A look the noise gate refuses restarts the lock-in (no settle) when it
+// was the longest or when the lock-in began within the holdoff after the
+// last event (since_q < holdoff + samples: golden_model/controller/
+// tuner.hpp, "Transients"); since_q counts the engaged samples since the
+// last restart for a cause and is kept by the gate's own (ARestart0). The
+// same micro-program and clock counts as without it: one jump condition.
+//
 // Integration: the block has its own wide unit (a second 64 x 16
 // multiplier and reciprocal beside atmd_wide_unit in the core). The core
 // drives corr_fe_i with the estimate in force (est.fe), waits for
@@ -277,6 +284,7 @@ module atmd_tuner #(
   logic [123:0]       table_sq_q;       // UQ46.78
   logic [91:0]        power_q, prev_power_q;  // UQ28.64
   logic [31:0]        limited_q, samples_q, engaged_q;
+  logic [31:0]        since_q;          // engaged samples since the last restart for a cause
   logic [31:0]        reflexes_q, updates_q, looks_q;
   logic [31:0]        n_q, period_n_q, periods_q, settle_q, block_n_q, blocks_q;
   logic signed [39:0] fe_start_q, cached_fe_q;
@@ -384,7 +392,7 @@ module atmd_tuner #(
   // Jump conditions (c of OpJmp)
   localparam logic [4:0] JAlways = 5'd0, JDzero = 5'd1, JAbs = 5'd2, JNoq = 5'd3, JMagz = 5'd4,
                          JSatbad = 5'd5, JNotm = 5'd6, JGe = 5'd7, JShnz = 5'd8, JNotlim = 5'd9,
-                         JNotlast = 5'd10, JPrevok = 5'd11, JLe = 5'd12, JDbkeep = 5'd13,
+                         JExtend = 5'd10, JPrevok = 5'd11, JLe = 5'd12, JDbkeep = 5'd13,
                          JHold = 5'd14;
   // Actions (c of OpAct)
   localparam logic [4:0] ARestartSet = 5'd0, ARestart0 = 5'd1, ACommit = 5'd2, APrevset = 5'd3,
@@ -479,8 +487,8 @@ module atmd_tuner #(
       8'd69: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd9, 8'd71};  // if NOTLIM(ZERO, ZERO) goto LNL
       8'd70: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd0, 8'd132};  // if ALWAYS(ZERO, ZERO) goto DAMP
       // LNL:
-      8'd71: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd10, 8'd131};  // if NOTLAST(ZERO, ZERO) goto FALSE
-      8'd72: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd1, 8'd0};  // RESTART0
+      8'd71: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd10, 8'd131};  // if EXTEND(ZERO, ZERO) goto FALSE
+      8'd72: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd1, 8'd0};  // RESTART0 (look_again: since kept)
       8'd73: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd0, 8'd131};  // if ALWAYS(ZERO, ZERO) goto FALSE
       // LUPD:
       8'd74: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd0, 8'd0};  // RESTART_SET
@@ -652,7 +660,8 @@ module atmd_tuner #(
   assign sc_out = scale64(opa, uc[0] ? em_q : e0_q - ed_q);
 
   // Jump condition
-  logic jump;
+  logic jump, young;
+  assign young = {1'b0, since_q} < {1'b0, cfg_holdoff_samples_i} + {1'b0, samples_q};
   always_comb begin
     case (uc)
       JAlways: jump = 1'b1;
@@ -665,7 +674,9 @@ module atmd_tuner #(
       JGe: jump = opa >= opb;
       JShnz: jump = opa != 64'sd0;
       JNotlim: jump = !was_limited_q;
-      JNotlast: jump = !last_look_q;
+      // Extend the lock-in: neither the longest nor one that began within the
+      // holdoff after an event (TunerT::look(): since < holdoff + samples).
+      JExtend: jump = !last_look_q && !young;
       JPrevok: jump = !was_limited_q || prev_none_q || opa >= opb;
       JLe: jump = opa <= opb;
       JDbkeep: jump = !((clamped_in_q || was_limited_q) && opa < 64'sd0);
@@ -815,9 +826,11 @@ module atmd_tuner #(
   assign g_tot = {u_p[77:0], 46'd0} + {47'd0, glo_q};
   assign growing = {5'd0, power_q, 28'd0} > g_tot;
 
-  // A restart (TunerT::restart) this clock, and its settle count
-  logic        rs_en;
+  // A restart (TunerT::restart) this clock, and its settle count; rs_keep:
+  // the noise gate's fresh lock-in (look_again), which keeps since_q
+  logic        rs_en, rs_keep;
   logic [31:0] rs_settle;
+  assign rs_keep = state_q == StMicro && op == OpAct && uc == ARestart0;
 
   // was_limited: 100 limited > samples
   logic [38:0] lim100;
@@ -1143,6 +1156,7 @@ module atmd_tuner #(
       limited_q <= '0;
       samples_q <= '0;
       engaged_q <= '0;
+      since_q <= '0;
       reflexes_q <= '0;
       updates_q <= '0;
       looks_q <= '0;
@@ -1281,6 +1295,7 @@ module atmd_tuner #(
             state_q <= StFin;
           end else begin
             if (engaged_q != 32'hffffffff) engaged_q <= engaged_q + 32'd1;
+            if (since_q != 32'hffffffff) since_q <= since_q + 32'd1;
             phase_q <= phase_q + inc_q;
             if (settle_q != 32'd0) begin
               settle_q <= settle_q - 32'd1;
@@ -1501,6 +1516,7 @@ module atmd_tuner #(
         block_n_q <= '0;
         blocks_q <= '0;
         settle_q <= rs_settle;
+        if (!rs_keep) since_q <= '0;
       end
     end
   end

@@ -17,6 +17,8 @@
 #include "host/pack_config.hpp"
 #include "host/register_map.hpp"
 #include "io/errors.hpp"
+#include "scenarios/beta_source.hpp"
+#include "scenarios/scenario_impl.hpp"
 #include "sim/closed_loop.hpp"
 
 namespace atmd {
@@ -101,22 +103,75 @@ TEST(Tuner, ConvergesOnAStifferAbsorber) {
   std::printf("k2 +1 %%: 40 dB after %.1f s, 60 dB after %.1f s, last 4 s %.1f dB\n", t40, t60,
               fin);
   EXPECT_LE(t40, 2.2);   // measured 1.8 s
-  EXPECT_LE(t60, 4.0);   // measured 3.2 s
-  EXPECT_GE(fin, 63.0);  // measured 66.2 dB
+  EXPECT_LE(t60, 4.0);   // measured 3.4 s
+  EXPECT_GE(fin, 63.0);  // measured 70.2 dB
 }
 
 TEST(Tuner, LeavesTheNominalPlantAlone) {
   // On the plant the model describes, every measurement of E is within its
   // noise: the tuner must not stir the gains (78 dB would fall to ~60).
-  const LoopSetup on = rig(50.0, {}), off = rig(50.0, {}, false);
-  const double passive = passive_amplitude(on, 50.0);
-  const LoopRun r_on = run_loop(on, passive, 12.0);
-  const long updates = r_on.updates;
-  const LoopRun r_off = run_loop(off, passive, 12.0);
-  const double a_on = settled_db(r_on, 25), a_off = settled_db(r_off, 25);
-  std::printf("nominal plant: tuner on %.1f dB (%ld updates), off %.1f dB\n", a_on, updates, a_off);
-  EXPECT_LE(updates, 1);
-  EXPECT_GE(a_on, a_off - 1.0);
+  // Absolute too: there the accelerometer noise enters both channels, and
+  // the young lock-ins' short looks (tuner.hpp, "Transients") must not
+  // start a chatter of noise-driven updates.
+  for (Measurement m : {Measurement::Relative, Measurement::Absolute}) {
+    LoopSetup on = rig(50.0, {}), off = rig(50.0, {}, false);
+    on.controller.measurement = off.controller.measurement = m;
+    const double passive = passive_amplitude(on, 50.0);
+    const LoopRun r_on = run_loop(on, passive, 12.0);
+    const long updates = r_on.updates;
+    const LoopRun r_off = run_loop(off, passive, 12.0);
+    const double a_on = settled_db(r_on, 25), a_off = settled_db(r_off, 25);
+    std::printf("nominal plant, %s: tuner on %.1f dB (%ld updates), off %.1f dB\n", to_string(m),
+                a_on, updates, a_off);
+    EXPECT_LE(updates, 1) << to_string(m);
+    EXPECT_GE(a_on, a_off - 1.0) << to_string(m);
+  }
+}
+
+// The time of the tuner's first update in a run (1e9: none).
+double first_update_s(const LoopSetup& s, double passive, double seconds, LoopRun* out) {
+  double t = 1e9;
+  *out = run_loop(s, passive, seconds, [&](Controller& c, const LoopSample& x) {
+    if (t == 1e9 && c.tuner().updates() > 0) t = x.t;
+  });
+  return t;
+}
+
+TEST(Tuner, TheIdentifiedAbsorbersSmallErrorIsLearnedAfterTheEngagementTransient) {
+  // The eq. 8-identified absorber (scenarios/beta_source.hpp: k2 -0.037 %,
+  // m2 -0.096 %, ~24 N/m of design stiffness at 50 Hz; the characterized
+  // beta): 38-56 dB with the tuner off. The first lock-in begins in the
+  // transient of the absorber taking the vibration over; extended, it was
+  // refused up to 320 periods (no update within 13 s at 12 of the 42 table
+  // points, these among them). Restarted while young, it passes once the
+  // transient has decayed.
+  ScenarioContext ctx;
+  ctx.configured_absorber = false;
+  const ControllerConfig identified = rig_commissioned_controller(ctx);
+  struct Point {
+    double fe;
+    Measurement m;
+  };
+  for (const Point& pt : {Point{48.5, Measurement::Relative}, Point{50.0, Measurement::Relative},
+                          Point{52.5, Measurement::Relative}, Point{52.0, Measurement::Absolute}}) {
+    LoopSetup s = loop_setup(ctx.cfg, PlantKind::Rig);
+    s.controller = identified;
+    s.controller.measurement = pt.m;
+    s.controller.tuner_enable = true;
+    s.fe_of_t = [fe = pt.fe](double) { return fe; };
+    s.start_steady = true;
+    const double passive = passive_amplitude(s, pt.fe);
+    LoopRun r;
+    const double t_first = first_update_s(s, passive, 6.0, &r);
+    const double t60 = first_time_at(r, 60.0);
+    std::printf("identified absorber, %.1f Hz %s: first update at %.2f s, 60 dB after %.1f s, %ld "
+                "updates, last second %.1f dB\n",
+                pt.fe, to_string(pt.m), t_first, t60, r.updates, settled_db(r, 5));
+    // Measured 1.01-1.57 s and 1.6-2.6 s; extended, the lock-in gave no
+    // update within 6 s at any of them (50 Hz relative: due after 12.8 s).
+    EXPECT_LE(t_first, 2.0) << pt.fe;
+    EXPECT_LE(t60, 3.2) << pt.fe;
+  }
 }
 
 TEST(Tuner, NoUpdateDestabilizesTheTrueLoop) {
@@ -207,7 +262,7 @@ TEST(Tuner, SavedTableRestoresTheAttenuationAndSurvivesRestart) {
   const double t_learn = first_time_at(learn, 60.0), t_restored = first_time_at(restored, 60.0);
   std::printf("60 dB after %.1f s learning from the design, %.1f s from the restored table\n",
               t_learn, t_restored);
-  EXPECT_LE(t_restored, 1.8);  // measured 1.4 s (learning: 3.2 s)
+  EXPECT_LE(t_restored, 1.8);  // measured 1.4 s (learning: 3.4 s)
   EXPECT_LT(t_restored, t_learn - 1.0);
   // RESTART keeps the table; after it the loop settles to the tuned figure again.
   long updates_after = -1;
@@ -259,19 +314,29 @@ TEST(Tuner, LearnedTableMakesFrequencyStepsQuick) {
 TEST(Tuner, TracksAThermalDriftOfTheSpring) {
   // k2 drifting -1 % per minute for 120 s at 50 Hz (a steel spring's few
   // 0.01 %/K over a warm-up; tuner off: 7 dB after two minutes). Measured in
-  // 2 s blocks. The first update waits until the lock-in has outgrown the
-  // start transient (~13 s); from then on the tuner follows at ~50 dB, its
-  // lag the drift over one settle and lock-in plus the noise gate's 2.5
-  // sigma. The ">= 50 dB after the first 10 s" is not met.
+  // 2 s blocks. The first update comes at 1.4 s (the young lock-ins'
+  // restart; extended, it waited ~13 s for the lock-in to outgrow the start
+  // transient); from then on the tuner follows at ~49 dB, its lag the drift
+  // over one settle and lock-in plus the noise gate's 2.5 sigma. The
+  // issue's ">= 50 dB after the first 10 s" is not met (48.9 dB).
   LoopSetup s = rig(50.0, {});
   s.rig_k2_drift_per_s = -0.01 / 60.0;
   const double passive = passive_amplitude(s, 50.0);
-  const LoopRun on = run_loop(s, passive, 120.0);
-  double worst = 1e9;
-  for (size_t i = 80; i + 10 <= on.att_db.size(); i += 10)  // 2 s blocks from 16 s
-    worst = std::min(worst, mean_db(on.att_db, i, i + 10));
-  std::printf("k2 -1 %%/min over 120 s: worst 2 s block after 16 s %.1f dB\n", worst);
-  EXPECT_GE(worst, 47.0);  // measured 48.4 dB
+  LoopRun on;
+  const double t_first = first_update_s(s, passive, 120.0, &on);
+  double worst = 1e9, worst_after_10 = 1e9;
+  for (size_t i = 50; i + 10 <= on.att_db.size(); i += 10) {  // 2 s blocks from 10 s
+    const double a = mean_db(on.att_db, i, i + 10);
+    worst_after_10 = std::min(worst_after_10, a);
+    if (i >= 80) worst = std::min(worst, a);  // from 16 s
+  }
+  std::printf(
+      "k2 -1 %%/min over 120 s: first update at %.1f s, worst 2 s block after 10 s %.1f dB, after "
+      "16 s %.1f dB\n",
+      t_first, worst_after_10, worst);
+  EXPECT_LE(t_first, 2.5);         // measured 1.4 s
+  EXPECT_GE(worst_after_10, 47.0);  // measured 48.9 dB
+  EXPECT_GE(worst, 47.0);           // measured 48.9 dB (48.4 before the young lock-ins' restart)
 }
 
 TEST(Tuner, ResetToDesignClearsAndBadTablesAreRefused) {

@@ -90,6 +90,7 @@ TunerCorrection Tuner::correction_at(double fe) const {
 }
 
 void Tuner::restart_measurement(long settle) {
+  since_event_ = 0;
   acc_[0] = acc_[1] = sum_[0] = sum_[1] = {};
   table_sq_ = 0.0;
   block_power_ = prev_block_power_ = 0.0;
@@ -98,6 +99,12 @@ void Tuner::restart_measurement(long settle) {
   n_ = 0;
   periods_ = 0;
   settle_ = settle;
+}
+
+void Tuner::look_again() {
+  const long since = since_event_;
+  restart_measurement(0);
+  since_event_ = since;
 }
 
 bool Tuner::add_damping(double fe, long period) {
@@ -137,6 +144,7 @@ bool Tuner::step(const TunerInputs& in) {
     return false;
   }
   ++engaged_samples_;
+  ++since_event_;
   phase_ += kTwoPi * fe * c.Ts;
   if (phase_ >= kTwoPi) phase_ -= kTwoPi;
   if (settle_ > 0) {
@@ -215,8 +223,12 @@ bool Tuner::step(const TunerInputs& in) {
     // from growing (the reflex's power test cannot see it): add damping.
     if (was_limited) return add_damping(fe_start_, period);
     // Within its noise: average longer (the noise falls as 1/sqrt(periods)),
-    // or start over when the longest lock-in still finds nothing.
-    if (last_look) restart_measurement(0);
+    // or start over when the longest lock-in still finds nothing, or when
+    // this one began within the holdoff after an event: then its start in
+    // the event's transient is what it measured (tuner.hpp, "Transients").
+    const bool young =
+        static_cast<double>(since_event_ - samples_) * c.Ts < c.tuner_reflex_holdoff_s;
+    if (last_look || young) look_again();
     return false;
   }
   restart_measurement(static_cast<long>(c.tuner_settle_periods) * period);

@@ -50,6 +50,32 @@
 // that changes the phasor from period to period counts as noise too: the
 // tuner does not learn from a loop that has not settled.
 //
+// Transients. Every restart for a cause is an event after which the loop
+// answers something new: engaging (the absorber taking the vibration over,
+// ~1 s on the rig), an update or a reflex (the new set, slewed in), an fe
+// that moved a quarter bin, a freeze or a table load. The settle of
+// tuner_settle_periods covers the set landing, not that answer. A lock-in
+// that begins in it takes the decaying response for noise, and extending it
+// does not help as it helps against noise: the transient's start stays in
+// the sums and its share of q = var / |mean|^2 falls only as the periods
+// dilute it, long after the loop has settled. Measured (eq. 8-identified
+// absorber, 50 Hz, relative; |E| ~ 22 N/m, the loop steady from ~1.2 s):
+// c^2 q = 36, 23, 19, 14, 4.5, 1.04 at 10, 20, ... 320 periods, the first
+// update due after 640 periods (12.8 s). So a look that the gate refuses
+// does not extend a lock-in that began within tuner_reflex_holdoff_s of the
+// last event (the time the reflex already allows the ATMD's take-over):
+// the lock-in starts afresh at the shortest length, its start later in the
+// decay, and the first one that the transient no longer dominates passes
+// (there: the first update at 1.24 s, 60 dB at 2.4 s). Restarting at twice
+// the refused length instead (the long averaging kept for noise) took the
+// first update to 1.64 s and 60 dB to 4.4 s: short looks find the end of
+// the decay sooner. A lock-in that begins after the holdoff extends as
+// before, so steady noise still gets the long averaging up to
+// tuner_max_periods; an event costs at most holdoff / (tuner_periods
+// periods) short looks, each passed by noise alone with exp(-c^2). A
+// restart of the gate's own (this one, or after the longest look) is no
+// event: the loop has not changed.
+//
 // Current limit. A clipped sine's fundamental is the unclipped one times a
 // gain in (0, 1] at the same phase (its describing function), so under the
 // limit E is still measured right and a step only does less than it should.
@@ -129,6 +155,7 @@ class Tuner {
 
  private:
   void restart_measurement(long settle);
+  void look_again();  // a fresh lock-in that is no event: since_event_ goes on
   bool add_damping(double fe_hz, long period);  // the reflex; false at the bound
   [[nodiscard]] int bins_for(const ControllerConfig& cfg) const;
 
@@ -148,6 +175,7 @@ class Tuner {
   double block_power_ = 0.0, prev_block_power_ = 0.0;  // absorber sum a^2: this, first block
   long reflexes_ = 0;
   long engaged_samples_ = 0;   // since the tuner was last disengaged
+  long since_event_ = 0;       // engaged samples since the last event (restart for a cause)
   double prev_error_ = 1e300;  // |E| of the last completed measurement (none: huge)
   double last_step_ = 0.0;     // |step| of the update since it (0: none)
   long n_ = 0, period_n_ = 0, periods_ = 0, settle_ = 0;
