@@ -36,12 +36,17 @@ ScenarioResult run_robustness(const ScenarioContext& ctx) {
               {"m2_rel", "k2_rel", "kf_rel", "c2_scale", "fe_hz", "absolute", "current_needed_a",
                "att_off_db", "att_on_db", "i_peak_off_a", "i_peak_on_a", "stable", "tuner_updates",
                "t40_s", "t60_s", "first_update_s"},
-              {"Rig attenuation at fe on perturbed plants, self-tuner off and on"});
+              {"Rig attenuation at fe on perturbed plants, self-tuner off and on",
+               "t40_s, t60_s, first_update_s: tuner on, from the design values; -1: not within "
+               "the run"});
+  // The CSV takes finite values only: "never" is -1.
+  auto csv_time = [](double t) { return std::isfinite(t) ? t : -1.0; };
   for (const auto& p : pts)
     w.row(p.plant.m2_rel, p.plant.k2_rel, p.plant.kf_rel, p.plant.c2_scale, p.fe_hz,
           p.measurement == Measurement::Absolute ? 1.0 : 0.0, p.current_needed_a, p.att_off_db,
           p.att_on_db, p.i_peak_off_a, p.i_peak_on_a, p.stable ? 1.0 : 0.0,
-          static_cast<double>(p.tuner_updates), p.t40_s, p.t60_s, p.first_update_s);
+          static_cast<double>(p.tuner_updates), csv_time(p.t40_s), csv_time(p.t60_s),
+          csv_time(p.first_update_s));
   w.commit();
   r.files.push_back(csv.string());
 
