@@ -227,7 +227,9 @@ TEST(HlsTunerCoreSteps, LearnedTableMakesFrequencyStepsQuickAsInTheFloat) {
     EXPECT_NEAR(t40[1][seg], t40[0][seg], kBlockS + 1e-9) << seg;
     EXPECT_NEAR(fin[1][seg], fin[0][seg], 0.1) << seg;
     EXPECT_GE(fin[1][seg], 57.0) << seg;
-    if (seg >= 3) EXPECT_LE(t40[1][seg], 1.2) << seg;
+    if (seg >= 3) {
+      EXPECT_LE(t40[1][seg], 1.2) << seg;
+    }
   }
 }
 
