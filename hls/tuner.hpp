@@ -246,7 +246,8 @@ inline int64_t shift_raw(wide_t raw, int sh, bool* sat) {
     const bool over =
         sh >= W - 1 ? raw != 0
                     : (raw >= (wide_t(1) << (W - 1 - sh)) || raw < -(wide_t(1) << (W - 1 - sh)));
-    r = over ? (raw > 0 ? max : min) : raw * (wide_t(1) << sh);  // not raw << sh: UB for raw < 0 in C++14
+    r = over ? (raw > 0 ? max : min)
+             : raw * (wide_t(1) << sh);  // not raw << sh: UB for raw < 0 in C++14
     if (over) *sat = true;
   } else {
     const int s = -sh;

@@ -108,8 +108,8 @@ struct SeedStats {
 // reset to design, or a save (every bin read over AXI against
 // core_tuner_save) followed by a restore of what was read (bin loads).
 // Returns a mismatch of the read bins, described (empty: none).
-inline std::string random_tuner_command(std::mt19937_64& rng, RtlCore& rtl,
-                                        atmd_hls::CoreState& st, SeedStats& s) {
+inline std::string random_tuner_command(std::mt19937_64& rng, RtlCore& rtl, atmd_hls::CoreState& st,
+                                        SeedStats& s) {
   typedef atmd_hls::DefaultFormats F;
   ++s.tuner_commands;
   switch (rng() % 4) {
