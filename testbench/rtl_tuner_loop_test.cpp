@@ -34,12 +34,6 @@ LoopSetup rig(double fe, double k2_rel, atmd::Measurement m) {
   return s;
 }
 
-double passive_amplitude(const LoopSetup& s, double fe) {
-  LoopSetup p = s;
-  p.control = false;
-  p.rig.coil_open = true;
-  return atmd::measure_steady_state(p, fe, atmd::SteadyStateOptions{}).a1_amp;
-}
 
 bool same_flags(const atmd::ControllerTrace& h, const atmd::ControllerTrace& r) {
   return h.sensor.fault == r.sensor.fault && h.sensor.stuck == r.sensor.stuck &&
@@ -104,7 +98,7 @@ constexpr std::uint32_t kTunerStatus = 0x074, kTunerLooks = 0x070;
 //     with two other simulations beside it).
 TEST(RtlTunerLoop, SameCodeAsTheHlsCoreLearningAndUnderHostCommands) {
   Pair p(rig(50.0, 0.03, atmd::Measurement::Relative));
-  const double passive = passive_amplitude(p.s, 50.0);
+  const double passive = atmd::passive_amplitude(p.s, 50.0);
   const double first_db = 20.0 * std::log10(passive / p.run(0.2));
   p.run(0.8);
   const double learned_db = 20.0 * std::log10(passive / p.run(0.2));
@@ -171,7 +165,7 @@ TEST(RtlTunerLoop, SameCodeAsTheHlsCoreLearningAndUnderHostCommands) {
 // updates, 59 dB in the last 0.2 s.
 TEST(RtlTunerLoop, DISABLED_FourSecondsReachFortyDecibels) {
   Pair p(rig(50.0, 0.03, atmd::Measurement::Relative));
-  const double passive = passive_amplitude(p.s, 50.0);
+  const double passive = atmd::passive_amplitude(p.s, 50.0);
   p.run(3.8);
   const double last_db = 20.0 * std::log10(passive / p.run(0.2));
   std::printf(

@@ -46,12 +46,6 @@ LoopSetup rig(double fe, const PlantPerturbation& p, Measurement m, bool tuner =
   return s;
 }
 
-double passive_amplitude(const LoopSetup& s, double fe) {
-  LoopSetup p = s;
-  p.control = false;
-  p.rig.coil_open = true;
-  return measure_steady_state(p, fe, SteadyStateOptions{}).a1_amp;
-}
 
 struct LoopRun {
   std::vector<double> att_db;  // per block

@@ -37,13 +37,6 @@ LoopSetup rig(double fe, const PlantPerturbation& p, bool tuner = true) {
   return s;
 }
 
-double passive_amplitude(const LoopSetup& s, double fe) {
-  LoopSetup p = s;
-  p.control = false;
-  p.rig.coil_open = true;
-  SteadyStateOptions o;
-  return measure_steady_state(p, fe, o).a1_amp;
-}
 
 // Runs the loop for `seconds` and returns the attenuation of every block;
 // `each` sees the controller after every period.

@@ -52,6 +52,13 @@ SteadyStateMetrics measure_steady_state(const LoopSetup& s0, double fe,
   return m;
 }
 
+double passive_amplitude(const LoopSetup& setup, double fe_hz) {
+  LoopSetup p = setup;
+  p.control = false;
+  p.rig.coil_open = true;
+  return measure_steady_state(p, fe_hz, SteadyStateOptions{}).a1_amp;
+}
+
 std::vector<AttenuationPoint> attenuation_table(const LoopSetup& active,
                                                 const std::vector<double>& freqs,
                                                 const SteadyStateOptions& opt,

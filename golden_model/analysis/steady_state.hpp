@@ -43,6 +43,10 @@ SteadyStateMetrics measure_steady_state(const LoopSetup& setup, double fe_hz,
                                         const SteadyStateOptions& opt,
                                         const ControllerFactory& make = float_controller_factory());
 
+// The table's steady amplitude at fe with the passive absorber (control
+// off, VCM coil open): the reference every attenuation figure divides by.
+double passive_amplitude(const LoopSetup& setup, double fe_hz);
+
 struct AttenuationPoint {
   double fe_hz = 0;
   SteadyStateMetrics passive, zero_command, active;
