@@ -34,7 +34,6 @@ LoopSetup rig(double fe, double k2_rel, atmd::Measurement m) {
   return s;
 }
 
-
 bool same_flags(const atmd::ControllerTrace& h, const atmd::ControllerTrace& r) {
   return h.sensor.fault == r.sensor.fault && h.sensor.stuck == r.sensor.stuck &&
          h.sensor.clip == r.sensor.clip && h.ref_lost == r.ref_lost && h.fe_valid == r.fe_valid &&

@@ -46,7 +46,6 @@ LoopSetup rig(double fe, const PlantPerturbation& p, Measurement m, bool tuner =
   return s;
 }
 
-
 struct LoopRun {
   std::vector<double> att_db;  // per block
   long updates = 0;            // the tuner's, at the end

@@ -37,7 +37,6 @@ LoopSetup rig(double fe, const PlantPerturbation& p, bool tuner = true) {
   return s;
 }
 
-
 // Runs the loop for `seconds` and returns the attenuation of every block;
 // `each` sees the controller after every period.
 struct LoopRun {
@@ -157,9 +156,10 @@ TEST(Tuner, TheIdentifiedAbsorbersSmallErrorIsLearnedAfterTheEngagementTransient
     LoopRun r;
     const double t_first = first_update_s(s, passive, 6.0, &r);
     const double t60 = first_time_at(r, 60.0);
-    std::printf("identified absorber, %.1f Hz %s: first update at %.2f s, 60 dB after %.1f s, %ld "
-                "updates, last second %.1f dB\n",
-                pt.fe, to_string(pt.m), t_first, t60, r.updates, settled_db(r, 5));
+    std::printf(
+        "identified absorber, %.1f Hz %s: first update at %.2f s, 60 dB after %.1f s, %ld "
+        "updates, last second %.1f dB\n",
+        pt.fe, to_string(pt.m), t_first, t60, r.updates, settled_db(r, 5));
     // Measured 1.01-1.57 s and 1.6-2.6 s; extended, the lock-in gave no
     // update within 6 s at any of them (50 Hz relative: due after 12.8 s).
     EXPECT_LE(t_first, 2.0) << pt.fe;
@@ -327,7 +327,7 @@ TEST(Tuner, TracksAThermalDriftOfTheSpring) {
       "k2 -1 %%/min over 120 s: first update at %.1f s, worst 2 s block after 10 s %.1f dB, after "
       "16 s %.1f dB\n",
       t_first, worst_after_10, worst);
-  EXPECT_LE(t_first, 2.5);         // measured 1.4 s
+  EXPECT_LE(t_first, 2.5);          // measured 1.4 s
   EXPECT_GE(worst_after_10, 47.0);  // measured 48.9 dB
   EXPECT_GE(worst, 47.0);           // measured 48.9 dB (48.4 before the young lock-ins' restart)
 }
