@@ -146,7 +146,7 @@ struct TunerConfigT {
   uint16_t settle_periods;        // 0..1000
   uint32_t holdoff_samples;       // reflex armed after this many engaged samples
   slow_t step;                    // tuner_step, (0, 1]
-  slow_t noise_c2;                // tuner_noise_sigmas^2
+  slow_t noise_c2;                // atmd_tuner_gate_c2(tuner_noise_sigmas, tuner_periods)
   slow_t max_step;                // tuner_max_step_rel k2 Cx
   slow_t max_s;                   // tuner_max_rel k2 Cx
   slow_t max_b;                   // tuner_max_rel k2 / (2 pi f_hi) w0 Cx
@@ -604,9 +604,12 @@ class TunerT {
   }
   // A fresh lock-in that is not an event (the noise gate's own restarts):
   // the time since the last event goes on.
-  void look_again() {
+  void look_again() { restart_after_step(0); }
+  // After the tuner's own step (an update or a reflex): settle and a fresh
+  // lock-in, no event either.
+  void restart_after_step(uint32_t settle) {
     const uint32_t since = since_event_;
-    restart(0);
+    restart(settle);
     since_event_ = since;
   }
   // On an fe update (not per sample in hardware): the phase increment
@@ -634,7 +637,7 @@ class TunerT {
     *w = u - S(k);
   }
   bool add_damping(const freq_t& fe, uint32_t period) {
-    restart(cfg_.settle_periods * period);
+    restart_after_step(cfg_.settle_periods * period);
     if (engaged_samples_ < cfg_.holdoff_samples) return false;
     int i0 = 0;
     S w = 0;
@@ -734,7 +737,7 @@ class TunerT {
       if (last_look || young) look_again();
       return false;
     }
-    restart(cfg_.settle_periods * period);
+    restart_after_step(cfg_.settle_periods * period);
     const bool prev_none = prev_none_;
     const S prev = prev_error_;
     prev_none_ = false;

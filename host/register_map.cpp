@@ -145,7 +145,7 @@ std::vector<ConfigField> layout() {
       ATMD_TUNER_UINT(settle_periods, 16, "periods skipped after a restart of the lock-in, <= 1000"),
       ATMD_TUNER_UINT(holdoff_samples, 32, "engaged samples before the growth reflex is armed"),
       ATMD_TUNER_FIELD(step, 64, true, "Q20.44", "Newton step, (0, 1]"),
-      ATMD_TUNER_FIELD(noise_c2, 64, true, "Q20.44", "noise gate c^2 [sigma^2]"),
+      ATMD_TUNER_FIELD(noise_c2, 64, true, "Q20.44", "noise gate c_m^2 (atmd_tuner_gate_c2)"),
       ATMD_TUNER_FIELD(max_step, 64, true, "Q20.44", "largest update |d| [gamma_n units], > 0"),
       ATMD_TUNER_FIELD(max_s, 64, true, "Q20.44", "stiffness correction bound [gamma_n units], > 0"),
       ATMD_TUNER_FIELD(max_b, 64, true, "Q20.44", "beta correction bound [beta_n units], > 0"),

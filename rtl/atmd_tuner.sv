@@ -73,8 +73,10 @@
 // was the longest or when the lock-in began within the holdoff after the
 // last event (since_q < holdoff + samples: golden_model/controller/
 // tuner.hpp, "Transients"); since_q counts the engaged samples since the
-// last restart for a cause and is kept by the gate's own (ARestart0). The
-// same micro-program and clock counts as without it: one jump condition.
+// last restart for a cause (engaging, an fe restart, a host command) and is
+// kept by the gate's own (ARestart0) and after the tuner's own update or
+// reflex (ARestartStep). The same micro-program and clock counts as without
+// it: one jump condition.
 //
 // Integration: the block has its own wide unit (a second 64 x 16
 // multiplier and reciprocal beside atmd_wide_unit in the core). The core
@@ -397,7 +399,8 @@ module atmd_tuner #(
   // Actions (c of OpAct)
   localparam logic [4:0] ARestartSet = 5'd0, ARestart0 = 5'd1, ACommit = 5'd2, APrevset = 5'd3,
                          AUpd = 5'd4, ARefl = 5'd5, AFalse = 5'd6, ACorr = 5'd7,
-                         ALdfeStart = 5'd8, ALdfeCorr = 5'd9, AMoved0 = 5'd10;
+                         ALdfeStart = 5'd8, ALdfeCorr = 5'd9, AMoved0 = 5'd10,
+                         ARestartStep = 5'd11;
   // Registers with a fixed role
   localparam logic [4:0] RPrev = 5'd0, RNoise = 5'd2, RLere = 5'd3, RLeim = 5'd4,
                          RCs = 5'd5, RCb = 5'd6, RFe = 5'd7, RW = 5'd9, RDnre = 5'd16,
@@ -491,7 +494,7 @@ module atmd_tuner #(
       8'd72: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd1, 8'd0};  // RESTART0 (look_again: since kept)
       8'd73: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd0, 8'd131};  // if ALWAYS(ZERO, ZERO) goto FALSE
       // LUPD:
-      8'd74: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd0, 8'd0};  // RESTART_SET
+      8'd74: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd11, 8'd0};  // RESTART_STEP (since kept)
       8'd75: u = {OpMul, 5'd12, 6'd1, 6'd35, 5'd0, 8'd0};  // T = LSTEP * C5
       8'd76: u = {OpSub, 5'd10, 6'd0, 6'd30, 5'd0, 8'd0};  // X1 = PREV - MAG
       8'd77: u = {OpJmp, 5'd0, 6'd10, 6'd12, 5'd11, 8'd81};  // if PREVOK(X1, T) goto LOK
@@ -555,7 +558,7 @@ module atmd_tuner #(
       // FALSE:
       8'd131: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd6, 8'd0};  // FALSE
       // DAMP:
-      8'd132: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd0, 8'd0};  // RESTART_SET
+      8'd132: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd11, 8'd0};  // RESTART_STEP (since kept)
       8'd133: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd14, 8'd131};  // if HOLD(ZERO, ZERO) goto FALSE
       8'd134: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd8, 8'd0};  // LDFE_START
       8'd135: u = {OpSub, 5'd8, 6'd7, 6'd45, 5'd0, 8'd0};  // U = FE - WLO
@@ -827,10 +830,11 @@ module atmd_tuner #(
   assign growing = {5'd0, power_q, 28'd0} > g_tot;
 
   // A restart (TunerT::restart) this clock, and its settle count; rs_keep:
-  // the noise gate's fresh lock-in (look_again), which keeps since_q
+  // the noise gate's fresh lock-in (look_again) or the restart after the
+  // tuner's own step (restart_after_step), which keep since_q
   logic        rs_en, rs_keep;
   logic [31:0] rs_settle;
-  assign rs_keep = state_q == StMicro && op == OpAct && uc == ARestart0;
+  assign rs_keep = state_q == StMicro && op == OpAct && (uc == ARestart0 || uc == ARestartStep);
 
   // was_limited: 100 limited > samples
   logic [38:0] lim100;
@@ -986,7 +990,7 @@ module atmd_tuner #(
           OpRdbin: ram_re = 1'b1;
           OpWrbin: ram_we = 1'b1;
           OpAct: begin
-            if (uc == ARestartSet) begin
+            if (uc == ARestartSet || uc == ARestartStep) begin
               rs_en = 1'b1;
               rs_settle = settle_prod_q;
             end

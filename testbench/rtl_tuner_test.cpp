@@ -603,7 +603,7 @@ TEST(RtlTunerRandom, MatchesHlsUnderAdversarialStimuli) {
   std::printf("random: %ld host events, %ld samples with rounding ties\n", events, ties);
   EXPECT_EQ(fig.mismatches, 0);
   EXPECT_GE(fig.looks, 20);
-  EXPECT_GE(fig.updates, 10);
+  EXPECT_GE(fig.updates, 7);  // 9 measured (the corrected noise gate passes fewer)
   EXPECT_GE(fig.reflexes, 1);
   EXPECT_GE(p.hls().debug().look_saturations, 1);  // E past slow_t: the restart
   EXPECT_GE(fig.no_shrink, 1);

@@ -150,11 +150,11 @@ TEST_P(HlsTunerCore, ConvergesLikeTheFloatController) {
       h.learned.beta, f.learned.stiffness, f.learned.beta, ds, db, hfin - ffin);
   EXPECT_LT(off, 25.0);  // the tuner has work to do
   EXPECT_NEAR(hfin, ffin, 0.1);
-  // Measured 65.6-70.2 dB, but 59.8 dB at k2 +3 % relative (>= 60 before
-  // the young lock-ins' restart, golden_model/controller/tuner.hpp,
-  // "Transients"; not traced: likely its late updates come within the
-  // holdoff of each other, so their lock-ins restart at 10 periods instead
-  // of averaging longer). HLS and float give the same figure.
+  // Measured 60.4-63.9 dB (the noise gate's c_m^2, atmd_tuner_gate_c2,
+  // stops the noise-passed late steps that took 65.6-70.2 dB before, and
+  // the tuner's own updates are no events, so late lock-ins average up:
+  // k2 +3 % relative 63.3 dB, 59.8 when they stayed at 10 periods). HLS and
+  // float give the same figure.
   EXPECT_GE(hfin, 59.5);
   EXPECT_NEAR(h40, f40, kBlockS + 1e-9);
   EXPECT_NEAR(h60, f60, kBlockS + 1e-9);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "analysis/robustness.hpp"
+#include "atmd_units.h"
 #include "host/tuner_config.hpp"
 #include "io/errors.hpp"
 #include "sim/closed_loop.hpp"
@@ -88,7 +89,11 @@ std::vector<TunerInputs> record(const LoopSetup& s, double seconds) {
 // rest mixes each channel's content away from fe (noise, transients) into
 // its phasors, relative to what is at fe (with an exact sine in its place,
 // an experiment, E's error falls to <= 5e-10 and the table's to 1e-8 N/m).
-//  * E: measured 0.7e-9 .. 2.0e-7 relative; budget 5e-7.
+//  * E: measured 0.7e-9 .. 2.0e-7 relative where E stands out of its
+//    noise; where it does not (a look the gate refuses, near the optimum)
+//    the error is absolute, at most 3.8e-7 of the noise (k2 +1 % absolute:
+//    1.2e-6 of an |E| far inside its noise). Budget 5e-7 of |E| plus 1e-6
+//    of the noise.
 //  * The noise |E| sqrt(q), q = var(a1) / |a1|^2 = (m Q - |S0|^2) /
 //    ((m - 1) |S0|^2): where the table's phasor barely varies from period
 //    to period the difference cancels and q's error is absolute (~1e-10),
@@ -104,6 +109,7 @@ std::vector<TunerInputs> record(const LoopSetup& s, double seconds) {
 //    cover the table's error with 25 % margin (measured 0.60 .. 0.96 of it;
 //    0.4e-10 .. 2.3e-9 of the largest correction): the update arithmetic
 //    adds no error beyond what the looks carry.
+constexpr double kBudgetENoise = 1e-6;
 constexpr double kBudgetE = 5e-7, kBudgetNoise = 5e-8, kBudgetNoiseE = 5e-9, kTableMargin = 1.25;
 
 struct ReplayFigures {
@@ -111,6 +117,8 @@ struct ReplayFigures {
   long longest = 0;  // periods of the longest lock-in looked at
   long look_mismatch = 0, update_mismatch = 0;
   double e_rel = 0.0;      // worst |E_fx - E_fl| / |E_fl| at a look
+  double e_noise = 0.0;    // worst |E_fx - E_fl| / noise_fl
+  double e_fit = 0.0;      // worst |E_fx - E_fl| / (budget |E| + budget noise)
   double noise_rel = 0.0;  // worst |noise_fx - noise_fl| / noise_fl
   double noise_e = 0.0;    // worst |noise_fx - noise_fl| / |E_fl|
   double noise_fit = 0.0;  // worst |noise_fx - noise_fl| / (budget rel noise + budget |E|)
@@ -159,15 +167,18 @@ ReplayFigures replay(const ControllerConfig& cfg, const std::vector<TunerInputs>
       const std::complex<double> eh(ht.last_error().re.to_double() / u.stiffness,
                                     ht.last_error().im.to_double() / u.stiffness);
       f.e_rel = std::max(f.e_rel, std::abs(eh - ef) / std::abs(ef));
+      f.e_noise = std::max(f.e_noise, std::abs(eh - ef) / ft.last_noise());
+      f.e_fit = std::max(
+          f.e_fit, std::abs(eh - ef) / (kBudgetE * std::abs(ef) + kBudgetENoise * ft.last_noise()));
       const double nh = ht.last_noise().to_double() / u.stiffness;
       const double dn = std::abs(nh - ft.last_noise());
       f.noise_rel = std::max(f.noise_rel, dn / ft.last_noise());
       f.noise_e = std::max(f.noise_e, dn / std::abs(ef));
       f.noise_fit = std::max(f.noise_fit,
                              dn / (kBudgetNoise * ft.last_noise() + kBudgetNoiseE * std::abs(ef)));
-      const double c = cfg.tuner_noise_sigmas;
-      f.shrink_margin = std::min(
-          f.shrink_margin, std::abs(c * c * std::norm(ft.last_noise()) / std::norm(ef) - 1.0));
+      const double c2 = atmd_tuner_gate_c2(cfg.tuner_noise_sigmas, cfg.tuner_periods);
+      f.shrink_margin = std::min(f.shrink_margin,
+                                 std::abs(c2 * std::norm(ft.last_noise()) / std::norm(ef) - 1.0));
     }
     if (uf && uh) {
       // This update's errors carried onto the bins it moved: E's relative
@@ -180,7 +191,7 @@ ReplayFigures replay(const ControllerConfig& cfg, const std::vector<TunerInputs>
                                               ht.last_error().im.to_double() / u.stiffness) -
                          ef) /
                 std::abs(ef);
-        const double c2 = cfg.tuner_noise_sigmas * cfg.tuner_noise_sigmas;
+        const double c2 = atmd_tuner_gate_c2(cfg.tuner_noise_sigmas, cfg.tuner_periods);
         const double dq =
             std::abs(ht.debug().q.to_double() - std::norm(ft.last_noise()) / std::norm(ef));
         dstep = 1.21 * cfg.tuner_step * std::abs(ef) * c2 * dq * 50.0 / std::min(50.0, in[k].fe_hz);
@@ -224,15 +235,15 @@ void replay_scenario(const LoopSetup& s, double seconds, const char* label, long
       "noise %.3g rel "
       "(%.3g of |E|, %.2f of its budget), table %.3g N/m (%.2g of the largest bin, %.1f N/m; "
       "%.2f of the propagated budget); "
-      "shrink decision margin %.3g\n",
+      "shrink decision margin %.3g; E error %.3g of the noise, %.2f of its budget\n",
       label, to_string(s.controller.measurement), f.looks, f.longest, f.updates, f.reflexes,
       f.e_rel, f.noise_rel, f.noise_e, f.noise_fit, f.table_abs, f.table_abs / f.table_max,
-      f.table_max, f.table_fit, f.shrink_margin);
+      f.table_max, f.table_fit, f.shrink_margin, f.e_noise, f.e_fit);
   EXPECT_GE(f.updates, min_updates);
   EXPECT_GE(f.reflexes, min_reflexes);
   EXPECT_EQ(f.look_mismatch, 0);
   EXPECT_EQ(f.update_mismatch, 0);
-  EXPECT_LE(f.e_rel, kBudgetE);
+  EXPECT_LE(f.e_fit, 1.0);
   EXPECT_LE(f.noise_fit, 1.0);
   EXPECT_LE(f.table_fit, kTableMargin);
 }

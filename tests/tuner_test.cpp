@@ -5,15 +5,20 @@
 // save and restore, the current limit, and bad tables.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <complex>
+#include <cstdint>
 #include <cstdio>
 #include <functional>
+#include <random>
 #include <vector>
 
 #include "analysis/frf.hpp"
 #include "analysis/robustness.hpp"
 #include "analysis/sine_fit.hpp"
 #include "analysis/steady_state.hpp"
+#include "atmd_units.h"
 #include "host/pack_config.hpp"
 #include "host/register_map.hpp"
 #include "io/errors.hpp"
@@ -85,39 +90,105 @@ double settled_db(const LoopRun& r, size_t n) {
   return mean_db(r.att_db, r.att_db.size() - n, r.att_db.size());
 }
 
+// The median of a few figures (seeds): one run's convergence time moves by
+// a lock-in or two with the noise that near the optimum decides each look.
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
 TEST(Tuner, ConvergesOnAStifferAbsorber) {
-  // k2 +1 %: 14.2 dB with the tuner off (the measurement).
-  const LoopSetup s = rig(50.0, {0.0, 0.01, 0.0, 1.0});
-  const double passive = passive_amplitude(s, 50.0);
-  const LoopRun r = run_loop(s, passive, 16.0);
-  const double t40 = first_time_at(r, 40.0), t60 = first_time_at(r, 60.0);
-  const double fin = settled_db(r, 20);
-  std::printf("k2 +1 %%: 40 dB after %.1f s, 60 dB after %.1f s, last 4 s %.1f dB\n", t40, t60,
-              fin);
-  EXPECT_LE(t40, 2.2);   // measured 1.8 s
-  EXPECT_LE(t60, 4.0);   // measured 3.4 s
-  EXPECT_GE(fin, 63.0);  // measured 70.2 dB
+  // k2 +1 %: 14.2 dB with the tuner off (the measurement); five
+  // noise seeds.
+  std::vector<double> t40, t60, fin;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    LoopSetup s = rig(50.0, {0.0, 0.01, 0.0, 1.0});
+    s.boundary.seed = seed;
+    const double passive = passive_amplitude(s, 50.0);
+    const LoopRun r = run_loop(s, passive, 16.0);
+    t40.push_back(first_time_at(r, 40.0));
+    t60.push_back(first_time_at(r, 60.0));
+    fin.push_back(settled_db(r, 20));
+    std::printf("k2 +1 %%, seed %d: 40 dB after %.1f s, 60 dB after %.1f s, last 4 s %.1f dB\n",
+                static_cast<int>(seed), t40.back(), t60.back(), fin.back());
+  }
+  std::printf("k2 +1 %%: median 40 dB %.1f s, 60 dB %.1f s, last 4 s %.1f dB\n", median(t40),
+              median(t60), median(fin));
+  // Measured: 40 dB after 1.8-2.2 s; 60 dB after 3.4-8.8 s (median 8.4 s;
+  // 4.6 s with the gate's uncorrected c^2, whose extra passes were noise
+  // more often than the corrected gate allows, and near the optimum
+  // helped); the last 4 s 60.4-64.8 dB.
+  EXPECT_LE(*std::max_element(t40.begin(), t40.end()), 2.4);
+  EXPECT_LE(median(t60), 9.0);
+  EXPECT_GE(*std::min_element(fin.begin(), fin.end()), 59.0);
+}
+
+TEST(TunerGate, NoiseAlonePassesALookWithTheStatedProbability) {
+  // The gate as Tuner::step() computes it, on m periods of circular complex
+  // Gaussian noise (E = 0): |mean|^2 > c_m^2 var(mean), var(mean) from the
+  // periods' own spread. Passes should be exp(-c^2) = 0.193 % at c = 2.5 for
+  // the shortest lock-in (the threshold's m) and fewer at longer ones.
+  std::mt19937_64 gen(12);
+  std::normal_distribution<double> n01(0.0, 1.0);
+  constexpr double kSigmas = 2.5;
+  constexpr long kTrials = 400000;
+  auto pass_rate = [&](int m, double c2) {
+    long passes = 0;
+    for (long t = 0; t < kTrials; ++t) {
+      std::complex<double> sum;
+      double sq = 0.0;
+      for (int k = 0; k < m; ++k) {
+        const std::complex<double> x(n01(gen), n01(gen));
+        sum += x;
+        sq += std::norm(x);
+      }
+      const std::complex<double> mean = sum / static_cast<double>(m);
+      const double var = std::max(0.0, sq - m * std::norm(mean)) / (m - 1.0) / m;
+      if (std::norm(mean) > c2 * var) ++passes;
+    }
+    return static_cast<double>(passes) / kTrials;
+  };
+  const double target = std::exp(-kSigmas * kSigmas);
+  const double c2_10 = atmd_tuner_gate_c2(kSigmas, 10);
+  EXPECT_NEAR(c2_10, 9.0234, 1e-4);
+  const double at10 = pass_rate(10, c2_10), plain = pass_rate(10, kSigmas * kSigmas);
+  const double at80 = pass_rate(80, c2_10);
+  std::printf(
+      "noise-only passes: %.3f %% at 10 periods (target %.3f %%), %.3f %% with c^2, "
+      "%.3f %% at 80 periods\n",
+      100 * at10, 100 * target, 100 * plain, 100 * at80);
+  // 772 expected passes: +-12 % is 3.4 standard deviations.
+  EXPECT_NEAR(at10, target, 0.12 * target);
+  EXPECT_GT(plain, 3.5 * target);  // what the uncorrected c^2 = 6.25 let through (0.87 %)
+  EXPECT_LT(at80, 0.5 * target);
+  // Long lock-ins tend to c^2; a very short one is capped at the field's range.
+  EXPECT_NEAR(atmd_tuner_gate_c2(kSigmas, 100000), kSigmas * kSigmas, 1e-3);
+  EXPECT_EQ(atmd_tuner_gate_c2(10.0, 2), 524287.0);
 }
 
 TEST(Tuner, LeavesTheNominalPlantAlone) {
   // On the plant the model describes, every measurement of E is within its
-  // noise: the tuner must not stir the gains (78 dB would fall to ~60).
+  // noise: the tuner must not stir the gains (78-90 dB would fall to ~60).
   // Absolute too: there the accelerometer noise enters both channels, and
   // the young lock-ins' short looks (tuner.hpp, "Transients") must not
-  // start a chatter of noise-driven updates.
-  for (Measurement m : {Measurement::Relative, Measurement::Absolute}) {
-    LoopSetup on = rig(50.0, {}), off = rig(50.0, {}, false);
-    on.controller.measurement = off.controller.measurement = m;
-    const double passive = passive_amplitude(on, 50.0);
-    const LoopRun r_on = run_loop(on, passive, 12.0);
-    const long updates = r_on.updates;
-    const LoopRun r_off = run_loop(off, passive, 12.0);
-    const double a_on = settled_db(r_on, 25), a_off = settled_db(r_off, 25);
-    std::printf("nominal plant, %s: tuner on %.1f dB (%ld updates), off %.1f dB\n", to_string(m),
-                a_on, updates, a_off);
-    EXPECT_LE(updates, 1) << to_string(m);
-    EXPECT_GE(a_on, a_off - 1.0) << to_string(m);
-  }
+  // start a chatter of noise-driven updates. 45 and 47.5 Hz are where the
+  // gate's uncorrected c^2 (atmd_tuner_gate_c2) let noise through: 45 Hz
+  // relative 4 updates and 74.1 -> 69.9 dB, absolute 3, 47.5 Hz relative 1
+  // (-1.9 dB); with it, none.
+  for (double fe : {45.0, 47.5, 50.0})
+    for (Measurement m : {Measurement::Relative, Measurement::Absolute}) {
+      LoopSetup on = rig(fe, {}), off = rig(fe, {}, false);
+      on.controller.measurement = off.controller.measurement = m;
+      const double passive = passive_amplitude(on, fe);
+      const LoopRun r_on = run_loop(on, passive, 12.0);
+      const long updates = r_on.updates;
+      const LoopRun r_off = run_loop(off, passive, 12.0);
+      const double a_on = settled_db(r_on, 25), a_off = settled_db(r_off, 25);
+      std::printf("nominal plant, %.1f Hz %s: tuner on %.1f dB (%ld updates), off %.1f dB\n", fe,
+                  to_string(m), a_on, updates, a_off);
+      EXPECT_LE(updates, 1) << fe << " Hz " << to_string(m);
+      EXPECT_GE(a_on, a_off - 1.0) << fe << " Hz " << to_string(m);
+    }
 }
 
 // The time of the tuner's first update in a run (1e9: none).
@@ -146,24 +217,31 @@ TEST(Tuner, TheIdentifiedAbsorbersSmallErrorIsLearnedAfterTheEngagementTransient
   };
   for (const Point& pt : {Point{48.5, Measurement::Relative}, Point{50.0, Measurement::Relative},
                           Point{52.5, Measurement::Relative}, Point{52.0, Measurement::Absolute}}) {
-    LoopSetup s = loop_setup(ctx.cfg, PlantKind::Rig);
-    s.controller = identified;
-    s.controller.measurement = pt.m;
-    s.controller.tuner_enable = true;
-    s.fe_of_t = [fe = pt.fe](double) { return fe; };
-    s.start_steady = true;
-    const double passive = passive_amplitude(s, pt.fe);
-    LoopRun r;
-    const double t_first = first_update_s(s, passive, 6.0, &r);
-    const double t60 = first_time_at(r, 60.0);
-    std::printf(
-        "identified absorber, %.1f Hz %s: first update at %.2f s, 60 dB after %.1f s, %ld "
-        "updates, last second %.1f dB\n",
-        pt.fe, to_string(pt.m), t_first, t60, r.updates, settled_db(r, 5));
-    // Measured 1.01-1.57 s and 1.6-2.6 s; extended, the lock-in gave no
-    // update within 6 s at any of them (50 Hz relative: due after 12.8 s).
-    EXPECT_LE(t_first, 2.0) << pt.fe;
-    EXPECT_LE(t60, 3.2) << pt.fe;
+    std::vector<double> first, t60;
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      LoopSetup s = loop_setup(ctx.cfg, PlantKind::Rig);
+      s.boundary.seed = seed;
+      s.controller = identified;
+      s.controller.measurement = pt.m;
+      s.controller.tuner_enable = true;
+      s.fe_of_t = [fe = pt.fe](double) { return fe; };
+      s.start_steady = true;
+      const double passive = passive_amplitude(s, pt.fe);
+      LoopRun r;
+      first.push_back(first_update_s(s, passive, 6.0, &r));
+      t60.push_back(first_time_at(r, 60.0));
+      std::printf(
+          "identified absorber, %.1f Hz %s, seed %d: first update at %.2f s, 60 dB after %.1f "
+          "s, %ld updates, last second %.1f dB\n",
+          pt.fe, to_string(pt.m), static_cast<int>(seed), first.back(), t60.back(), r.updates,
+          settled_db(r, 5));
+    }
+    // Measured: the first update after 1.01-1.76 s (extended, the lock-in
+    // gave none within 6 s at any of them; 50 Hz relative: due after
+    // 12.8 s); 60 dB after a median 5.2, 6.0, 2.4 and 1.8 s (2.8, 2.8, 2.4,
+    // 1.6 s with the gate's uncorrected c^2).
+    EXPECT_LE(*std::max_element(first.begin(), first.end()), 2.0) << pt.fe;
+    EXPECT_LE(median(t60), 6.5) << pt.fe;
   }
 }
 

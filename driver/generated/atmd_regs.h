@@ -121,7 +121,7 @@
 #define ATMD_CFG_TUNER_SETTLE_PERIODS 0x260u /* 16 b uint: periods skipped after a restart of the lock-in, <= 1000 */
 #define ATMD_CFG_TUNER_HOLDOFF_SAMPLES 0x264u /* 32 b uint: engaged samples before the growth reflex is armed */
 #define ATMD_CFG_TUNER_STEP 0x268u /* 64 b Q20.44: Newton step, (0, 1] */
-#define ATMD_CFG_TUNER_NOISE_C2 0x270u /* 64 b Q20.44: noise gate c^2 [sigma^2] */
+#define ATMD_CFG_TUNER_NOISE_C2 0x270u /* 64 b Q20.44: noise gate c_m^2 (atmd_tuner_gate_c2) */
 #define ATMD_CFG_TUNER_MAX_STEP 0x278u /* 64 b Q20.44: largest update |d| [gamma_n units], > 0 */
 #define ATMD_CFG_TUNER_MAX_S 0x280u /* 64 b Q20.44: stiffness correction bound [gamma_n units], > 0 */
 #define ATMD_CFG_TUNER_MAX_B 0x288u /* 64 b Q20.44: beta correction bound [beta_n units], > 0 */

@@ -134,6 +134,15 @@ double atmd_lowpass_lag(double lpf_lag, double output_latency_s, double amp_tau_
 double atmd_amp_tau_s(const atmd_physical_config* p);
 /* A duration in whole periods, rounded to nearest. */
 long atmd_periods_of(double seconds, double Ts);
+/* The self-tuner's noise gate, c_m^2 for a lock-in of `periods` periods
+ * (its shortest, the one most looks have): a look's error passes when
+ * |mean|^2 > c_m^2 var(mean), both from the look's own periods. With the
+ * variance estimated from m periods, |mean|^2 / var(mean) of noise alone is
+ * F(2, 2(m - 1)) distributed, not exponential: c_m^2 = (m - 1) (exp(c^2 /
+ * (m - 1)) - 1) keeps P(noise alone passes) = exp(-c^2) (c = sigmas; 9.02
+ * for c = 2.5 at 10 periods, where c^2 = 6.25 would pass 0.87 %, not 0.19 %).
+ * Capped at 2^19 - 1, the register field's range. */
+double atmd_tuner_gate_c2(double sigmas, int periods);
 /* The absorber mass the design implies, k2 / (2 pi fa)^2 [kg]. */
 double atmd_absorber_mass(double k2, double fa_hz);
 

@@ -25,6 +25,12 @@ double atmd_amp_tau_s(const atmd_physical_config* p) {
 
 long atmd_periods_of(double seconds, double Ts) { return lround(seconds / Ts); }
 
+double atmd_tuner_gate_c2(double sigmas, int periods) {
+  const double dof = periods > 1 ? (double)(periods - 1) : 1.0;
+  const double c2 = dof * expm1(sigmas * sigmas / dof);
+  return c2 < 524287.0 ? c2 : 524287.0; /* also an infinite expm1 */
+}
+
 double atmd_absorber_mass(double k2, double fa_hz) {
   const double wa = 2.0 * 3.14159265358979323846 * fa_hz;
   return k2 / (wa * wa);
@@ -91,7 +97,7 @@ static int tuner_values(const atmd_physical_config* p, const atmd_scales* u,
   out->tuner_settle_periods = p->tuner_settle_periods;
   out->tuner_holdoff_samples = (double)n;
   out->tuner_step = p->tuner_step;
-  out->tuner_noise_c2 = p->tuner_noise_sigmas * p->tuner_noise_sigmas;
+  out->tuner_noise_c2 = atmd_tuner_gate_c2(p->tuner_noise_sigmas, p->tuner_periods);
   out->tuner_max_step = p->tuner_max_step_rel * p->k2 * u->Cx;
   out->tuner_max_s = p->tuner_max_rel * p->k2 * u->Cx;
   out->tuner_max_b = p->tuner_max_rel * p->k2 / (2.0 * pi * p->window_hi_hz) * (ATMD_W0 * u->Cx);

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <string>
 
+#include "atmd_units.h"
 #include "io/errors.hpp"
 
 namespace atmd {
@@ -101,15 +102,17 @@ void Tuner::restart_measurement(long settle) {
   settle_ = settle;
 }
 
-void Tuner::look_again() {
+void Tuner::look_again() { restart_after_step(0); }
+
+void Tuner::restart_after_step(long settle) {
   const long since = since_event_;
-  restart_measurement(0);
+  restart_measurement(settle);
   since_event_ = since;
 }
 
 bool Tuner::add_damping(double fe, long period) {
   const ControllerConfig& c = *cfg_;
-  restart_measurement(static_cast<long>(c.tuner_settle_periods) * period);
+  restart_after_step(static_cast<long>(c.tuner_settle_periods) * period);
   // Not right after engaging: the absorber's motion grows then by design
   // while the ATMD takes the vibration over, and the window's ramp-in may
   // touch the limit.
@@ -212,9 +215,10 @@ bool Tuner::step(const TunerInputs& in) {
   last_error_ = e;
   last_noise_ = std::sqrt(noise2);
   const double e2 = std::norm(e);
-  const double shrink =
-      e2 > 0.0 ? std::max(0.0, 1.0 - c.tuner_noise_sigmas * c.tuner_noise_sigmas * noise2 / e2)
-               : 0.0;
+  // The gate's c^2 for the variance estimated from the shortest lock-in's
+  // periods (atmd_units.h): the C conversion's, so the core gets the same.
+  const double gate_c2 = atmd_tuner_gate_c2(c.tuner_noise_sigmas, c.tuner_periods);
+  const double shrink = e2 > 0.0 ? std::max(0.0, 1.0 - gate_c2 * noise2 / e2) : 0.0;
   // Noise peaks clipped now and then do not move the fundamental; a limit
   // that binds on more than 1 % of the samples does.
   const bool was_limited = limited_ > samples_ / 100;
@@ -231,7 +235,7 @@ bool Tuner::step(const TunerInputs& in) {
     if (last_look || young) look_again();
     return false;
   }
-  restart_measurement(static_cast<long>(c.tuner_settle_periods) * period);
+  restart_after_step(static_cast<long>(c.tuner_settle_periods) * period);
   const double prev = prev_error_;
   prev_error_ = std::sqrt(e2);
   // Under the limit: go on only while a fifth of the last step shows up in

@@ -41,20 +41,28 @@
 // to ~2 N/m RMS, so an unconditioned step would stir the gains to ~60 dB.
 // The lock-in therefore also keeps the table phasor of every single period,
 // whose spread gives the variance sigma^2 of the mean, and the step shrinks
-// by the positive part (1 - c^2 sigma^2 / |E|^2) (c = tuner_noise_sigmas):
-// a full step when E stands far above its noise, none when it does not
-// (P(noise alone moves anything) = exp(-c^2) per look, 0.2 % at c = 2.5).
+// by the positive part (1 - c_m^2 sigma^2 / |E|^2): a full step when E
+// stands far above its noise, none when it does not. sigma^2 is itself
+// estimated from the m periods, so for noise alone |E|^2 / sigma^2 is
+// F(2, 2(m - 1)), whose tail is heavier than the exponential: c_m^2 =
+// (m - 1)(exp(c^2 / (m - 1)) - 1) (c = tuner_noise_sigmas, m =
+// tuner_periods; atmd_tuner_gate_c2) keeps P(noise alone moves anything) =
+// exp(-c^2) per look (0.19 % at c = 2.5: c_m^2 = 9.02 at 10 periods), and
+// less at the longer looks, where the one threshold is conservative. With
+// c^2 itself (6.25) 0.87 % of the 10-period looks passed on noise alone:
+// measured on the nominal rig at 47.5 Hz relative, one such update of
+// 0.3 N/m took the 13-23 s attenuation from 90.5 to 77.0 dB.
 // When E does not stand out, the lock-in goes on, looked at again at twice
 // the length (noise / sqrt 2 each time) up to tuner_max_periods: the tuner
 // keeps refining far below one short lock-in's noise. A transient
 // that changes the phasor from period to period counts as noise too: the
 // tuner does not learn from a loop that has not settled.
 //
-// Transients. Every restart for a cause is an event after which the loop
-// answers something new: engaging (the absorber taking the vibration over,
-// ~1 s on the rig), an update or a reflex (the new set, slewed in), an fe
-// that moved a quarter bin, a freeze or a table load. The settle of
-// tuner_settle_periods covers the set landing, not that answer. A lock-in
+// Transients. A restart for a cause from outside the tuner is an event
+// after which the loop answers something new: engaging (the absorber taking
+// the vibration over, ~1 s on the rig), an fe that moved a quarter bin, a
+// freeze or a table load. The settle of tuner_settle_periods covers a set
+// landing, not that answer. A lock-in
 // that begins in it takes the decaying response for noise, and extending it
 // does not help as it helps against noise: the transient's start stays in
 // the sums and its share of q = var / |mean|^2 falls only as the periods
@@ -74,7 +82,12 @@
 // tuner_max_periods; an event costs at most holdoff / (tuner_periods
 // periods) short looks, each passed by noise alone with exp(-c^2). A
 // restart of the gate's own (this one, or after the longest look) is no
-// event: the loop has not changed.
+// event: the loop has not changed. Nor is the tuner's own update or reflex
+// (restart_after_step): its set is small and slewed in, and counting it
+// kept every lock-in within the holdoff of the last update at 10 periods,
+// so near the optimum, where updates come within 2 s of each other, the
+// tuner could not average below one short look's noise (HLS core, k2 +3 %
+// relative, 12-16 s: 59.8 dB counted, 63.3 dB not).
 //
 // Current limit. A clipped sine's fundamental is the unclipped one times a
 // gain in (0, 1] at the same phase (its describing function), so under the
@@ -156,6 +169,9 @@ class Tuner {
  private:
   void restart_measurement(long settle);
   void look_again();  // a fresh lock-in that is no event: since_event_ goes on
+  // After the tuner's own step (an update or a reflex): settle, a fresh
+  // lock-in, no event ("Transients").
+  void restart_after_step(long settle);
   bool add_damping(double fe_hz, long period);  // the reflex; false at the bound
   [[nodiscard]] int bins_for(const ControllerConfig& cfg) const;
 

@@ -111,7 +111,7 @@ package atmd_pkg;
   localparam int CfgTunerSettlePeriodsLsb = 2816;  // 16 b uint: periods skipped after a restart of the lock-in, <= 1000
   localparam int CfgTunerHoldoffSamplesLsb = 2848;  // 32 b uint: engaged samples before the growth reflex is armed
   localparam int CfgTunerStepLsb = 2880;  // 64 b Q20.44: Newton step, (0, 1]
-  localparam int CfgTunerNoiseC2Lsb = 2944;  // 64 b Q20.44: noise gate c^2 [sigma^2]
+  localparam int CfgTunerNoiseC2Lsb = 2944;  // 64 b Q20.44: noise gate c_m^2 (atmd_tuner_gate_c2)
   localparam int CfgTunerMaxStepLsb = 3008;  // 64 b Q20.44: largest update |d| [gamma_n units], > 0
   localparam int CfgTunerMaxSLsb = 3072;  // 64 b Q20.44: stiffness correction bound [gamma_n units], > 0
   localparam int CfgTunerMaxBLsb = 3136;  // 64 b Q20.44: beta correction bound [beta_n units], > 0
