@@ -59,6 +59,8 @@ enum Field {
   kTunerMaxS,
   kTunerMaxB,
   kTunerSlewStep,
+  kTunerNoiseC2,
+  kTunerShrinkRatio,
   kFieldCount
 };
 
@@ -103,7 +105,9 @@ const char* const kFieldNames[kFieldCount] = {"k2_n",
                                               "tuner_max_step",
                                               "tuner_max_s",
                                               "tuner_max_b",
-                                              "tuner_slew_step"};
+                                              "tuner_slew_step",
+                                              "tuner_noise_c2",
+                                              "tuner_shrink_ratio"};
 
 enum Op { kGt, kGe, kLt, kLe };
 
@@ -167,6 +171,11 @@ const Rule kRules[] = {
     {kTunerMaxS, kGt, -1, 0, kTunerEnable},
     {kTunerMaxB, kGt, -1, 0, kTunerEnable},
     {kTunerSlewStep, kGt, -1, 0, kTunerEnable},
+    // The gate decides with noise_c2 q < 1 and shrinks the step by
+    // 1 - shrink_ratio noise_c2 q: in (0, 1] only with shrink_ratio in [0, 1].
+    {kTunerNoiseC2, kGe, -1, 0, kTunerEnable},
+    {kTunerShrinkRatio, kGe, -1, 0, kTunerEnable},
+    {kTunerShrinkRatio, kLe, -1, kOneQ44, kTunerEnable},
 };
 const int kRuleCount = sizeof(kRules) / sizeof(kRules[0]);
 
@@ -254,8 +263,12 @@ int64_t field_raw(const CoreConfigT<F>& c, int f) {
       return static_cast<int64_t>(atmd_raw(c.tuner.max_s));
     case kTunerMaxB:
       return static_cast<int64_t>(atmd_raw(c.tuner.max_b));
-    default:
+    case kTunerSlewStep:
       return static_cast<int64_t>(atmd_raw(c.tuner.slew_step));
+    case kTunerNoiseC2:
+      return static_cast<int64_t>(atmd_raw(c.tuner.noise_c2));
+    default:
+      return static_cast<int64_t>(atmd_raw(c.tuner.shrink_ratio));
   }
 }
 

@@ -147,6 +147,7 @@ struct TunerConfigT {
   uint32_t holdoff_samples;       // reflex armed after this many engaged samples
   slow_t step;                    // tuner_step, (0, 1]
   slow_t noise_c2;                // atmd_tuner_gate_c2(tuner_noise_sigmas, tuner_periods)
+  slow_t shrink_ratio;            // atmd_tuner_shrink_ratio: s^2 / c_m^2, [0, 1]
   slow_t max_step;                // tuner_max_step_rel k2 Cx
   slow_t max_s;                   // tuner_max_rel k2 Cx
   slow_t max_b;                   // tuner_max_rel k2 / (2 pi f_hi) w0 Cx
@@ -715,10 +716,13 @@ class TunerT {
     last_error_ = e;
     last_noise_ = mag * sqrt_fixed(q);
     count(&looks_);
+    // The gate decides with c_m^2 (x = c_m^2 q < 1); a look that passes
+    // moves by the step shrunk by 1 - s^2 q (s = tuner_shrink_sigmas,
+    // atmd_units.h).
     S shrink = 0;
     if (table_moves) {
       const S x = cfg_.noise_c2 * q;
-      shrink = x >= S(1) ? S(0) : S(S(1) - x);
+      shrink = x >= S(1) ? S(0) : S(S(1) - S(cfg_.shrink_ratio * x));
     }
     const bool was_limited = uint64_t(limited_) * 100u > uint64_t(samples_);
 #ifndef __SYNTHESIS__

@@ -134,6 +134,12 @@ void set_field_raw(CoreConfig& c, int f, std::int64_t r) {
     case kTunerSlewStep:
       c.tuner.slew_step = atmd_from_raw<F::slow_t>(r);
       break;
+    case kTunerNoiseC2:
+      c.tuner.noise_c2 = atmd_from_raw<F::slow_t>(r);
+      break;
+    case kTunerShrinkRatio:
+      c.tuner.shrink_ratio = atmd_from_raw<F::slow_t>(r);
+      break;
     default:
       throw std::logic_error("set_field_raw: field");
   }

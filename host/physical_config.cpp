@@ -76,6 +76,7 @@ atmd_physical_config physical_config(const atmd::ControllerConfig& c, bool enabl
   p.tuner_max_rel = c.tuner_max_rel;
   p.tuner_slew_rel_per_s = c.tuner_slew_rel_per_s;
   p.tuner_noise_sigmas = c.tuner_noise_sigmas;
+  p.tuner_shrink_sigmas = c.tuner_shrink_sigmas;
   p.tuner_growth = c.tuner_growth;
   p.tuner_reflex_beta_rel = c.tuner_reflex_beta_rel;
   p.tuner_reflex_holdoff_s = c.tuner_reflex_holdoff_s;
@@ -181,6 +182,7 @@ std::string driver_rig_defaults_header() {
       {"tuner_max_rel", num(p.tuner_max_rel)},
       {"tuner_slew_rel_per_s", num(p.tuner_slew_rel_per_s)},
       {"tuner_noise_sigmas", num(p.tuner_noise_sigmas)},
+      {"tuner_shrink_sigmas", num(p.tuner_shrink_sigmas)},
       {"tuner_growth", num(p.tuner_growth)},
       {"tuner_reflex_beta_rel", num(p.tuner_reflex_beta_rel)},
       {"tuner_reflex_holdoff_s", num(p.tuner_reflex_holdoff_s)},

@@ -145,7 +145,7 @@ std::vector<ConfigField> layout() {
       ATMD_TUNER_UINT(settle_periods, 16, "periods skipped after a restart of the lock-in, <= 1000"),
       ATMD_TUNER_UINT(holdoff_samples, 32, "engaged samples before the growth reflex is armed"),
       ATMD_TUNER_FIELD(step, 64, true, "Q20.44", "Newton step, (0, 1]"),
-      ATMD_TUNER_FIELD(noise_c2, 64, true, "Q20.44", "noise gate c_m^2 (atmd_tuner_gate_c2)"),
+      ATMD_TUNER_FIELD(noise_c2, 64, true, "Q20.44", "noise gate c_m^2 (atmd_tuner_gate_c2), >= 0"),
       ATMD_TUNER_FIELD(max_step, 64, true, "Q20.44", "largest update |d| [gamma_n units], > 0"),
       ATMD_TUNER_FIELD(max_s, 64, true, "Q20.44", "stiffness correction bound [gamma_n units], > 0"),
       ATMD_TUNER_FIELD(max_b, 64, true, "Q20.44", "beta correction bound [beta_n units], > 0"),
@@ -153,6 +153,9 @@ std::vector<ConfigField> layout() {
       ATMD_TUNER_FIELD(growth, 32, false, "UQ4.28", "block power ratio that fires the reflex"),
       ATMD_TUNER_FIELD(slew_step, 64, true, "Q20.44",
                        "correction slew per period [gamma_n units], > 0"),
+      // Map version 5: appended.
+      ATMD_TUNER_FIELD(shrink_ratio, 64, true, "Q20.44",
+                       "s^2 / c_m^2 (atmd_tuner_shrink_ratio): a step shrinks by 1 - this noise_c2 q, [0, 1]"),
   };
   int word = 0;
   for (ConfigField& x : f) {

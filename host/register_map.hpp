@@ -29,8 +29,9 @@ inline constexpr std::uint32_t kIdValue = 0x41544D44;  // "ATMD"
 // 2: reference prefilter, sensor monitor; 3: shadow locked while a COMMIT
 // is pending, sub-word stores at any offset, 64-bit high-word snapshot,
 // CTRL combinations, strobe overruns, commit_cancelled, ENABLE reset to 0;
-// 4: the self-tuner's configuration fields and their rules
-inline constexpr std::uint32_t kRegmapVersion = 4;
+// 4: the self-tuner's configuration fields and their rules; 5: its
+// tuner_shrink_ratio, rules on tuner_noise_c2 and tuner_shrink_ratio
+inline constexpr std::uint32_t kRegmapVersion = 5;
 // WATCHDOG's reset value: clocks without a sample before the DAC is stepped
 // to 0 (five periods at 40 MHz and 50 kHz).
 inline constexpr std::uint32_t kWatchdogDefaultClocks = 4000;

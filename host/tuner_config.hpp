@@ -83,6 +83,7 @@ TunerConfigT<F> pack_tuner_config(const atmd::ControllerConfig& c, const CoreCon
   t.holdoff_samples = static_cast<uint32_t>(v.tuner_holdoff_samples);
   t.step = S(v.tuner_step);
   t.noise_c2 = S(v.tuner_noise_c2);
+  t.shrink_ratio = S(v.tuner_shrink_ratio);
   t.max_step = S(v.tuner_max_step);
   t.max_s = S(v.tuner_max_s);
   t.max_b = S(v.tuner_max_b);

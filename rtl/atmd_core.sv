@@ -638,7 +638,7 @@ module atmd_core #(
   // or an update); H: a COMMIT's configure and slewed correction. A RESTART
   // (or the boot) is core_reset's job: configure, applied =
   // correction_at(fa), slew_periods = 0. Jobs queue in the order they
-  // happen (a FIFO of JobDepth: a long step, up to 743 clocks, runs past the
+  // happen (a FIFO of JobDepth: a long step, up to 750 clocks, runs past the
   // next strobe; the next jobs catch up). Requests made at the update (C,
   // H, RESTART) start the engine there as before; their correction is
   // written into the run when the job has it (corr_we: the engine's
@@ -668,6 +668,7 @@ module atmd_core #(
   logic        [63:0] tc_phase_rate_q;
   logic signed [63:0] tc_fs_q, tc_inv_bin_q, tc_step_q, tc_noise_q, tc_max_step_q, tc_max_s_q;
   logic signed [63:0] tc_max_b_q, tc_reflex_q, tc_k2_q, tc_m2_q, tc_c2_q, tc_slew_q;
+  logic signed [63:0] tc_shrink_q;
   logic signed [39:0] tc_lo_q, tc_hi_q, tc_tol_q, tc_qbin_q;
   logic        [15:0] tc_bins_q, tc_periods_q, tc_max_periods_q, tc_settle_q;
   logic        [31:0] tc_holdoff_q, tc_growth_q;
@@ -678,6 +679,7 @@ module atmd_core #(
       {tc_enable_q, tc_relative_q, tc_phase_rate_q} <= '0;
       {tc_fs_q, tc_inv_bin_q, tc_step_q, tc_noise_q, tc_max_step_q, tc_max_s_q} <= '0;
       {tc_max_b_q, tc_reflex_q, tc_k2_q, tc_m2_q, tc_c2_q, tc_slew_q} <= '0;
+      tc_shrink_q <= '0;
       {tc_lo_q, tc_hi_q, tc_tol_q, tc_qbin_q} <= '0;
       {tc_bins_q, tc_periods_q, tc_max_periods_q, tc_settle_q, tc_holdoff_q, tc_growth_q} <= '0;
     end else if (tc_load) begin
@@ -697,6 +699,7 @@ module atmd_core #(
       tc_holdoff_q <= cfg[atmd_pkg::CfgTunerHoldoffSamplesLsb +: 32];
       tc_step_q <= cfg[atmd_pkg::CfgTunerStepLsb +: 64];
       tc_noise_q <= cfg[atmd_pkg::CfgTunerNoiseC2Lsb +: 64];
+      tc_shrink_q <= cfg[atmd_pkg::CfgTunerShrinkRatioLsb +: 64];
       tc_max_step_q <= cfg[atmd_pkg::CfgTunerMaxStepLsb +: 64];
       tc_max_s_q <= cfg[atmd_pkg::CfgTunerMaxSLsb +: 64];
       tc_max_b_q <= cfg[atmd_pkg::CfgTunerMaxBLsb +: 64];
@@ -742,7 +745,8 @@ module atmd_core #(
     .cfg_window_edge_tol_i(tc_tol_q), .cfg_quarter_bin_i(tc_qbin_q), .cfg_inv_bin_i(tc_inv_bin_q),
     .cfg_bins_i(tc_bins_q), .cfg_periods_i(tc_periods_q), .cfg_max_periods_i(tc_max_periods_q),
     .cfg_settle_periods_i(tc_settle_q), .cfg_holdoff_samples_i(tc_holdoff_q),
-    .cfg_step_i(tc_step_q), .cfg_noise_c2_i(tc_noise_q), .cfg_max_step_i(tc_max_step_q),
+    .cfg_step_i(tc_step_q), .cfg_noise_c2_i(tc_noise_q), .cfg_shrink_ratio_i(tc_shrink_q),
+    .cfg_max_step_i(tc_max_step_q),
     .cfg_max_s_i(tc_max_s_q), .cfg_max_b_i(tc_max_b_q), .cfg_reflex_beta_i(tc_reflex_q),
     .cfg_growth_i(tc_growth_q), .cfg_k2_n_i(tc_k2_q), .cfg_m2_n_i(tc_m2_q), .cfg_c2_n_i(tc_c2_q),
     .configure_i(tun_configure), .freeze_i(t_freeze), .unfreeze_i(t_unfreeze),

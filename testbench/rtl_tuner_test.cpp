@@ -40,9 +40,9 @@ typedef F::freq_t Fq;
 constexpr long kPeriodClocks = 800;  // 40 MHz, 20 us
 // The block's worst case (doc/rtl.md): a step that refreshes the rate, ends
 // a period and a block and runs the longest look (the clamped update), 132
-// clocks before the look's program and 611 in it; the correction after it
-// 34. With the clock from done_o back to idle: 778 < 800.
-constexpr long kStepClocksMax = 743, kCorrClocksMax = 34;
+// clocks before the look's program and 618 in it; the correction after it
+// 34. With the clock from done_o back to idle: 785 < 800.
+constexpr long kStepClocksMax = 750, kCorrClocksMax = 34;
 
 // The Verilated block with its own context (the default one dangles
 // across tests), and the TunerT interface on it.
@@ -89,6 +89,7 @@ class RtlTuner {
     m.cfg_holdoff_samples_i = c.holdoff_samples;
     m.cfg_step_i = bits(c.step);
     m.cfg_noise_c2_i = bits(c.noise_c2);
+    m.cfg_shrink_ratio_i = bits(c.shrink_ratio);
     m.cfg_max_step_i = bits(c.max_step);
     m.cfg_max_s_i = bits(c.max_s);
     m.cfg_max_b_i = bits(c.max_b);

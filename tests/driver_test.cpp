@@ -114,10 +114,15 @@ TEST(Driver, RandomConfigurationsPackLikeTheHost) {
       &atmd::ControllerConfig::sensor_stuck_s,
       &atmd::ControllerConfig::sensor_hold_s};
   double atmd::ControllerConfig::*const tuner_doubles[] = {
-      &atmd::ControllerConfig::tuner_step,           &atmd::ControllerConfig::tuner_bin_hz,
-      &atmd::ControllerConfig::tuner_max_step_rel,   &atmd::ControllerConfig::tuner_max_rel,
-      &atmd::ControllerConfig::tuner_slew_rel_per_s, &atmd::ControllerConfig::tuner_noise_sigmas,
-      &atmd::ControllerConfig::tuner_growth,         &atmd::ControllerConfig::tuner_reflex_beta_rel,
+      &atmd::ControllerConfig::tuner_step,
+      &atmd::ControllerConfig::tuner_bin_hz,
+      &atmd::ControllerConfig::tuner_max_step_rel,
+      &atmd::ControllerConfig::tuner_max_rel,
+      &atmd::ControllerConfig::tuner_slew_rel_per_s,
+      &atmd::ControllerConfig::tuner_noise_sigmas,
+      &atmd::ControllerConfig::tuner_shrink_sigmas,
+      &atmd::ControllerConfig::tuner_growth,
+      &atmd::ControllerConfig::tuner_reflex_beta_rel,
       &atmd::ControllerConfig::tuner_reflex_holdoff_s};
   int accepted = 0, tuned = 0;
   const int kRuns = 400;
@@ -402,7 +407,8 @@ TEST(Driver, TraceReadsLowWordFirstAndSignExtends) {
   core.reg[ATMD_REG_FE] = static_cast<std::uint32_t>(fe);
   core.reg[ATMD_REG_FE + 4] = static_cast<std::uint32_t>(fe >> 32);
   const std::uint64_t gp =
-      static_cast<std::uint64_t>(static_cast<std::int64_t>(-1.5 * 1099511627776.0)) & 0xFFFFFFFFFFFFull;
+      static_cast<std::uint64_t>(static_cast<std::int64_t>(-1.5 * 1099511627776.0)) &
+      0xFFFFFFFFFFFFull;
   core.reg[ATMD_REG_G_P] = static_cast<std::uint32_t>(gp);
   core.reg[ATMD_REG_G_P + 4] = static_cast<std::uint32_t>(gp >> 32);  // 16 bits, sign in bit 15
   core.reg[ATMD_REG_ENGINE_CYCLES] = 8402;

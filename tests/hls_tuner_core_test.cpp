@@ -124,7 +124,7 @@ class HlsTunerCore : public ::testing::TestWithParam<Case> {};
 // number of table updates to within one, and the learned correction at fe
 // within 1e-6 k2 of the float's (Ds and we Dbeta). Measured (k2 +1 %, +3 %;
 // relative, absolute): the same blocks and update counts, the attenuation
-// within 0.01 dB, the corrections within 2.5e-8 k2. The two chains differ
+// within 0.02 dB, the corrections within 2.0e-8 k2. The two chains differ
 // by the fixed point's quantization only, which moves E far less than its
 // noise: the looks and updates fall on the same periods.
 TEST_P(HlsTunerCore, ConvergesLikeTheFloatController) {
@@ -150,12 +150,9 @@ TEST_P(HlsTunerCore, ConvergesLikeTheFloatController) {
       h.learned.beta, f.learned.stiffness, f.learned.beta, ds, db, hfin - ffin);
   EXPECT_LT(off, 25.0);  // the tuner has work to do
   EXPECT_NEAR(hfin, ffin, 0.1);
-  // Measured 60.4-63.9 dB (the noise gate's c_m^2, atmd_tuner_gate_c2,
-  // stops the noise-passed late steps that took 65.6-70.2 dB before, and
-  // the tuner's own updates are no events, so late lock-ins average up:
-  // k2 +3 % relative 63.3 dB, 59.8 when they stayed at 10 periods). HLS and
-  // float give the same figure.
-  EXPECT_GE(hfin, 59.5);
+  // Measured 65.2-72.5 dB (60.4-63.9 with the gate's c_m^2 in the shrink
+  // as well, tuner_shrink_sigmas). HLS and float give the same figure.
+  EXPECT_GE(hfin, 63.0);
   EXPECT_NEAR(h40, f40, kBlockS + 1e-9);
   EXPECT_NEAR(h60, f60, kBlockS + 1e-9);
   EXPECT_GT(h.updates, 0);
@@ -181,7 +178,7 @@ INSTANTIATE_TEST_SUITE_P(
 // interpolation, the slew across an fe step), the second starts from the
 // table. Per segment the HLS core's time to 40 dB within one block of the
 // float's and its last 2 s within 0.1 dB of the float's (measured: the same
-// blocks, 2.0-2.2 s first pass and 0.8-1.0 s second, 65.6-72.1 dB, within
+// blocks, 1.6-2.0 s first pass and 0.8-1.0 s second, 65.4-78.2 dB, within
 // 0.01 dB).
 TEST(HlsTunerCoreSteps, LearnedTableMakesFrequencyStepsQuickAsInTheFloat) {
   const double seq[6] = {50.0, 47.0, 53.0, 50.0, 47.0, 53.0};
@@ -326,8 +323,12 @@ TEST(HlsTunerCoreApi, FreezeResetToDesignAndSaveRestore) {
   const double t_restored = first_time_at(restored.att_db, 60.0);
   std::printf("60 dB after %.1f s learning (after release), %.1f s from the restored table\n",
               t_learn, t_restored);
-  EXPECT_LE(t_restored, 1.8);  // the float's test: 1.4 s (learning from the design: 3.2 s)
-  EXPECT_LT(t_restored, t_learn - 1.0);
+  // Measured 1.4 s, the loop's own engaging transient (the float's test:
+  // 1.6 s; learning from the design there: 3.8 s). The learning it is
+  // compared with here starts from an engaged loop after the release, so
+  // needs no engaging: 2.0 s.
+  EXPECT_LE(t_restored, 1.8);
+  EXPECT_LT(t_restored, t_learn - kBlockS);
   EXPECT_EQ(updates_after_restart, 0);
   EXPECT_GE(settled_db(restored.att_db, 10), 60.0);
 }

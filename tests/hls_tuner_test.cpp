@@ -191,7 +191,7 @@ ReplayFigures replay(const ControllerConfig& cfg, const std::vector<TunerInputs>
                                               ht.last_error().im.to_double() / u.stiffness) -
                          ef) /
                 std::abs(ef);
-        const double c2 = atmd_tuner_gate_c2(cfg.tuner_noise_sigmas, cfg.tuner_periods);
+        const double c2 = cfg.tuner_shrink_sigmas * cfg.tuner_shrink_sigmas;
         const double dq =
             std::abs(ht.debug().q.to_double() - std::norm(ft.last_noise()) / std::norm(ef));
         dstep = 1.21 * cfg.tuner_step * std::abs(ef) * c2 * dq * 50.0 / std::min(50.0, in[k].fe_hz);

@@ -54,13 +54,12 @@ TEST(Robustness, HardCornersReachSixtyDecibelsWithTheTuner) {
     // Above ~0.8 A the accelerometer noise on the command already makes the
     // 1 A limit bind (the scenario lists those points); judged here: what
     // the tuner reaches with the limit out of the way, 12 s from the design
-    // values. 53.5 dB, not the 60 the issue asks: a plant damped less than
+    // values. 56.5 dB, not the 60 the issue asks: a plant damped less than
     // the model (c2 x0.7) first takes the growth reflex's damping, which the
-    // Newton steps do not take back (54.0 dB measured here at c2 x0.7,
-    // 52.5 Hz, relative; 58.7 dB with the 4-period coefficient latency and
-    // no reflex floor).
+    // Newton steps do not take back (58.2 dB measured here at c2 x0.7,
+    // 52.5 Hz, relative; 54.0 dB with the gate's c_m^2 in the shrink).
     if (p.current_needed_a > 0.8) continue;
-    EXPECT_GE(p.att_on_db, 53.5) << p.plant.label() << " " << p.fe_hz << " "
+    EXPECT_GE(p.att_on_db, 56.5) << p.plant.label() << " " << p.fe_hz << " "
                                  << to_string(p.measurement);
     // 40 dB from the design values: the issue asks for 2 s, not met at these
     // corners. Their first update comes at 0.43-0.62 s (no engagement
@@ -69,8 +68,8 @@ TEST(Robustness, HardCornersReachSixtyDecibelsWithTheTuner) {
     // slewed in at 0.1 k2/s (~0.75 s each), then one per settle and
     // 10-period lock-in (~0.29 s), the last ones shrunk by the noise gate
     // (c^2 q up to 0.9 at 52.5 Hz, k2 +10 %: 3.0 s; 2.6 s with the clamp
-    // and slew out of the way). Measured 1.2-4.6 s; at c2 x0.7 the growth
-    // reflex's damping first (10.4 s at 52.5 Hz relative).
+    // and slew out of the way). Measured 1.0-4.6 s; at c2 x0.7 the growth
+    // reflex's damping first (9.4 s at 52.5 Hz relative).
     const double t40_bound = p.plant.c2_scale < 1.0 ? 11.0 : 5.0;
     EXPECT_LE(p.t40_s, t40_bound) << p.plant.label() << " " << p.fe_hz << " "
                                   << to_string(p.measurement);

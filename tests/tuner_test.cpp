@@ -114,13 +114,12 @@ TEST(Tuner, ConvergesOnAStifferAbsorber) {
   }
   std::printf("k2 +1 %%: median 40 dB %.1f s, 60 dB %.1f s, last 4 s %.1f dB\n", median(t40),
               median(t60), median(fin));
-  // Measured: 40 dB after 1.8-2.2 s; 60 dB after 3.4-8.8 s (median 8.4 s;
-  // 4.6 s with the gate's uncorrected c^2, whose extra passes were noise
-  // more often than the corrected gate allows, and near the optimum
-  // helped); the last 4 s 60.4-64.8 dB.
-  EXPECT_LE(*std::max_element(t40.begin(), t40.end()), 2.4);
-  EXPECT_LE(median(t60), 9.0);
-  EXPECT_GE(*std::min_element(fin.begin(), fin.end()), 59.0);
+  // Measured: 40 dB after 1.8-2.0 s; 60 dB after 2.4-3.8 s (median 2.6 s;
+  // 8.4 s with the gate's c_m^2 in the shrink, 5.8 s with c^2 = 6.25 in
+  // it: tuner_shrink_sigmas); the last 4 s 69.3-72.5 dB.
+  EXPECT_LE(*std::max_element(t40.begin(), t40.end()), 2.2);
+  EXPECT_LE(median(t60), 3.4);
+  EXPECT_GE(*std::min_element(fin.begin(), fin.end()), 66.0);
 }
 
 TEST(TunerGate, NoiseAlonePassesALookWithTheStatedProbability) {
@@ -238,10 +237,10 @@ TEST(Tuner, TheIdentifiedAbsorbersSmallErrorIsLearnedAfterTheEngagementTransient
     }
     // Measured: the first update after 1.01-1.76 s (extended, the lock-in
     // gave none within 6 s at any of them; 50 Hz relative: due after
-    // 12.8 s); 60 dB after a median 5.2, 6.0, 2.4 and 1.8 s (2.8, 2.8, 2.4,
-    // 1.6 s with the gate's uncorrected c^2).
+    // 12.8 s); 60 dB after a median 2.0, 4.0, 2.2 and 1.8 s (5.2, 6.0, 2.4,
+    // 1.8 s with the gate's c_m^2 in the shrink).
     EXPECT_LE(*std::max_element(first.begin(), first.end()), 2.0) << pt.fe;
-    EXPECT_LE(median(t60), 6.5) << pt.fe;
+    EXPECT_LE(median(t60), 4.8) << pt.fe;
   }
 }
 
@@ -276,12 +275,14 @@ TEST(Tuner, NoUpdateDestabilizesTheTrueLoop) {
 TEST(Tuner, LearningNeverStepsTheDacBeyondTheSteadyStateStep) {
   // The correction slews (tuner_slew_rel_per_s): while the tuner moves the
   // gains by 0.1 k2 on a k2 +10 % plant, no DAC code changes from one period
-  // to the next by more than the tuned steady state's largest change.
+  // to the next by more than the tuned steady state's largest change. Both
+  // windows 6 s long: the largest change of a noisy DAC grows with the
+  // window it is taken over.
   const LoopSetup s = rig(50.0, {0.0, 0.1, 0.0, 1.0});
   int prev = 0;
   long n = 0;
   int step_learning = 0, step_steady = 0;
-  run_loop(s, 1.0, 12.0, [&](Controller&, const LoopSample& x) {
+  run_loop(s, 1.0, 16.0, [&](Controller&, const LoopSample& x) {
     const int d = std::abs(x.out.dac_code - prev);
     prev = x.out.dac_code;
     if (++n < 2) return;
@@ -333,7 +334,7 @@ TEST(Tuner, SavedTableRestoresTheAttenuationAndSurvivesRestart) {
   const double t_learn = first_time_at(learn, 60.0), t_restored = first_time_at(restored, 60.0);
   std::printf("60 dB after %.1f s learning from the design, %.1f s from the restored table\n",
               t_learn, t_restored);
-  EXPECT_LE(t_restored, 1.8);  // measured 1.4 s (learning: 3.4 s)
+  EXPECT_LE(t_restored, 1.8);  // measured 1.6 s (learning: 3.8 s)
   EXPECT_LT(t_restored, t_learn - 1.0);
   // RESTART keeps the table; after it the loop settles to the tuned figure again.
   long updates_after = -1;
@@ -374,22 +375,24 @@ TEST(Tuner, LearnedTableMakesFrequencyStepsQuick) {
     std::printf("%s pass, %.0f Hz: 40 dB after %.1f s, last 2 s %.1f dB\n",
                 seg < 3 ? "first" : "second", seq[seg], t40, fin);
     if (seg < 3) {
-      EXPECT_LE(t40, 2.6);  // measured 2.0-2.2 s
+      EXPECT_LE(t40, 2.4);  // measured 1.6-2.0 s
     } else {
       EXPECT_LE(t40, 1.2);  // measured 0.8-1.0 s
     }
-    EXPECT_GE(fin, 57.0);  // measured 59.8-71.8 dB
+    EXPECT_GE(fin, 62.0);  // measured 65.4-78.2 dB
   }
 }
 
 TEST(Tuner, TracksAThermalDriftOfTheSpring) {
   // k2 drifting -1 % per minute for 120 s at 50 Hz (a steel spring's few
   // 0.01 %/K over a warm-up; tuner off: 7 dB after two minutes). Measured in
-  // 2 s blocks. The first update comes at 1.4 s (the young lock-ins'
+  // 2 s blocks. The first update comes at 1.6 s (the young lock-ins'
   // restart; extended, it waited ~13 s for the lock-in to outgrow the start
   // transient); from then on the tuner follows at ~49 dB, its lag the drift
-  // over one settle and lock-in plus the noise gate's 2.5 sigma. The
-  // issue's ">= 50 dB after the first 10 s" is not met (48.9 dB).
+  // over one settle and lock-in plus the noise gate's 3 sigma (c_m at 10
+  // periods). The ">= 50 dB after the first 10 s" is not met
+  // (49.3 dB; 50.3 dB at tuner_shrink_sigmas 1.2, which breaks the DAC-step
+  // rule).
   LoopSetup s = rig(50.0, {});
   s.rig_k2_drift_per_s = -0.01 / 60.0;
   const double passive = passive_amplitude(s, 50.0);
@@ -405,9 +408,9 @@ TEST(Tuner, TracksAThermalDriftOfTheSpring) {
       "k2 -1 %%/min over 120 s: first update at %.1f s, worst 2 s block after 10 s %.1f dB, after "
       "16 s %.1f dB\n",
       t_first, worst_after_10, worst);
-  EXPECT_LE(t_first, 2.5);          // measured 1.4 s
-  EXPECT_GE(worst_after_10, 47.0);  // measured 48.9 dB
-  EXPECT_GE(worst, 47.0);           // measured 48.9 dB (48.4 before the young lock-ins' restart)
+  EXPECT_LE(t_first, 2.0);          // measured 1.6 s
+  EXPECT_GE(worst_after_10, 48.0);  // measured 49.3 dB
+  EXPECT_GE(worst, 48.0);           // measured 49.3 dB (48.4 before the young lock-ins' restart)
 }
 
 TEST(Tuner, ResetToDesignClearsAndBadTablesAreRefused) {

@@ -74,7 +74,8 @@
   X(tuner_max_b, 0x288u, 64, 44, 1, ATMD_QUANT_ROUND) \
   X(tuner_reflex_beta, 0x290u, 64, 44, 1, ATMD_QUANT_ROUND) \
   X(tuner_growth, 0x298u, 32, 28, 0, ATMD_QUANT_ROUND) \
-  X(tuner_slew_step, 0x29cu, 64, 44, 1, ATMD_QUANT_ROUND)
+  X(tuner_slew_step, 0x29cu, 64, 44, 1, ATMD_QUANT_ROUND) \
+  X(tuner_shrink_ratio, 0x2a4u, 64, 44, 1, ATMD_QUANT_ROUND)
 
 /* CONFIG_REJECT_REASON: X(code, the range rule that failed first) */
 #define ATMD_REJECT_RULES(X) \
@@ -123,7 +124,10 @@
   X(43u, "tuner_max_step > 0 (with tuner_enable)") \
   X(44u, "tuner_max_s > 0 (with tuner_enable)") \
   X(45u, "tuner_max_b > 0 (with tuner_enable)") \
-  X(46u, "tuner_slew_step > 0 (with tuner_enable)")
+  X(46u, "tuner_slew_step > 0 (with tuner_enable)") \
+  X(47u, "tuner_noise_c2 >= 0 (with tuner_enable)") \
+  X(48u, "tuner_shrink_ratio >= 0 (with tuner_enable)") \
+  X(49u, "tuner_shrink_ratio <= 17592186044416 (with tuner_enable)")
 #define ATMD_REJECT_HALF_WRITTEN 63u /* a two-word field with one word written */
 
 /* Trace registers: X(name, address, stored bits, fraction bits, signed) */

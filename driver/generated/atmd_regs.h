@@ -4,7 +4,7 @@
 #ifndef ATMD_REGS_H
 #define ATMD_REGS_H
 
-#define ATMD_REGMAP_VERSION 4u
+#define ATMD_REGMAP_VERSION 5u
 #define ATMD_ID_VALUE 0x41544d44u
 
 #define ATMD_REG_ID 0x000u /* 0x41544D44 ('ATMD') */
@@ -63,7 +63,7 @@
 #define ATMD_STATUS_STROBE_WATCHDOG (1u << 17) /* no sample for WATCHDOG clocks: the DAC was stepped to 0 (until a CTRL RESTART) */
 
 #define ATMD_CONFIG_BASE 0x100u
-#define ATMD_CONFIG_WORDS 105u
+#define ATMD_CONFIG_WORDS 107u
 /* Configuration fields: address, stored bits, format. Fields wider than 32 bits
    take the low word at the address and the high word at address + 4. */
 #define ATMD_CFG_ENABLE 0x100u /* 1 b bit: master enable; 0 ramps the output down */
@@ -121,12 +121,13 @@
 #define ATMD_CFG_TUNER_SETTLE_PERIODS 0x260u /* 16 b uint: periods skipped after a restart of the lock-in, <= 1000 */
 #define ATMD_CFG_TUNER_HOLDOFF_SAMPLES 0x264u /* 32 b uint: engaged samples before the growth reflex is armed */
 #define ATMD_CFG_TUNER_STEP 0x268u /* 64 b Q20.44: Newton step, (0, 1] */
-#define ATMD_CFG_TUNER_NOISE_C2 0x270u /* 64 b Q20.44: noise gate c_m^2 (atmd_tuner_gate_c2) */
+#define ATMD_CFG_TUNER_NOISE_C2 0x270u /* 64 b Q20.44: noise gate c_m^2 (atmd_tuner_gate_c2), >= 0 */
 #define ATMD_CFG_TUNER_MAX_STEP 0x278u /* 64 b Q20.44: largest update |d| [gamma_n units], > 0 */
 #define ATMD_CFG_TUNER_MAX_S 0x280u /* 64 b Q20.44: stiffness correction bound [gamma_n units], > 0 */
 #define ATMD_CFG_TUNER_MAX_B 0x288u /* 64 b Q20.44: beta correction bound [beta_n units], > 0 */
 #define ATMD_CFG_TUNER_REFLEX_BETA 0x290u /* 64 b Q20.44: damping a growth reflex adds [beta_n units] */
 #define ATMD_CFG_TUNER_GROWTH 0x298u /* 32 b UQ4.28: block power ratio that fires the reflex */
 #define ATMD_CFG_TUNER_SLEW_STEP 0x29cu /* 64 b Q20.44: correction slew per period [gamma_n units], > 0 */
+#define ATMD_CFG_TUNER_SHRINK_RATIO 0x2a4u /* 64 b Q20.44: s^2 / c_m^2 (atmd_tuner_shrink_ratio): a step shrinks by 1 - this noise_c2 q, [0, 1] */
 
 #endif /* ATMD_REGS_H */

@@ -68,6 +68,7 @@ static const atmd_physical_config atmd_rig_default_config = {
     .tuner_max_rel = 0.4,
     .tuner_slew_rel_per_s = 0.1,
     .tuner_noise_sigmas = 2.5,
+    .tuner_shrink_sigmas = 1.5,
     .tuner_growth = 1.1,
     .tuner_reflex_beta_rel = 0.1,
     .tuner_reflex_holdoff_s = 2.0,

@@ -86,6 +86,7 @@ typedef struct {
   double tuner_max_rel;         /* |correction| <= this * k2 (beta: over we at window_hi) */
   double tuner_slew_rel_per_s;  /* the correction in force moves by <= this * k2 per second */
   double tuner_noise_sigmas;    /* noise gate [standard deviations] */
+  double tuner_shrink_sigmas;   /* a passing step shrinks by 1 - (this sigma / |E|)^2 */
   double tuner_growth;          /* absorber power growth per block taken as instability */
   double tuner_reflex_beta_rel; /* damping a growth reflex adds [* guard_c2] */
   double tuner_reflex_holdoff_s; /* reflex armed this long after engaging [s] */
@@ -109,7 +110,7 @@ typedef struct {
   double tuner_enable, tuner_phase_rate, tuner_quarter_bin, tuner_inv_bin;
   double tuner_bins, tuner_periods, tuner_max_periods, tuner_settle_periods, tuner_holdoff_samples;
   double tuner_step, tuner_noise_c2, tuner_max_step, tuner_max_s, tuner_max_b, tuner_reflex_beta;
-  double tuner_growth, tuner_slew_step;
+  double tuner_growth, tuner_slew_step, tuner_shrink_ratio;
 } atmd_core_values;
 
 typedef struct {
@@ -143,6 +144,13 @@ long atmd_periods_of(double seconds, double Ts);
  * for c = 2.5 at 10 periods, where c^2 = 6.25 would pass 0.87 %, not 0.19 %).
  * Capped at 2^19 - 1, the register field's range. */
 double atmd_tuner_gate_c2(double sigmas, int periods);
+/* A look that passes the gate moves the gains by a step shrunk by
+ * 1 - s^2 var(mean) / |mean|^2 (s = shrink_sigmas, a plain count of sigmas:
+ * the gate's c_m^2 would keep the step small long after the error stands
+ * clear of its noise). As the core computes it, 1 - r c_m^2 q with q =
+ * var / |mean|^2 from the gate test: r = s^2 / c_m^2, at most 1 (1 for
+ * c_m = 0). */
+double atmd_tuner_shrink_ratio(double shrink_sigmas, double sigmas, int periods);
 /* The absorber mass the design implies, k2 / (2 pi fa)^2 [kg]. */
 double atmd_absorber_mass(double k2, double fa_hz);
 

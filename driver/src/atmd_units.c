@@ -31,6 +31,12 @@ double atmd_tuner_gate_c2(double sigmas, int periods) {
   return c2 < 524287.0 ? c2 : 524287.0; /* also an infinite expm1 */
 }
 
+double atmd_tuner_shrink_ratio(double shrink_sigmas, double sigmas, int periods) {
+  const double cm2 = atmd_tuner_gate_c2(sigmas, periods);
+  const double r = cm2 > 0.0 ? shrink_sigmas * shrink_sigmas / cm2 : 1.0;
+  return r < 1.0 ? r : 1.0; /* s^2 <= c^2 <= c_m^2 but for the cap */
+}
+
 double atmd_absorber_mass(double k2, double fa_hz) {
   const double wa = 2.0 * 3.14159265358979323846 * fa_hz;
   return k2 / (wa * wa);
@@ -67,7 +73,8 @@ static int tuner_values(const atmd_physical_config* p, const atmd_scales* u,
   out->tuner_phase_rate = out->tuner_quarter_bin = out->tuner_inv_bin = 0.0;
   out->tuner_bins = out->tuner_periods = out->tuner_max_periods = 0.0;
   out->tuner_settle_periods = out->tuner_holdoff_samples = 0.0;
-  out->tuner_step = out->tuner_noise_c2 = out->tuner_max_step = out->tuner_max_s = 0.0;
+  out->tuner_step = out->tuner_noise_c2 = out->tuner_shrink_ratio = 0.0;
+  out->tuner_max_step = out->tuner_max_s = 0.0;
   out->tuner_max_b = out->tuner_reflex_beta = out->tuner_growth = out->tuner_slew_step = 0.0;
   if (!p->tuner_enable) return 0;
   if (!(p->tuner_bin_hz > 0)) return fail(err, "tuner_bin_hz", "must be positive");
@@ -98,6 +105,10 @@ static int tuner_values(const atmd_physical_config* p, const atmd_scales* u,
   out->tuner_holdoff_samples = (double)n;
   out->tuner_step = p->tuner_step;
   out->tuner_noise_c2 = atmd_tuner_gate_c2(p->tuner_noise_sigmas, p->tuner_periods);
+  if (!(p->tuner_shrink_sigmas >= 0 && p->tuner_shrink_sigmas <= p->tuner_noise_sigmas))
+    return fail(err, "tuner_shrink_sigmas", "0 to tuner_noise_sigmas");
+  out->tuner_shrink_ratio =
+      atmd_tuner_shrink_ratio(p->tuner_shrink_sigmas, p->tuner_noise_sigmas, p->tuner_periods);
   out->tuner_max_step = p->tuner_max_step_rel * p->k2 * u->Cx;
   out->tuner_max_s = p->tuner_max_rel * p->k2 * u->Cx;
   out->tuner_max_b = p->tuner_max_rel * p->k2 / (2.0 * pi * p->window_hi_hz) * (ATMD_W0 * u->Cx);
@@ -158,6 +169,7 @@ int atmd_core_values_from_physical(const atmd_physical_config* p, atmd_core_valu
                 {"tuner_max_rel", p->tuner_max_rel},
                 {"tuner_slew_rel_per_s", p->tuner_slew_rel_per_s},
                 {"tuner_noise_sigmas", p->tuner_noise_sigmas},
+                {"tuner_shrink_sigmas", p->tuner_shrink_sigmas},
                 {"tuner_growth", p->tuner_growth},
                 {"tuner_reflex_beta_rel", p->tuner_reflex_beta_rel},
                 {"tuner_reflex_holdoff_s", p->tuner_reflex_holdoff_s}};

@@ -429,6 +429,8 @@ void bind(Binder& b, const char* key, ControllerConfig& c, const char* doc) {
         "self-tuner: reflex armed after engaging [s]");
   b.num("tuner_noise_sigmas", c.tuner_noise_sigmas,
         "self-tuner: step only above this many noise sigmas");
+  b.num("tuner_shrink_sigmas", c.tuner_shrink_sigmas,
+        "self-tuner: a step shrinks by 1 - (this sigma / |E|)^2");
   b.end();
 }
 

@@ -100,6 +100,8 @@ void ControllerConfig::validate() const {
           "tuner_reflex_holdoff_s", "must be in [0, 60] s");
   require(finite_nonneg(tuner_noise_sigmas) && tuner_noise_sigmas <= 10.0, "tuner_noise_sigmas",
           "must be in [0, 10]");
+  require(finite_nonneg(tuner_shrink_sigmas) && tuner_shrink_sigmas <= tuner_noise_sigmas,
+          "tuner_shrink_sigmas", "must be in [0, tuner_noise_sigmas]");
 }
 
 ControllerConfig rig_controller_defaults() { return ControllerConfig{}; }

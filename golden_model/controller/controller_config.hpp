@@ -108,11 +108,13 @@ struct ControllerConfig {
   double tuner_max_step_rel = 0.05;   // one update moves the correction by <= this * k2
   double tuner_max_rel = 0.4;         // |correction| <= this * k2 (beta: over we at window_hi)
   double tuner_slew_rel_per_s = 0.1;  // the correction in force moves by <= this * k2 per second
+  // No step unless |E| stands this many noise sigmas out (the gate); a step
+  // that passes shrinks by 1 - (tuner_shrink_sigmas sigma / |E|)^2.
   double tuner_noise_sigmas = 2.5;
+  double tuner_shrink_sigmas = 1.5;     // <= tuner_noise_sigmas
   double tuner_growth = 1.1;            // absorber power growth per block that is instability
   double tuner_reflex_beta_rel = 0.1;   // damping the growth reflex adds [* guard_c2]
-  double tuner_reflex_holdoff_s = 2.0;  // reflex armed this long after engaging [s]   // no step
-                                        // unless |E| stands this many noise sigmas out
+  double tuner_reflex_holdoff_s = 2.0;  // reflex armed this long after engaging [s]
 
   [[nodiscard]] double m2() const;  // k2 / (2 pi fa)^2
   void validate() const;            // throws InputError naming the field

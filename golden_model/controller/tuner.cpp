@@ -217,8 +217,12 @@ bool Tuner::step(const TunerInputs& in) {
   const double e2 = std::norm(e);
   // The gate's c^2 for the variance estimated from the shortest lock-in's
   // periods (atmd_units.h): the C conversion's, so the core gets the same.
+  // A look that passes moves by the step shrunk with tuner_shrink_sigmas^2.
   const double gate_c2 = atmd_tuner_gate_c2(c.tuner_noise_sigmas, c.tuner_periods);
-  const double shrink = e2 > 0.0 ? std::max(0.0, 1.0 - gate_c2 * noise2 / e2) : 0.0;
+  const double ratio =
+      atmd_tuner_shrink_ratio(c.tuner_shrink_sigmas, c.tuner_noise_sigmas, c.tuner_periods);
+  const double x = e2 > 0.0 ? gate_c2 * noise2 / e2 : 1.0;
+  const double shrink = x < 1.0 ? 1.0 - ratio * x : 0.0;
   // Noise peaks clipped now and then do not move the fundamental; a limit
   // that binds on more than 1 % of the samples does.
   const bool was_limited = limited_ > samples_ / 100;

@@ -40,9 +40,11 @@
 // rig's 78 dB the error E is ~0.3 N/m while one 10-period lock-in measures it
 // to ~2 N/m RMS, so an unconditioned step would stir the gains to ~60 dB.
 // The lock-in therefore also keeps the table phasor of every single period,
-// whose spread gives the variance sigma^2 of the mean, and the step shrinks
-// by the positive part (1 - c_m^2 sigma^2 / |E|^2): a full step when E
-// stands far above its noise, none when it does not. sigma^2 is itself
+// whose spread gives the variance sigma^2 of the mean. A look moves the
+// gains only when |E|^2 > c_m^2 sigma^2 (the gate, below), and then by the
+// step shrunk by (1 - s^2 sigma^2 / |E|^2) (s = tuner_shrink_sigmas): a
+// full step when E stands far above its noise, a smaller one near the
+// gate. sigma^2 is itself
 // estimated from the m periods, so for noise alone |E|^2 / sigma^2 is
 // F(2, 2(m - 1)), whose tail is heavier than the exponential: c_m^2 =
 // (m - 1)(exp(c^2 / (m - 1)) - 1) (c = tuner_noise_sigmas, m =
@@ -52,6 +54,13 @@
 // c^2 itself (6.25) 0.87 % of the 10-period looks passed on noise alone:
 // measured on the nominal rig at 47.5 Hz relative, one such update of
 // 0.3 N/m took the 13-23 s attenuation from 90.5 to 77.0 dB.
+// The shrink is the gate's business only in that it stays positive (s <=
+// c; atmd_tuner_shrink_ratio): just past the gate a look moves by 1 -
+// s^2 / c_m^2 of a step, 0.75 at s = 1.5 (0.31 at s = c = 2.5, 0 with c_m^2
+// itself). Measured, k2 +1 %, median of 5 seeds: 60 dB after 8.4 s with
+// c_m^2 in the shrink, 5.8 s at s = 2.5, 2.6 s at s = 1.5. Below 1.5 (1.2,
+// 1.0) a k2 +10 % plant's learning stepped the DAC by 103 codes, beyond the
+// tuned steady state's 102.
 // When E does not stand out, the lock-in goes on, looked at again at twice
 // the length (noise / sqrt 2 each time) up to tuner_max_periods: the tuner
 // keeps refining far below one short lock-in's noise. A transient

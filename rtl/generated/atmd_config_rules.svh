@@ -73,13 +73,14 @@ function automatic logic [ChkBits-1:0] cfg_word_check(input logic [6:0] w);
     7'd88: cfg_word_check = {1'b1, 64'h00000000000003e8, 6'd39, 1'b1, 1'b1, 64'h0000000000000000, 6'd0, 1'b0, 1'b0, 1'b0, 6'd15, 1'b0, 1'b0, 1'b1};  // tuner_settle_periods, 39: <= 1000 (with tuner_enable)
     7'd89: cfg_word_check = {1'b0, 64'h0000000000000000, 6'd0, 1'b0, 1'b0, 64'h0000000000000000, 6'd0, 1'b0, 1'b0, 1'b0, 6'd31, 1'b0, 1'b0, 1'b1};  // tuner_holdoff_samples
     7'd91: cfg_word_check = {1'b1, 64'h0000100000000000, 6'd41, 1'b1, 1'b1, 64'h0000000000000000, 6'd40, 1'b0, 1'b0, 1'b1, 6'd63, 1'b1, 1'b1, 1'b1};  // tuner_step, 40: > 0, 41: <= 17592186044416 (with tuner_enable)
-    7'd93: cfg_word_check = {1'b0, 64'h0000000000000000, 6'd0, 1'b0, 1'b0, 64'h0000000000000000, 6'd0, 1'b0, 1'b0, 1'b0, 6'd63, 1'b1, 1'b1, 1'b1};  // tuner_noise_c2
+    7'd93: cfg_word_check = {1'b1, 64'h0000000000000000, 6'd0, 1'b0, 1'b0, 64'h0000000000000000, 6'd46, 1'b0, 1'b1, 1'b1, 6'd63, 1'b1, 1'b1, 1'b1};  // tuner_noise_c2, 46: >= 0 (with tuner_enable)
     7'd95: cfg_word_check = {1'b1, 64'h0000000000000000, 6'd0, 1'b0, 1'b0, 64'h0000000000000000, 6'd42, 1'b0, 1'b0, 1'b1, 6'd63, 1'b1, 1'b1, 1'b1};  // tuner_max_step, 42: > 0 (with tuner_enable)
     7'd97: cfg_word_check = {1'b1, 64'h0000000000000000, 6'd0, 1'b0, 1'b0, 64'h0000000000000000, 6'd43, 1'b0, 1'b0, 1'b1, 6'd63, 1'b1, 1'b1, 1'b1};  // tuner_max_s, 43: > 0 (with tuner_enable)
     7'd99: cfg_word_check = {1'b1, 64'h0000000000000000, 6'd0, 1'b0, 1'b0, 64'h0000000000000000, 6'd44, 1'b0, 1'b0, 1'b1, 6'd63, 1'b1, 1'b1, 1'b1};  // tuner_max_b, 44: > 0 (with tuner_enable)
     7'd101: cfg_word_check = {1'b0, 64'h0000000000000000, 6'd0, 1'b0, 1'b0, 64'h0000000000000000, 6'd0, 1'b0, 1'b0, 1'b0, 6'd63, 1'b1, 1'b1, 1'b1};  // tuner_reflex_beta
     7'd102: cfg_word_check = {1'b0, 64'h0000000000000000, 6'd0, 1'b0, 1'b0, 64'h0000000000000000, 6'd0, 1'b0, 1'b0, 1'b0, 6'd31, 1'b0, 1'b0, 1'b1};  // tuner_growth
     7'd104: cfg_word_check = {1'b1, 64'h0000000000000000, 6'd0, 1'b0, 1'b0, 64'h0000000000000000, 6'd45, 1'b0, 1'b0, 1'b1, 6'd63, 1'b1, 1'b1, 1'b1};  // tuner_slew_step, 45: > 0 (with tuner_enable)
+    7'd106: cfg_word_check = {1'b1, 64'h0000100000000000, 6'd48, 1'b1, 1'b1, 64'h0000000000000000, 6'd47, 1'b0, 1'b1, 1'b1, 6'd63, 1'b1, 1'b1, 1'b1};  // tuner_shrink_ratio, 47: >= 0, 48: <= 17592186044416 (with tuner_enable)
     default: cfg_word_check = '0;
   endcase
 endfunction

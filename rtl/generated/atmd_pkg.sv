@@ -12,7 +12,7 @@ package atmd_pkg;
   /* verilator lint_off UNUSEDPARAM */
 
   // Register map
-  localparam int RegmapVersion = 4;
+  localparam int RegmapVersion = 5;
   localparam logic [31:0] RegIdValue = 32'h41544d44;
   localparam logic [11:0] RegIdAddr = 12'h000;
   localparam logic [11:0] RegVersionAddr = 12'h004;
@@ -53,7 +53,7 @@ package atmd_pkg;
   localparam logic [2:0] TunerCmdReadBin = 3'd4;
   localparam logic [2:0] TunerCmdLoadBin = 3'd5;
   localparam logic [2:0] TunerCmdLast = 3'd5;
-  localparam int CfgWords = 105;
+  localparam int CfgWords = 107;
   localparam int CfgBits = 32 * CfgWords;
 
   localparam int CfgEnableLsb = 0;  // 1 b bit: master enable; 0 ramps the output down
@@ -111,16 +111,19 @@ package atmd_pkg;
   localparam int CfgTunerSettlePeriodsLsb = 2816;  // 16 b uint: periods skipped after a restart of the lock-in, <= 1000
   localparam int CfgTunerHoldoffSamplesLsb = 2848;  // 32 b uint: engaged samples before the growth reflex is armed
   localparam int CfgTunerStepLsb = 2880;  // 64 b Q20.44: Newton step, (0, 1]
-  localparam int CfgTunerNoiseC2Lsb = 2944;  // 64 b Q20.44: noise gate c_m^2 (atmd_tuner_gate_c2)
+  localparam int CfgTunerNoiseC2Lsb = 2944;  // 64 b Q20.44: noise gate c_m^2 (atmd_tuner_gate_c2), >= 0
   localparam int CfgTunerMaxStepLsb = 3008;  // 64 b Q20.44: largest update |d| [gamma_n units], > 0
   localparam int CfgTunerMaxSLsb = 3072;  // 64 b Q20.44: stiffness correction bound [gamma_n units], > 0
   localparam int CfgTunerMaxBLsb = 3136;  // 64 b Q20.44: beta correction bound [beta_n units], > 0
   localparam int CfgTunerReflexBetaLsb = 3200;  // 64 b Q20.44: damping a growth reflex adds [beta_n units]
   localparam int CfgTunerGrowthLsb = 3264;  // 32 b UQ4.28: block power ratio that fires the reflex
   localparam int CfgTunerSlewStepLsb = 3296;  // 64 b Q20.44: correction slew per period [gamma_n units], > 0
+  localparam int CfgTunerShrinkRatioLsb = 3360;  // 64 b Q20.44: s^2 / c_m^2 (atmd_tuner_shrink_ratio): a step shrinks by 1 - this noise_c2 q, [0, 1]
 
   // Bits that exist, per word.
   localparam logic [CfgBits-1:0] CfgMask = {
+    32'hffffffff,  // word 106
+    32'hffffffff,  // word 105
     32'hffffffff,  // word 104
     32'hffffffff,  // word 103
     32'hffffffff,  // word 102
@@ -232,6 +235,8 @@ package atmd_pkg;
   // all but the engine's inputs, which its input banks hold (k2_n, m2_n
   // and c2_n are in both: the tuner reads them).
   localparam logic [CfgBits-1:0] CfgCoreMask = {
+    32'hffffffff,  // word 106
+    32'hffffffff,  // word 105
     32'hffffffff,  // word 104
     32'hffffffff,  // word 103
     32'hffffffff,  // word 102
@@ -340,10 +345,12 @@ package atmd_pkg;
   };
 
   // Low words of the fields that span two words.
-  localparam logic [CfgWords-1:0] CfgSplitLow = 105'b010010101010101000000101010000010101010101001010101010101010101010101010101010101010101010000101010100000;
+  localparam logic [CfgWords-1:0] CfgSplitLow = 107'b01010010101010101000000101010000010101010101001010101010101010101010101010101010101010101010000101010100000;
 
   // Reset: the packed default rig configuration (atmd config --default).
   localparam logic [CfgBits-1:0] CfgReset = {
+    32'h00000000,  // word 106
+    32'h00000000,  // word 105
     32'h00000000,  // word 104
     32'h00000000,  // word 103
     32'h00000000,  // word 102

@@ -4,5 +4,5 @@
 // 0.23 takes no package names in port lists; atmd_pkg::CfgBits elsewhere).
 `ifndef ATMD_REGMAP_DEFINES_SVH
 `define ATMD_REGMAP_DEFINES_SVH
-`define ATMD_CFG_BITS 3360
+`define ATMD_CFG_BITS 3424
 `endif
