@@ -416,8 +416,8 @@ class TunerT {
   int bins() const { return bins_; }
   TunerBinT<F> bin(int i) const {
     TunerBinT<F> b;
-    b.stiffness = stiff_[i];
-    b.beta = beta_[i];
+    b.stiffness = stiff_at(i);
+    b.beta = beta_at(i);
     return b;
   }
   // Save: n entries into out; false (nothing written) unless n == bins().
@@ -438,6 +438,7 @@ class TunerT {
       stiff_[i] = clamp(in[i].stiffness, cfg_.max_s);
       beta_[i] = clamp(in[i].beta, cfg_.max_b);
       floor_[i] = no_floor();
+      learned_[i] = true;
     }
     restart(0);
     return true;
@@ -454,8 +455,8 @@ class TunerT {
     int i = 0;
     S w = 0;
     locate(fe, &i, &w);
-    r.stiffness = stiff_[i] + S(w * S(stiff_[i + 1] - stiff_[i]));
-    r.beta = beta_[i] + S(w * S(beta_[i + 1] - beta_[i]));
+    r.stiffness = stiff_at(i) + S(w * S(stiff_at(i + 1) - stiff_at(i)));
+    r.beta = beta_at(i) + S(w * S(beta_at(i + 1) - beta_at(i)));
     return r;
   }
 
@@ -590,7 +591,24 @@ class TunerT {
       stiff_[i] = 0;
       beta_[i] = 0;
       floor_[i] = no_floor();
+      learned_[i] = false;
     }
+    fill_stiff_ = 0;
+    fill_beta_ = 0;
+  }
+  // A bin not written since the last clear reads as the fill (the bin nearer
+  // fe of the last pair written: golden_model/controller/tuner.hpp).
+  S stiff_at(int i) const { return learned_[i] ? stiff_[i] : fill_stiff_; }
+  S beta_at(int i) const { return learned_[i] ? beta_[i] : fill_beta_; }
+  // Before a write: the bin takes its value as read and is learned from here.
+  void learn(int i) {
+    stiff_[i] = stiff_at(i);
+    beta_[i] = beta_at(i);
+    learned_[i] = true;
+  }
+  void set_fill(int i) {
+    fill_stiff_ = stiff_[i];
+    fill_beta_ = beta_[i];
   }
   void restart(uint32_t settle) {
     since_event_ = 0;
@@ -647,12 +665,14 @@ class TunerT {
   REFLEX:
     for (int k = 0; k < 2; ++k) {
       const int i = i0 + k;
+      learn(i);
       S b = beta_[i] + cfg_.reflex_beta;
       if (b > cfg_.max_b) b = cfg_.max_b;
       moved = moved || b != beta_[i];
       beta_[i] = b;
       if (b > floor_[i]) floor_[i] = b;
     }
+    set_fill(w < ratio<S>(1, 2) ? i0 : i0 + 1);
     if (moved) count(&reflexes_);
     return moved;
   }
@@ -775,11 +795,13 @@ class TunerT {
   SPLIT:
     for (int j = 0; j < 2; ++j) {
       const int i = i0 + j;
+      learn(i);
       stiff_[i] = clamp(S(stiff_[i] + S(f[j] * d.re)), cfg_.max_s);
       S b = clamp(S(beta_[i] + S(f[j] * d_beta)), cfg_.max_b);
       if (b < floor_[i]) b = floor_[i];
       beta_[i] = b;
     }
+    set_fill(w < ratio<S>(1, 2) ? i0 : i0 + 1);
     count(&updates_);
     return true;
   }
@@ -787,6 +809,8 @@ class TunerT {
   TunerConfigT<F> cfg_;
   int bins_;
   S stiff_[kTunerMaxBins], beta_[kTunerMaxBins];
+  bool learned_[kTunerMaxBins];  // written since the last clear (the RTL's valid bits)
+  S fill_stiff_, fill_beta_;     // what a bin not learned reads as
   // Per bin, the damping a growth reflex found missing (tuner.hpp): a Newton
   // step does not take it back. no_floor(): none.
   S floor_[kTunerMaxBins];

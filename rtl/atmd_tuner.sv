@@ -14,7 +14,8 @@
 // bit-serial square root beside the products (atmd_tuner_sqrt, 56 clocks),
 // the table in block RAM (atmd_ram_1r1w, 257 x 192 b: stiffness, beta and
 // the reflex's floor per bin) with a valid bit per bin (a reset to design
-// clears the table in one clock). The per-look arithmetic, add_damping()
+// clears the table in one clock); a bin not valid reads as the fill, the
+// bin nearer fe of the last pair written (fill_stiff_q, fill_beta_q). The per-look arithmetic, add_damping()
 // and correction_at() are a micro-program (below, PcLook, PcDamp, PcCorr)
 // over a register file of 32 Q20.44 words (two banks of distributed RAM);
 // the per-sample and per-period work is a fixed sequence of states.
@@ -284,6 +285,11 @@ module atmd_tuner #(
   logic               enable_q, frozen_q, prev_none_q, cached_q;
   logic [8:0]         bins_q;
   logic [MaxBins-1:0] valid_q;          // bin written since the last clear
+  // What a bin not valid reads as: the last bin written (its stiffness and
+  // beta; TunerT::stiff_at), cleared with the valid bits.
+  logic signed [63:0] fill_stiff_q, fill_beta_q;
+  logic signed [63:0] pend_stiff_q, pend_beta_q;  // the pair's first write, until its second
+  logic               upper_q;                    // W >= 1/2 at the last locate: bin i0 + 1 nearer
   logic [47:0]        phase_q, inc_q;
   logic signed [63:0] acc_q [4];        // table re, im; absorber re, im (Q17.47)
   logic signed [75:0] sum_q [4];        // Q29.47
@@ -1105,13 +1111,13 @@ module atmd_tuner #(
             else if (op == OpMuli) w1_d = sat64(u_ps);
             else w1_d = u_y;
           end
-          OpRdbin: begin  // stiffness and beta of the bin read (0, 0 if never written)
+          OpRdbin: begin  // stiffness and beta of the bin read (the fill if not valid)
             w1_en = 1'b1;
             w1_a = rd_dst_q;
-            w1_d = rd_valid_q ? $signed(ram_rdata[191:128]) : 64'sd0;
+            w1_d = rd_valid_q ? $signed(ram_rdata[191:128]) : fill_stiff_q;
             w2_en = 1'b1;
             w2_a = rd_dst_q + 5'd1;
-            w2_d = rd_valid_q ? $signed(ram_rdata[127:64]) : 64'sd0;
+            w2_d = rd_valid_q ? $signed(ram_rdata[127:64]) : fill_beta_q;
           end
           default: begin  // a normalize's pair
             w1_en = ms_q == 2'd1;
@@ -1155,6 +1161,11 @@ module atmd_tuner #(
       cached_q <= 1'b0;
       bins_q <= 9'd2;
       valid_q <= '0;
+      fill_stiff_q <= '0;
+      fill_beta_q <= '0;
+      pend_stiff_q <= '0;
+      pend_beta_q <= '0;
+      upper_q <= 1'b0;
       phase_q <= '0;
       inc_q <= '0;
       for (int k = 0; k < 4; k++) begin
@@ -1245,6 +1256,8 @@ module atmd_tuner #(
             if (bins_q != bins_cfg) begin
               bins_q <= bins_cfg;
               valid_q <= '0;
+              fill_stiff_q <= '0;
+              fill_beta_q <= '0;
             end
             corr_dirty_q <= 1'b1;
           end else if (freeze_i || unfreeze_i) begin
@@ -1252,6 +1265,8 @@ module atmd_tuner #(
             prev_none_q <= 1'b1;
           end else if (reset_to_design_i) begin
             valid_q <= '0;
+            fill_stiff_q <= '0;
+            fill_beta_q <= '0;
             prev_none_q <= 1'b1;
             corr_dirty_q <= 1'b1;
           end else if (tab_we_i) begin
@@ -1274,8 +1289,8 @@ module atmd_tuner #(
           end
         end
         StSave: begin
-          tab_stiff_q <= rd_valid_q ? $signed(ram_rdata[191:128]) : 64'sd0;
-          tab_beta_q <= rd_valid_q ? $signed(ram_rdata[127:64]) : 64'sd0;
+          tab_stiff_q <= rd_valid_q ? $signed(ram_rdata[191:128]) : fill_stiff_q;
+          tab_beta_q <= rd_valid_q ? $signed(ram_rdata[127:64]) : fill_beta_q;
           tab_ack_q <= 1'b1;
           state_q <= StIdle;
         end
@@ -1416,6 +1431,7 @@ module atmd_tuner #(
             end
             OpLocate: begin
               i0_q <= lk;
+              upper_q <= lw >= 64'sh0000_0800_0000_0000;  // 1/2 in Q20.44
             end
             OpRdbin: begin
               rd_valid_q <= valid_q[bin_addr];
@@ -1425,6 +1441,15 @@ module atmd_tuner #(
             end
             OpWrbin: begin
               valid_q[bin_addr] <= 1'b1;
+              // At the pair's second write (c[0]: bin i0 + 1), so that its
+              // read of bin i0 + 1 saw the fill as it was: the bin nearer fe.
+              if (!uc[0]) begin
+                pend_stiff_q <= opa;
+                pend_beta_q <= opb;
+              end else begin
+                fill_stiff_q <= upper_q ? opa : pend_stiff_q;
+                fill_beta_q <= upper_q ? opb : pend_beta_q;
+              end
               corr_dirty_q <= 1'b1;
             end
             OpNeq: if (opa != opb) moved_q <= 1'b1;

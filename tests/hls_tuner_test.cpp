@@ -197,7 +197,7 @@ ReplayFigures replay(const ControllerConfig& cfg, const std::vector<TunerInputs>
         dstep = 1.21 * cfg.tuner_step * std::abs(ef) * c2 * dq * 50.0 / std::min(50.0, in[k].fe_hz);
       }
       for (int i = 0; i < ht.bins(); ++i) {
-        const TunerCorrection& b = ft.table()[static_cast<size_t>(i)];
+        const TunerCorrection b = ft.table()[static_cast<size_t>(i)];
         const TunerCorrection& a = prev_table[static_cast<size_t>(i)];
         const double moved =
             std::max(std::abs(b.stiffness - a.stiffness), std::abs(b.beta - a.beta) * fe_w);
@@ -271,7 +271,8 @@ TEST(HlsTuner, ReplayFrequencySteps) {
   // step, the window's ramp, updates split between two bins.
   LoopSetup s = rig({0.0, 0.03, 0.0, 1.0}, Measurement::Relative, 50.0);
   s.fe_of_t = [](double t) { return t < 6.0 ? 50.0 : (t < 12.0 ? 47.3 : 52.8); };
-  replay_scenario(s, 18.0, "k2 +3 %, 50 / 47.3 / 52.8 Hz", 6);
+  replay_scenario(s, 18.0, "k2 +3 %, 50 / 47.3 / 52.8 Hz",
+                  5);  // 47.3 and 52.8 Hz start from the fill
 }
 TEST(HlsTuner, ReplayGrowthReflexPlant) {
   // c2 x0.7, m2 -10 %, Kf +10 % at 52.5 Hz: the design set is unstable, the
@@ -338,7 +339,7 @@ struct Pair {
   void expect_tables_agree() const {
     ASSERT_EQ(static_cast<size_t>(ht.bins()), ft.table().size());
     for (int i = 0; i < ht.bins(); ++i) {
-      const TunerCorrection& f = ft.table()[static_cast<size_t>(i)];
+      const TunerCorrection f = ft.table()[static_cast<size_t>(i)];
       EXPECT_NEAR(s_of(ht.bin(i)), f.stiffness, 1e-9 * std::abs(f.stiffness) + 1e-9) << "bin " << i;
       EXPECT_NEAR(b_of(ht.bin(i)), f.beta, 1e-9 * std::abs(f.beta) + 1e-11) << "bin " << i;
     }

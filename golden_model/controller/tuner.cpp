@@ -38,8 +38,23 @@ double correction_distance(const TunerCorrection& a, const TunerCorrection& b, d
 }
 
 Tuner::Tuner(const ControllerConfig& cfg)
-    : cfg_(&cfg), bins_(bins_for(cfg)), beta_floor_(bins_.size(), kNoFloor) {
+    : cfg_(&cfg),
+      bins_(bins_for(cfg)),
+      learned_(bins_.size(), 0),
+      beta_floor_(bins_.size(), kNoFloor) {
   restart_measurement(0);
+}
+
+TunerCorrection& Tuner::write_bin(int i) {
+  if (!learned_[i]) bins_[i] = fill_;
+  learned_[i] = 1;
+  return bins_[i];
+}
+
+std::vector<TunerCorrection> Tuner::table() const {
+  std::vector<TunerCorrection> t(bins_.size());
+  for (size_t i = 0; i < t.size(); ++i) t[i] = bin(static_cast<int>(i));
+  return t;
 }
 
 int Tuner::bins_for(const ControllerConfig& c) const {
@@ -52,6 +67,8 @@ void Tuner::retune(const ControllerConfig& cfg) {
   cfg_ = &cfg;
   if (static_cast<int>(bins_.size()) != bins_for(cfg)) {
     bins_.assign(bins_for(cfg), {});
+    learned_.assign(bins_.size(), 0);
+    fill_ = {};
     beta_floor_.assign(bins_.size(), kNoFloor);
   }
   restart_measurement(0);
@@ -59,6 +76,8 @@ void Tuner::retune(const ControllerConfig& cfg) {
 
 void Tuner::reset_to_design() {
   std::fill(bins_.begin(), bins_.end(), TunerCorrection{});
+  std::fill(learned_.begin(), learned_.end(), 0);
+  fill_ = {};
   std::fill(beta_floor_.begin(), beta_floor_.end(), kNoFloor);
   prev_error_ = 1e300;
   restart_measurement(0);
@@ -78,6 +97,7 @@ void Tuner::load_table(const std::vector<TunerCorrection>& bins) {
     if (!std::isfinite(b.stiffness) || !std::isfinite(b.beta))
       throw InputError("tuner table entry is not finite");
   bins_ = bins;
+  std::fill(learned_.begin(), learned_.end(), 1);
   std::fill(beta_floor_.begin(), beta_floor_.end(), kNoFloor);
   restart_measurement(0);
 }
@@ -85,8 +105,8 @@ void Tuner::load_table(const std::vector<TunerCorrection>& bins) {
 TunerCorrection Tuner::correction_at(double fe) const {
   if (!cfg_->tuner_enable) return {};
   const BinPosition p = locate(*cfg_, static_cast<int>(bins_.size()), fe);
-  const TunerCorrection& a = bins_[p.i];
-  const TunerCorrection& b = bins_[p.i + 1];
+  const TunerCorrection& a = bin(p.i);
+  const TunerCorrection& b = bin(p.i + 1);
   return {a.stiffness + p.w * (b.stiffness - a.stiffness), a.beta + p.w * (b.beta - a.beta)};
 }
 
@@ -121,11 +141,13 @@ bool Tuner::add_damping(double fe, long period) {
   const double max_b = beta_bound(c);
   bool moved = false;
   for (int i : {p.i, p.i + 1}) {
-    const double b = std::min(bins_[i].beta + c.tuner_reflex_beta_rel * c.guard_c2, max_b);
-    moved = moved || b != bins_[i].beta;
-    bins_[i].beta = b;
+    TunerCorrection& x = write_bin(i);
+    const double b = std::min(x.beta + c.tuner_reflex_beta_rel * c.guard_c2, max_b);
+    moved = moved || b != x.beta;
+    x.beta = b;
     beta_floor_[i] = std::max(beta_floor_[i], b);
   }
+  fill_ = bins_[p.w < 0.5 ? p.i : p.i + 1];  // after the pair: both read the fill as it was
   if (moved) ++reflexes_;
   return moved;
 }
@@ -271,12 +293,13 @@ bool Tuner::step(const TunerInputs& in) {
   const double max_s = c.tuner_max_rel * c.k2;
   const double max_b = beta_bound(c);
   auto move = [&](int i, double w) {
-    TunerCorrection& b = bins_[i];
+    TunerCorrection& b = write_bin(i);
     b.stiffness = std::clamp(b.stiffness + w / norm * d.real(), -max_s, max_s);
     b.beta = std::max(std::clamp(b.beta + w / norm * d_beta, -max_b, max_b), beta_floor_[i]);
   };
   move(p.i, w0);
   move(p.i + 1, w1);
+  fill_ = bins_[p.w < 0.5 ? p.i : p.i + 1];
   ++updates_;
   return true;
 }

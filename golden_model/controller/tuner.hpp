@@ -167,7 +167,8 @@ class Tuner {
   void reset_to_design();                    // every bin back to zero
   void set_frozen(bool frozen);
   [[nodiscard]] bool frozen() const { return frozen_; }
-  [[nodiscard]] const std::vector<TunerCorrection>& table() const { return bins_; }
+  // Every bin as correction_at() sees it (a bin not learned: the fill).
+  [[nodiscard]] std::vector<TunerCorrection> table() const;
   void load_table(const std::vector<TunerCorrection>& bins);  // InputError on a size mismatch
   [[nodiscard]] long updates() const { return updates_; }
   [[nodiscard]] long reflexes() const { return reflexes_; }  // growth reflexes taken
@@ -183,9 +184,18 @@ class Tuner {
   void restart_after_step(long settle);
   bool add_damping(double fe_hz, long period);  // the reflex; false at the bound
   [[nodiscard]] int bins_for(const ControllerConfig& cfg) const;
+  [[nodiscard]] const TunerCorrection& bin(int i) const { return learned_[i] ? bins_[i] : fill_; }
+  TunerCorrection& write_bin(int i);  // the bin, learned from here on (from the fill)
 
   const ControllerConfig* cfg_;
   std::vector<TunerCorrection> bins_;
+  // A bin the tuner has not written since the last clear reads as the fill,
+  // the bin nearer fe of the last pair it wrote: what was learned at one frequency is the best
+  // guess at a frequency not yet visited (a Fig. 20 sweep enters a new
+  // 0.5 Hz bin every 1.5 s, faster than a bin learns from zero). A loaded
+  // table is learned throughout.
+  std::vector<char> learned_;
+  TunerCorrection fill_{};
   // Per bin, the damping a growth reflex found missing: a later Newton step
   // does not take it back (measured near marginal stability, E is biased by
   // the response still growing or decaying, and a step that removed the
