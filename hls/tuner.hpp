@@ -606,7 +606,9 @@ class TunerT {
     beta_[i] = beta_at(i);
     learned_[i] = true;
   }
-  void set_fill(int i) {
+  // After a pair's writes (both read the fill as it was): the bin nearer fe.
+  void set_fill(int i0, const S& w) {
+    const int i = w < ratio<S>(1, 2) ? i0 : i0 + 1;
     fill_stiff_ = stiff_[i];
     fill_beta_ = beta_[i];
   }
@@ -672,7 +674,7 @@ class TunerT {
       beta_[i] = b;
       if (b > floor_[i]) floor_[i] = b;
     }
-    set_fill(w < ratio<S>(1, 2) ? i0 : i0 + 1);
+    set_fill(i0, w);
     if (moved) count(&reflexes_);
     return moved;
   }
@@ -801,7 +803,7 @@ class TunerT {
       if (b < floor_[i]) b = floor_[i];
       beta_[i] = b;
     }
-    set_fill(w < ratio<S>(1, 2) ? i0 : i0 + 1);
+    set_fill(i0, w);
     count(&updates_);
     return true;
   }

@@ -51,6 +51,9 @@ TunerCorrection& Tuner::write_bin(int i) {
   return bins_[i];
 }
 
+// After a pair's writes, so that both read the fill as it was.
+void Tuner::set_fill(int i0, double w) { fill_ = bins_[w < 0.5 ? i0 : i0 + 1]; }
+
 std::vector<TunerCorrection> Tuner::table() const {
   std::vector<TunerCorrection> t(bins_.size());
   for (size_t i = 0; i < t.size(); ++i) t[i] = bin(static_cast<int>(i));
@@ -147,7 +150,7 @@ bool Tuner::add_damping(double fe, long period) {
     x.beta = b;
     beta_floor_[i] = std::max(beta_floor_[i], b);
   }
-  fill_ = bins_[p.w < 0.5 ? p.i : p.i + 1];  // after the pair: both read the fill as it was
+  set_fill(p.i, p.w);
   if (moved) ++reflexes_;
   return moved;
 }
@@ -299,7 +302,7 @@ bool Tuner::step(const TunerInputs& in) {
   };
   move(p.i, w0);
   move(p.i + 1, w1);
-  fill_ = bins_[p.w < 0.5 ? p.i : p.i + 1];
+  set_fill(p.i, p.w);
   ++updates_;
   return true;
 }

@@ -186,6 +186,7 @@ class Tuner {
   [[nodiscard]] int bins_for(const ControllerConfig& cfg) const;
   [[nodiscard]] const TunerCorrection& bin(int i) const { return learned_[i] ? bins_[i] : fill_; }
   TunerCorrection& write_bin(int i);  // the bin, learned from here on (from the fill)
+  void set_fill(int i0, double w);    // the bin nearer fe of the pair i0, i0 + 1 just written
 
   const ControllerConfig* cfg_;
   std::vector<TunerCorrection> bins_;
