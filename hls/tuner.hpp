@@ -785,7 +785,8 @@ class TunerT {
     S d_beta = d.im * reciprocal(wn, &bad);  // Dbeta_n = Im(d) / w_n
     if (beta_clamped && d_beta < 0) d_beta = 0;
     if (was_limited && d_beta < 0) d_beta = 0;
-    // Least-squares split: the interpolated value at fe moves by exactly d.
+    // Least-squares split: the interpolated value at fe moves by exactly d;
+    // a pair with a bin not learned shifts both by d (float tuner.cpp).
     int i0 = 0;
     S w = 0;
     locate(fe_start_, &i0, &w);
@@ -794,6 +795,7 @@ class TunerT {
     S f[2];
     f[0] = w0 * inv_norm;
     f[1] = w * inv_norm;
+    if (!learned_[i0] || !learned_[i0 + 1]) f[0] = f[1] = S(1);
   SPLIT:
     for (int j = 0; j < 2; ++j) {
       const int i = i0 + j;

@@ -59,13 +59,13 @@
 // Timing (40 MHz, 800 clocks a period). A product is 6 clocks on the unit
 // (7 in the program: its issue), a reciprocal 47 (48), the square root 56
 // beside them, a normalize 3, a bin read 2, every other step 1. Worst case
-// of one step, step_i to done_o: 750 clocks = 132 before the look's program
+// of one step, step_i to done_o: 753 clocks = 132 before the look's program
 // (refresh_rate 66: fe x rate, 1/fe, fs x 1/fe, settle x period; the sine
 // 8; five lock-in products 30; the period's two squares 12; the block's
-// growth test 13) + 618 in it (the longest path: q measured, an update whose
-// step is clamped to max_step, the split over two bins). correction_at()
-// after it: 34 clocks (it runs whenever corr_fe_i or the table changed, the
-// block otherwise idle). Step and correction: 785 < 800 clocks with the
+// growth test 13) + 621 in it (the longest path: q measured, an update whose
+// step is clamped to max_step, a pair with a bin not learned: the shift's
+// two words). correction_at() after it: 34 clocks (it runs whenever
+// corr_fe_i or the table changed, the block otherwise idle). Step and correction: 788 < 800 clocks with the
 // clock back to idle (testbench/rtl_tuner_test.cpp checks every step
 // against these bounds). A step without a period end takes at most 107
 // clocks, one that ends a period but no block 119.
@@ -405,7 +405,7 @@ module atmd_tuner #(
   localparam logic [4:0] JAlways = 5'd0, JDzero = 5'd1, JAbs = 5'd2, JNoq = 5'd3, JMagz = 5'd4,
                          JSatbad = 5'd5, JNotm = 5'd6, JGe = 5'd7, JShnz = 5'd8, JNotlim = 5'd9,
                          JExtend = 5'd10, JPrevok = 5'd11, JLe = 5'd12, JDbkeep = 5'd13,
-                         JHold = 5'd14;
+                         JHold = 5'd14, JPaired = 5'd15;
   // Actions (c of OpAct)
   localparam logic [4:0] ARestartSet = 5'd0, ARestart0 = 5'd1, ACommit = 5'd2, APrevset = 5'd3,
                          AUpd = 5'd4, ARefl = 5'd5, AFalse = 5'd6, ACorr = 5'd7,
@@ -415,14 +415,14 @@ module atmd_tuner #(
   localparam logic [4:0] RPrev = 5'd0, RNoise = 5'd2, RLere = 5'd3, RLeim = 5'd4,
                          RCs = 5'd5, RCb = 5'd6, RFe = 5'd7, RW = 5'd9, RDnre = 5'd16,
                          RS0re = 5'd19, RNre = 5'd28;
-  localparam logic [7:0] PcLook = 8'd0, PcDamp = 8'd133, PcCorr = 8'd153;
+  localparam logic [7:0] PcLook = 8'd0, PcDamp = 8'd136, PcCorr = 8'd156;
 
   function automatic logic [34:0] prog(input logic [7:0] pc);
     logic [34:0] u;
     case (pc)
       // LOOK:
       8'd0: u = {OpNormd, 5'd0, 6'd0, 6'd0, 5'd0, 8'd0};  // D = sums (relative: A2 - A1) normalized: DNRE, DNIM, ed
-      8'd1: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd1, 8'd132};  // if DZERO(ZERO, ZERO) goto FALSE
+      8'd1: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd1, 8'd135};  // if DZERO(ZERO, ZERO) goto FALSE
       8'd2: u = {OpNorms0, 5'd0, 6'd0, 6'd0, 5'd0, 8'd0};  // S0 normalized: S0RE, S0IM, e0, table moves
       8'd3: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd8, 8'd0};  // LDFE_START
       8'd4: u = {OpMul, 5'd13, 6'd7, 6'd34, 5'd0, 8'd0};  // WN = FE * C50
@@ -486,7 +486,7 @@ module atmd_tuner #(
       // LMZ:
       8'd58: u = {OpSqrt, 5'd0, 6'd31, 6'd0, 5'd0, 8'd0};  // sqrt(Q) started (into SQ)
       // LCHK:
-      8'd59: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd5, 8'd130};  // if SATBAD(ZERO, ZERO) goto LBAD
+      8'd59: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd5, 8'd133};  // if SATBAD(ZERO, ZERO) goto LBAD
       8'd60: u = {OpAct, 5'd0, 6'd26, 6'd27, 5'd2, 8'd0};  // COMMIT: LERE, LEIM = ERE, EIM; looks + 1
       8'd61: u = {OpAdd, 5'd22, 6'd32, 6'd32, 5'd0, 8'd0};  // SHRINK = ZERO + ZERO
       8'd62: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd6, 8'd67};  // if NOTM(ZERO, ZERO) goto LSH
@@ -499,11 +499,11 @@ module atmd_tuner #(
       8'd68: u = {OpSqwait, 5'd21, 6'd0, 6'd0, 5'd0, 8'd0};  // SQ = sqrt(Q)
       8'd69: u = {OpMul, 5'd2, 6'd30, 6'd21, 5'd0, 8'd0};  // NOISE = MAG * SQ
       8'd70: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd9, 8'd72};  // if NOTLIM(ZERO, ZERO) goto LNL
-      8'd71: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd0, 8'd133};  // if ALWAYS(ZERO, ZERO) goto DAMP
+      8'd71: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd0, 8'd136};  // if ALWAYS(ZERO, ZERO) goto DAMP
       // LNL:
-      8'd72: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd10, 8'd132};  // if EXTEND(ZERO, ZERO) goto FALSE
+      8'd72: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd10, 8'd135};  // if EXTEND(ZERO, ZERO) goto FALSE
       8'd73: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd1, 8'd0};  // RESTART0 (look_again: since kept)
-      8'd74: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd0, 8'd132};  // if ALWAYS(ZERO, ZERO) goto FALSE
+      8'd74: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd0, 8'd135};  // if ALWAYS(ZERO, ZERO) goto FALSE
       // LUPD:
       8'd75: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd11, 8'd0};  // RESTART_STEP (since kept)
       8'd76: u = {OpMul, 5'd12, 6'd1, 6'd35, 5'd0, 8'd0};  // T = LSTEP * C5
@@ -511,7 +511,7 @@ module atmd_tuner #(
       8'd78: u = {OpJmp, 5'd0, 6'd10, 6'd12, 5'd11, 8'd82};  // if PREVOK(X1, T) goto LOK
       8'd79: u = {OpSqwait, 5'd21, 6'd0, 6'd0, 5'd0, 8'd0};  // SQ = sqrt(Q)
       8'd80: u = {OpMul, 5'd2, 6'd30, 6'd21, 5'd0, 8'd0};  // NOISE = MAG * SQ
-      8'd81: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd0, 8'd133};  // if ALWAYS(ZERO, ZERO) goto DAMP
+      8'd81: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd0, 8'd136};  // if ALWAYS(ZERO, ZERO) goto DAMP
       // LOK:
       8'd82: u = {OpAct, 5'd0, 6'd30, 6'd0, 5'd3, 8'd0};  // PREVSET: PREV = MAG, a previous measurement
       8'd83: u = {OpMul, 5'd23, 6'd39, 6'd22, 5'd0, 8'd0};  // K = STEP * SHRINK
@@ -544,65 +544,69 @@ module atmd_tuner #(
       8'd108: u = {OpRecip, 5'd10, 6'd10, 6'd0, 5'd0, 8'd0};  // X1 = 1 / X1
       8'd109: u = {OpMul, 5'd14, 6'd20, 6'd10, 5'd0, 8'd0};  // F0 = W0 * X1
       8'd110: u = {OpMul, 5'd15, 6'd9, 6'd10, 5'd0, 8'd0};  // F1 = W * X1
-      8'd111: u = {OpRdbin, 5'd16, 6'd0, 6'd0, 5'd0, 8'd0};  // BS0, BB0 = bin i0 + 0 (its floor: FLOOR)
-      8'd112: u = {OpMul, 5'd10, 6'd14, 6'd25, 5'd0, 8'd0};  // X1 = F0 * DRE
-      8'd113: u = {OpAdd, 5'd10, 6'd16, 6'd10, 5'd0, 8'd0};  // X1 = BS0 + X1
-      8'd114: u = {OpClamp, 5'd10, 6'd10, 6'd42, 5'd0, 8'd0};  // X1 = clamp(X1, max_s)
-      8'd115: u = {OpMul, 5'd11, 6'd14, 6'd19, 5'd0, 8'd0};  // X2 = F0 * DB
-      8'd116: u = {OpAdd, 5'd11, 6'd17, 6'd11, 5'd0, 8'd0};  // X2 = BB0 + X2
-      8'd117: u = {OpClamp, 5'd11, 6'd11, 6'd43, 5'd0, 8'd0};  // X2 = clamp(X2, max_b)
-      8'd118: u = {OpFmax, 5'd11, 6'd11, 6'd47, 5'd0, 8'd0};  // X2 = max(X2, the floor read)
-      8'd119: u = {OpWrbin, 5'd0, 6'd10, 6'd11, 5'd2, 8'd0};  // bin i0 + 0 = X1, X2, the floor read
-      8'd120: u = {OpRdbin, 5'd16, 6'd0, 6'd0, 5'd1, 8'd0};  // BS0, BB0 = bin i0 + 1 (its floor: FLOOR)
-      8'd121: u = {OpMul, 5'd10, 6'd15, 6'd25, 5'd0, 8'd0};  // X1 = F1 * DRE
-      8'd122: u = {OpAdd, 5'd10, 6'd16, 6'd10, 5'd0, 8'd0};  // X1 = BS0 + X1
-      8'd123: u = {OpClamp, 5'd10, 6'd10, 6'd42, 5'd0, 8'd0};  // X1 = clamp(X1, max_s)
-      8'd124: u = {OpMul, 5'd11, 6'd15, 6'd19, 5'd0, 8'd0};  // X2 = F1 * DB
-      8'd125: u = {OpAdd, 5'd11, 6'd17, 6'd11, 5'd0, 8'd0};  // X2 = BB0 + X2
-      8'd126: u = {OpClamp, 5'd11, 6'd11, 6'd43, 5'd0, 8'd0};  // X2 = clamp(X2, max_b)
-      8'd127: u = {OpFmax, 5'd11, 6'd11, 6'd47, 5'd0, 8'd0};  // X2 = max(X2, the floor read)
-      8'd128: u = {OpWrbin, 5'd0, 6'd10, 6'd11, 5'd3, 8'd0};  // bin i0 + 1 = X1, X2, the floor read
-      8'd129: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd4, 8'd0};  // UPD
+      8'd111: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd15, 8'd114};  // if PAIRED(ZERO, ZERO) goto LSPL
+      8'd112: u = {OpAdd, 5'd14, 6'd33, 6'd32, 5'd0, 8'd0};  // F0 = ONE + ZERO (a bin not learned: shift both)
+      8'd113: u = {OpAdd, 5'd15, 6'd33, 6'd32, 5'd0, 8'd0};  // F1 = ONE + ZERO
+      // LSPL:
+      8'd114: u = {OpRdbin, 5'd16, 6'd0, 6'd0, 5'd0, 8'd0};  // BS0, BB0 = bin i0 + 0 (its floor: FLOOR)
+      8'd115: u = {OpMul, 5'd10, 6'd14, 6'd25, 5'd0, 8'd0};  // X1 = F0 * DRE
+      8'd116: u = {OpAdd, 5'd10, 6'd16, 6'd10, 5'd0, 8'd0};  // X1 = BS0 + X1
+      8'd117: u = {OpClamp, 5'd10, 6'd10, 6'd42, 5'd0, 8'd0};  // X1 = clamp(X1, max_s)
+      8'd118: u = {OpMul, 5'd11, 6'd14, 6'd19, 5'd0, 8'd0};  // X2 = F0 * DB
+      8'd119: u = {OpAdd, 5'd11, 6'd17, 6'd11, 5'd0, 8'd0};  // X2 = BB0 + X2
+      8'd120: u = {OpClamp, 5'd11, 6'd11, 6'd43, 5'd0, 8'd0};  // X2 = clamp(X2, max_b)
+      8'd121: u = {OpFmax, 5'd11, 6'd11, 6'd47, 5'd0, 8'd0};  // X2 = max(X2, the floor read)
+      8'd122: u = {OpWrbin, 5'd0, 6'd10, 6'd11, 5'd2, 8'd0};  // bin i0 + 0 = X1, X2, the floor read
+      8'd123: u = {OpRdbin, 5'd16, 6'd0, 6'd0, 5'd1, 8'd0};  // BS0, BB0 = bin i0 + 1 (its floor: FLOOR)
+      8'd124: u = {OpMul, 5'd10, 6'd15, 6'd25, 5'd0, 8'd0};  // X1 = F1 * DRE
+      8'd125: u = {OpAdd, 5'd10, 6'd16, 6'd10, 5'd0, 8'd0};  // X1 = BS0 + X1
+      8'd126: u = {OpClamp, 5'd10, 6'd10, 6'd42, 5'd0, 8'd0};  // X1 = clamp(X1, max_s)
+      8'd127: u = {OpMul, 5'd11, 6'd15, 6'd19, 5'd0, 8'd0};  // X2 = F1 * DB
+      8'd128: u = {OpAdd, 5'd11, 6'd17, 6'd11, 5'd0, 8'd0};  // X2 = BB0 + X2
+      8'd129: u = {OpClamp, 5'd11, 6'd11, 6'd43, 5'd0, 8'd0};  // X2 = clamp(X2, max_b)
+      8'd130: u = {OpFmax, 5'd11, 6'd11, 6'd47, 5'd0, 8'd0};  // X2 = max(X2, the floor read)
+      8'd131: u = {OpWrbin, 5'd0, 6'd10, 6'd11, 5'd3, 8'd0};  // bin i0 + 1 = X1, X2, the floor read
+      8'd132: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd4, 8'd0};  // UPD
       // LBAD:
-      8'd130: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd0, 8'd0};  // RESTART_SET
-      8'd131: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd0, 8'd132};  // if ALWAYS(ZERO, ZERO) goto FALSE
+      8'd133: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd0, 8'd0};  // RESTART_SET
+      8'd134: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd0, 8'd135};  // if ALWAYS(ZERO, ZERO) goto FALSE
       // FALSE:
-      8'd132: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd6, 8'd0};  // FALSE
+      8'd135: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd6, 8'd0};  // FALSE
       // DAMP:
-      8'd133: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd11, 8'd0};  // RESTART_STEP (since kept)
-      8'd134: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd14, 8'd132};  // if HOLD(ZERO, ZERO) goto FALSE
-      8'd135: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd8, 8'd0};  // LDFE_START
-      8'd136: u = {OpSub, 5'd8, 6'd7, 6'd45, 5'd0, 8'd0};  // U = FE - WLO
-      8'd137: u = {OpMul, 5'd8, 6'd8, 6'd46, 5'd0, 8'd0};  // U = U * INVBIN
-      8'd138: u = {OpLocate, 5'd0, 6'd8, 6'd0, 5'd0, 8'd0};  // i0, W from U
-      8'd139: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd10, 8'd0};  // MOVED0
-      8'd140: u = {OpRdbin, 5'd16, 6'd0, 6'd0, 5'd0, 8'd0};  // BS0, BB0 = bin i0 + 0 (its floor: FLOOR)
-      8'd141: u = {OpAdd, 5'd10, 6'd17, 6'd44, 5'd0, 8'd0};  // X1 = BB0 + REFLEX
-      8'd142: u = {OpMin, 5'd10, 6'd10, 6'd43, 5'd0, 8'd0};  // X1 = min(X1, max_b)
-      8'd143: u = {OpNeq, 5'd0, 6'd10, 6'd17, 5'd0, 8'd0};  // moved |= X1 != BB0
-      8'd144: u = {OpFmax, 5'd11, 6'd10, 6'd47, 5'd0, 8'd0};  // X2 = max(X1, the floor read)
-      8'd145: u = {OpWrbin, 5'd11, 6'd16, 6'd10, 5'd0, 8'd0};  // bin i0 + 0 = BS0, X1, floor X2
-      8'd146: u = {OpRdbin, 5'd16, 6'd0, 6'd0, 5'd1, 8'd0};  // BS0, BB0 = bin i0 + 1 (its floor: FLOOR)
-      8'd147: u = {OpAdd, 5'd10, 6'd17, 6'd44, 5'd0, 8'd0};  // X1 = BB0 + REFLEX
-      8'd148: u = {OpMin, 5'd10, 6'd10, 6'd43, 5'd0, 8'd0};  // X1 = min(X1, max_b)
-      8'd149: u = {OpNeq, 5'd0, 6'd10, 6'd17, 5'd0, 8'd0};  // moved |= X1 != BB0
-      8'd150: u = {OpFmax, 5'd11, 6'd10, 6'd47, 5'd0, 8'd0};  // X2 = max(X1, the floor read)
-      8'd151: u = {OpWrbin, 5'd11, 6'd16, 6'd10, 5'd1, 8'd0};  // bin i0 + 1 = BS0, X1, floor X2
-      8'd152: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd5, 8'd0};  // REFL
+      8'd136: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd11, 8'd0};  // RESTART_STEP (since kept)
+      8'd137: u = {OpJmp, 5'd0, 6'd32, 6'd32, 5'd14, 8'd135};  // if HOLD(ZERO, ZERO) goto FALSE
+      8'd138: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd8, 8'd0};  // LDFE_START
+      8'd139: u = {OpSub, 5'd8, 6'd7, 6'd45, 5'd0, 8'd0};  // U = FE - WLO
+      8'd140: u = {OpMul, 5'd8, 6'd8, 6'd46, 5'd0, 8'd0};  // U = U * INVBIN
+      8'd141: u = {OpLocate, 5'd0, 6'd8, 6'd0, 5'd0, 8'd0};  // i0, W from U
+      8'd142: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd10, 8'd0};  // MOVED0
+      8'd143: u = {OpRdbin, 5'd16, 6'd0, 6'd0, 5'd0, 8'd0};  // BS0, BB0 = bin i0 + 0 (its floor: FLOOR)
+      8'd144: u = {OpAdd, 5'd10, 6'd17, 6'd44, 5'd0, 8'd0};  // X1 = BB0 + REFLEX
+      8'd145: u = {OpMin, 5'd10, 6'd10, 6'd43, 5'd0, 8'd0};  // X1 = min(X1, max_b)
+      8'd146: u = {OpNeq, 5'd0, 6'd10, 6'd17, 5'd0, 8'd0};  // moved |= X1 != BB0
+      8'd147: u = {OpFmax, 5'd11, 6'd10, 6'd47, 5'd0, 8'd0};  // X2 = max(X1, the floor read)
+      8'd148: u = {OpWrbin, 5'd11, 6'd16, 6'd10, 5'd0, 8'd0};  // bin i0 + 0 = BS0, X1, floor X2
+      8'd149: u = {OpRdbin, 5'd16, 6'd0, 6'd0, 5'd1, 8'd0};  // BS0, BB0 = bin i0 + 1 (its floor: FLOOR)
+      8'd150: u = {OpAdd, 5'd10, 6'd17, 6'd44, 5'd0, 8'd0};  // X1 = BB0 + REFLEX
+      8'd151: u = {OpMin, 5'd10, 6'd10, 6'd43, 5'd0, 8'd0};  // X1 = min(X1, max_b)
+      8'd152: u = {OpNeq, 5'd0, 6'd10, 6'd17, 5'd0, 8'd0};  // moved |= X1 != BB0
+      8'd153: u = {OpFmax, 5'd11, 6'd10, 6'd47, 5'd0, 8'd0};  // X2 = max(X1, the floor read)
+      8'd154: u = {OpWrbin, 5'd11, 6'd16, 6'd10, 5'd1, 8'd0};  // bin i0 + 1 = BS0, X1, floor X2
+      8'd155: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd5, 8'd0};  // REFL
       // CORR:
-      8'd153: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd9, 8'd0};  // LDFE_CORR
-      8'd154: u = {OpSub, 5'd8, 6'd7, 6'd45, 5'd0, 8'd0};  // U = FE - WLO
-      8'd155: u = {OpMul, 5'd8, 6'd8, 6'd46, 5'd0, 8'd0};  // U = U * INVBIN
-      8'd156: u = {OpLocate, 5'd0, 6'd8, 6'd0, 5'd0, 8'd0};  // i0, W from U
-      8'd157: u = {OpRdbin, 5'd16, 6'd0, 6'd0, 5'd0, 8'd0};  // BS0, BB0 = bin i0
-      8'd158: u = {OpRdbin, 5'd21, 6'd0, 6'd0, 5'd1, 8'd0};  // BS1, BB1 = bin i0 + 1
-      8'd159: u = {OpSub, 5'd10, 6'd21, 6'd16, 5'd0, 8'd0};  // X1 = BS1 - BS0
-      8'd160: u = {OpMul, 5'd10, 6'd9, 6'd10, 5'd0, 8'd0};  // X1 = W * X1
-      8'd161: u = {OpAdd, 5'd5, 6'd16, 6'd10, 5'd0, 8'd0};  // CS = BS0 + X1
-      8'd162: u = {OpSub, 5'd11, 6'd22, 6'd17, 5'd0, 8'd0};  // X2 = BB1 - BB0
-      8'd163: u = {OpMul, 5'd11, 6'd9, 6'd11, 5'd0, 8'd0};  // X2 = W * X2
-      8'd164: u = {OpAdd, 5'd6, 6'd17, 6'd11, 5'd0, 8'd0};  // CB = BB0 + X2
-      8'd165: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd7, 8'd0};  // CORR
+      8'd156: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd9, 8'd0};  // LDFE_CORR
+      8'd157: u = {OpSub, 5'd8, 6'd7, 6'd45, 5'd0, 8'd0};  // U = FE - WLO
+      8'd158: u = {OpMul, 5'd8, 6'd8, 6'd46, 5'd0, 8'd0};  // U = U * INVBIN
+      8'd159: u = {OpLocate, 5'd0, 6'd8, 6'd0, 5'd0, 8'd0};  // i0, W from U
+      8'd160: u = {OpRdbin, 5'd16, 6'd0, 6'd0, 5'd0, 8'd0};  // BS0, BB0 = bin i0
+      8'd161: u = {OpRdbin, 5'd21, 6'd0, 6'd0, 5'd1, 8'd0};  // BS1, BB1 = bin i0 + 1
+      8'd162: u = {OpSub, 5'd10, 6'd21, 6'd16, 5'd0, 8'd0};  // X1 = BS1 - BS0
+      8'd163: u = {OpMul, 5'd10, 6'd9, 6'd10, 5'd0, 8'd0};  // X1 = W * X1
+      8'd164: u = {OpAdd, 5'd5, 6'd16, 6'd10, 5'd0, 8'd0};  // CS = BS0 + X1
+      8'd165: u = {OpSub, 5'd11, 6'd22, 6'd17, 5'd0, 8'd0};  // X2 = BB1 - BB0
+      8'd166: u = {OpMul, 5'd11, 6'd9, 6'd11, 5'd0, 8'd0};  // X2 = W * X2
+      8'd167: u = {OpAdd, 5'd6, 6'd17, 6'd11, 5'd0, 8'd0};  // CB = BB0 + X2
+      8'd168: u = {OpAct, 5'd0, 6'd0, 6'd0, 5'd7, 8'd0};  // CORR
       default: u = {OpAct, 5'd0, 6'd0, 6'd0, AFalse, 8'd0};
     endcase
     prog = u;
@@ -697,6 +701,7 @@ module atmd_tuner #(
       JLe: jump = opa <= opb;
       JDbkeep: jump = !((clamped_in_q || was_limited_q) && opa < 64'sd0);
       JHold: jump = engaged_q < cfg_holdoff_samples_i;
+      JPaired: jump = valid_q[i0_q] && valid_q[i0_q + 9'd1];  // both bins of the split learned
       default: jump = 1'b0;
     endcase
   end

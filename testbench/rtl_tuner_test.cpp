@@ -40,9 +40,9 @@ typedef F::freq_t Fq;
 constexpr long kPeriodClocks = 800;  // 40 MHz, 20 us
 // The block's worst case (doc/rtl.md): a step that refreshes the rate, ends
 // a period and a block and runs the longest look (the clamped update), 132
-// clocks before the look's program and 618 in it; the correction after it
-// 34. With the clock from done_o back to idle: 785 < 800.
-constexpr long kStepClocksMax = 750, kCorrClocksMax = 34;
+// clocks before the look's program and 621 in it; the correction after it
+// 34. With the clock from done_o back to idle: 788 < 800.
+constexpr long kStepClocksMax = 753, kCorrClocksMax = 34;
 
 // The Verilated block with its own context (the default one dangles
 // across tests), and the TunerT interface on it.

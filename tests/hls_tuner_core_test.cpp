@@ -20,6 +20,7 @@
 #include "analysis/robustness.hpp"
 #include "analysis/sine_fit.hpp"
 #include "analysis/steady_state.hpp"
+#include "fig20_sweep.hpp"
 #include "host/hls_controller_port.hpp"
 #include "host/register_map.hpp"
 #include "host/tuner_config.hpp"
@@ -225,6 +226,47 @@ TEST(HlsTunerCoreSteps, LearnedTableMakesFrequencyStepsQuickAsInTheFloat) {
     if (seg >= 3) {
       EXPECT_LE(t40[1][seg], 1.2) << seg;
     }
+  }
+}
+
+// The Fig. 20 sweep on a k2 +3 % rig (the float's Tuner.LearnsAheadOfAFig20Sweep),
+// twice, with the HLS core against the float controller: the cold and the
+// learned sweep's minimum, and per sweep and 0.5 Hz band over 45.5-54.5 Hz
+// the smallest attenuation within 0.3 dB of the float's (the fixed point's
+// budget). Measured: the same minima as the float to 0.1 dB (cold 53.5 /
+// 59.1 dB relative / absolute, learned 50.0 / 55.2 dB), the bands within
+// 0.03 / 0.13 dB.
+TEST(HlsTunerCoreSweep, LearnsAheadOfAFig20SweepAsTheFloat) {
+  const PortFactory hls_port = [](const ControllerConfig& c) -> std::unique_ptr<ControllerPort> {
+    return std::make_unique<atmd_hls::HlsControllerPort>(c);
+  };
+  for (Measurement m : {Measurement::Relative, Measurement::Absolute}) {
+    const LoopSetup s = rig(50.0, {0.0, 0.03, 0.0, 1.0}, m);
+    const std::vector<SweepBlock> h = sweep_blocks(s, 2, hls_port),
+                                  f = sweep_blocks(s, 2, float_port);
+    ASSERT_EQ(h.size(), f.size());
+    // Per sweep and 0.5 Hz band, the smallest block attenuation of either.
+    double worst = 0.0, at_fe = 0.0;
+    int at_sweep = 0;
+    for (int sw = 0; sw < 2; ++sw)
+      for (double lo = 45.5; lo < 54.5 - 1e-9; lo += 0.5) {
+        const double d = std::abs(sweep_min(h, sw, lo, lo + 0.5) - sweep_min(f, sw, lo, lo + 0.5));
+        if (d > worst) {
+          worst = d;
+          at_fe = lo;
+          at_sweep = sw;
+        }
+      }
+    const double cold = sweep_min(h, 0, 46.5, 54.5), learned = sweep_min(h, 1, 45.5, 54.5);
+    std::printf(
+        "Fig. 20 sweep, k2 +3 %%, %s: HLS core cold %.1f dB over 46.5-54.5 Hz (float %.1f), "
+        "learned %.1f dB over 45.5-54.5 (float %.1f); 0.5 Hz band minima at most %.2f dB from "
+        "the float's (sweep %d, %.1f Hz)\n",
+        m == Measurement::Relative ? "relative" : "absolute", cold, sweep_min(f, 0, 46.5, 54.5),
+        learned, sweep_min(f, 1, 45.5, 54.5), worst, at_sweep, at_fe);
+    EXPECT_LE(worst, 0.3);
+    EXPECT_GE(cold, m == Measurement::Relative ? 50.0 : 55.0);
+    EXPECT_GE(learned, m == Measurement::Relative ? 47.0 : 52.0);
   }
 }
 

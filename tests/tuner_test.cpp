@@ -19,6 +19,7 @@
 #include "analysis/sine_fit.hpp"
 #include "analysis/steady_state.hpp"
 #include "atmd_units.h"
+#include "fig20_sweep.hpp"
 #include "host/pack_config.hpp"
 #include "host/register_map.hpp"
 #include "io/errors.hpp"
@@ -385,62 +386,24 @@ TEST(Tuner, LearnedTableMakesFrequencyStepsQuick) {
   }
 }
 
-// Fig. 20's sweep, 40 -> 60 Hz in 60 s (0.33 Hz/s), `sweeps` times in a row
-// (fe back to 40 Hz, outside the window, between them): the attenuation of
-// every 20 ms block against the passive rig on the same sweep.
-struct SweepBlock {
-  int sweep;
-  double fe, db;
-};
-std::vector<SweepBlock> sweep_blocks(LoopSetup s, int sweeps) {
-  constexpr double kSweepS = 60.0, kSweepBlockS = 0.02;
-  s.fe_of_t = [](double t) { return 40.0 + 20.0 * std::fmod(t, kSweepS) / kSweepS; };
-  s.start_steady = false;
-  LoopSetup pas = s;
-  pas.control = false;
-  pas.rig.coil_open = true;
-  ClosedLoop lc(s, std::make_unique<FloatControllerPort>(s.controller));
-  ClosedLoop lp(pas, std::make_unique<FloatControllerPort>(pas.controller));
-  const double Ts = s.controller.Ts;
-  const long block = std::lround(kSweepBlockS / Ts), per_sweep = std::lround(kSweepS / Ts);
-  std::vector<SweepBlock> out;
-  SineFit fc, fp;
-  for (long k = 0; k < sweeps * per_sweep; ++k) {
-    const LoopSample& x = lc.step();
-    const LoopSample& p = lp.step();
-    fc.add(x.phase, x.a1);
-    fp.add(p.phase, p.a1);
-    if ((k + 1) % block == 0) {
-      const double t = (static_cast<double>(k) + 0.5 - 0.5 * static_cast<double>(block)) * Ts;
-      out.push_back({static_cast<int>(k / per_sweep), s.fe_of_t(t),
-                     20.0 * std::log10(std::abs(fp.amplitude()) / std::abs(fc.amplitude()))});
-      fc.clear();
-      fp.clear();
-    }
-  }
-  return out;
-}
-double sweep_min(const std::vector<SweepBlock>& b, int sweep, double lo, double hi) {
-  double m = 1e9;
-  for (const SweepBlock& x : b)
-    if (x.sweep == sweep && x.fe >= lo && x.fe <= hi) m = std::min(m, x.db);
-  return m;
-}
-
 TEST(Tuner, LearnsAheadOfAFig20Sweep) {
   // k2 +3 % (tuner off: 5.8 dB minimum, 10.8 dB mean over 45.5-54.5 Hz).
   // The sweep enters a new 0.5 Hz bin every 1.5 s; a bin not yet learned
   // reads as the fill (the bin nearer fe of the last pair written), so the
-  // correction found at the first frequencies carries ahead. Without the
-  // fill every new bin started from the design: 6.2 dB minimum, 13.7 dB
-  // mean. Then a second sweep from the learned table against the nominal
-  // plant's sweep with the tuner off.
+  // correction found at the first frequencies carries ahead, and a pair with
+  // a bin not learned shifts both bins by the step. Without the fill every
+  // new bin started from the design: 6.2 dB minimum, 13.7 dB mean; with the
+  // fill but the least-squares split on the first writes, 43.0 / 30.1 dB
+  // cold and 11.9 / 13.3 dB on the second sweep at 45.5 Hz, whose bin kept
+  // -134 of -1 210 N/m. Then a second sweep from the learned table against
+  // the nominal plant's sweep with the tuner off.
   for (Measurement m : {Measurement::Relative, Measurement::Absolute}) {
     LoopSetup s = rig(50.0, {0.0, 0.03, 0.0, 1.0});
     s.controller.measurement = m;
     LoopSetup nominal = rig(50.0, {}, false);
     nominal.controller.measurement = m;
-    const std::vector<SweepBlock> on = sweep_blocks(s, 2), ref = sweep_blocks(nominal, 1);
+    const std::vector<SweepBlock> on = sweep_blocks(s, 2, float_port),
+                                  ref = sweep_blocks(nominal, 1, float_port);
     const double cold = sweep_min(on, 0, 46.5, 54.5), learned = sweep_min(on, 1, 45.5, 54.5);
     const double nominal_min = sweep_min(ref, 0, 45.5, 54.5);
     std::printf(
@@ -449,16 +412,15 @@ TEST(Tuner, LearnsAheadOfAFig20Sweep) {
         "off, %.1f dB\n",
         to_string(m), cold, sweep_min(on, 0, 45.5, 54.5), learned, sweep_min(on, 1, 46.5, 54.5),
         nominal_min);
-    // Measured: cold 43.0 dB relative, 30.1 absolute (the issue's 35 dB
-    // met relative only); the second sweep 52.0 and 30.2 dB over
-    // 46.5-54.5 Hz, but 11.9 and 13.3 dB at 45.5 Hz, where the bins still
-    // hold the first sweep's first, partial steps (the issue's "within 3 dB
-    // of the nominal sweep", 43.5 and 44.2 dB, not met).
+    // Measured: cold 53.5 dB relative, 59.1 absolute (40.3 and 47.7 from
+    // 45.5 Hz, the window's first second); the second sweep 50.0 and
+    // 55.2 dB over 45.5-54.5 Hz, against the nominal sweep's 43.5 and
+    // 44.2 dB (the issue: cold >= 35 dB, learned within 3 dB of nominal).
     const bool rel = m == Measurement::Relative;
-    EXPECT_GE(cold, rel ? 40.0 : 27.0) << to_string(m);
-    EXPECT_GE(sweep_min(on, 1, 46.5, 54.5), rel ? 49.0 : 27.0) << to_string(m);
-    EXPECT_GE(learned, 10.0) << to_string(m);
-    EXPECT_GT(nominal_min, 40.0) << to_string(m);
+    EXPECT_GE(cold, rel ? 50.0 : 55.0) << to_string(m);
+    EXPECT_GE(learned, rel ? 47.0 : 52.0) << to_string(m);
+    EXPECT_GE(learned, nominal_min - 3.0) << to_string(m);
+    EXPECT_GT(nominal_min, 42.0) << to_string(m);
   }
 }
 

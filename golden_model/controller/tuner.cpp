@@ -290,9 +290,12 @@ bool Tuner::step(const TunerInputs& in) {
   // unstable once the limit lets go, so only stiffness and added damping.
   if (was_limited && d_beta < 0.0) d_beta = 0.0;
 
-  // Least-squares split: the interpolated value at fe moves by exactly d.
+  // Least-squares split: the interpolated value at fe moves by exactly d;
+  // with a bin not learned, a shift of both by d (tuner.hpp, "Memory").
   const BinPosition p = locate(c, static_cast<int>(bins_.size()), fe_start_);
-  const double w0 = 1.0 - p.w, w1 = p.w, norm = w0 * w0 + w1 * w1;
+  const bool shift = !learned_[p.i] || !learned_[p.i + 1];
+  const double w0 = shift ? 1.0 : 1.0 - p.w, w1 = shift ? 1.0 : p.w;
+  const double norm = shift ? 1.0 : w0 * w0 + w1 * w1;
   const double max_s = c.tuner_max_rel * c.k2;
   const double max_b = beta_bound(c);
   auto move = [&](int i, double w) {

@@ -126,7 +126,14 @@
 // Memory: corrections are kept per bin of tuner_bin_hz over the control
 // window and interpolated linearly; an update moves the two bins around fe
 // by the least-squares split that changes the interpolated value at fe by
-// exactly the step. Per bin rather than as physical corrections (Dk2, Dm2,
+// exactly the step. A pair with a bin not yet learned shifts both bins by
+// the step instead (the value at fe moves by the same): nothing learned
+// there is worth keeping, and the split would leave the far bin with
+// w / (w0^2 + w1^2) of the step, the fill's guess at it overwritten by a
+// fraction. Measured on the Fig. 20 sweep with a k2 +3 % rig: the split
+// left the 45.5 Hz bin at -134 of -1 210 N/m after the first sweep's first
+// update (11.9 dB there on the second sweep), the shift leaves every bin
+// within 2.5 % of it (50.0 dB minimum on the second sweep). Per bin rather than as physical corrections (Dk2, Dm2,
 // Dc2) because the errors that matter do not share one shape over
 // frequency: a k2 error is constant in s, an m2 error grows as we^2, a force
 // constant error follows the design force itself, which crosses zero at fa.
