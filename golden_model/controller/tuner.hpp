@@ -24,7 +24,14 @@
 // actuator against the modelled one (Kf error, chain error: |g - 1| a few
 // percent to 10 %). Dc -= mu E makes E shrink by |1 - mu g| per update: for
 // mu <= 0.8 and |g - 1| <= 0.2 at most 0.36, and never a growth as long as
-// the phase of g stays within acos(mu |g| / 2) of zero (> 60 degrees). Each
+// the phase of g stays within acos(mu |g| / 2) of zero (> 60 degrees).
+// A drifting plant lags by about 1 / mu updates; the full Newton step
+// (mu = 1) was tried: under k2 -1 %/min at 50 Hz the worst 2 s block rose
+// from 49.3-50.1 to 50.1-51.2 dB (5 seeds), and on the 810-run grid 40 dB
+// within 2 s from 248 to 277 of the 726 feasible points, but learning on a
+// k2 +10 % plant stepped the DAC by 104 codes against the steady state's
+// 103, and the identified absorber at 50 Hz (seed 3) stopped at 57.7 dB
+// after one update. Each
 // step is clamped (tuner_max_step_rel k2) so that one noisy measurement
 // cannot throw the gains far, and every resulting set passes the stability
 // guard like any scheduled set (coefficients.hpp); a beta the guard clamps
