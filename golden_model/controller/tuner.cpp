@@ -293,9 +293,8 @@ bool Tuner::step(const TunerInputs& in) {
   // Least-squares split: the interpolated value at fe moves by exactly d;
   // with a bin not learned, a shift of both by d (tuner.hpp, "Memory").
   const BinPosition p = locate(c, static_cast<int>(bins_.size()), fe_start_);
-  const bool shift = !learned_[p.i] || !learned_[p.i + 1];
-  const double w0 = shift ? 1.0 : 1.0 - p.w, w1 = shift ? 1.0 : p.w;
-  const double norm = shift ? 1.0 : w0 * w0 + w1 * w1;
+  double w0 = 1.0 - p.w, w1 = p.w, norm = w0 * w0 + w1 * w1;
+  if (!learned_[p.i] || !learned_[p.i + 1]) w0 = w1 = norm = 1.0;
   const double max_s = c.tuner_max_rel * c.k2;
   const double max_b = beta_bound(c);
   auto move = [&](int i, double w) {

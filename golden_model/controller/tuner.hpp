@@ -31,11 +31,10 @@
 // within 2 s from 248 to 277 of the 726 feasible points, but learning on a
 // k2 +10 % plant stepped the DAC by 104 codes against the steady state's
 // 103, and the identified absorber at 50 Hz (seed 3) stopped at 57.7 dB
-// after one update. Each
-// step is clamped (tuner_max_step_rel k2) so that one noisy measurement
-// cannot throw the gains far, and every resulting set passes the stability
-// guard like any scheduled set (coefficients.hpp); a beta the guard clamps
-// is not pushed further (no wind-up).
+// after one update. Each step is clamped (tuner_max_step_rel k2) so that
+// one noisy measurement cannot throw the gains far, and every resulting set
+// passes the stability guard like any scheduled set (coefficients.hpp); a
+// beta the guard clamps is not pushed further (no wind-up).
 //
 // Measurement: lock-in over tuner_periods periods of the measured fe, with a
 // phase accumulator at fe (the same fe for both channels, so its phase
@@ -140,8 +139,9 @@
 // fraction. Measured on the Fig. 20 sweep with a k2 +3 % rig: the split
 // left the 45.5 Hz bin at -134 of -1 210 N/m after the first sweep's first
 // update (11.9 dB there on the second sweep), the shift leaves every bin
-// within 2.5 % of it (50.0 dB minimum on the second sweep). Per bin rather than as physical corrections (Dk2, Dm2,
-// Dc2) because the errors that matter do not share one shape over
+// within 2.5 % of it (50.0 dB minimum on the second sweep). Per bin rather
+// than as physical corrections (Dk2, Dm2, Dc2) because the errors that
+// matter do not share one shape over
 // frequency: a k2 error is constant in s, an m2 error grows as we^2, a force
 // constant error follows the design force itself, which crosses zero at fa.
 #include <complex>
