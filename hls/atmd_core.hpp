@@ -142,8 +142,7 @@ CoefficientSet<F> compute_coefficients_structured(const typename F::freq_t& fe,
 }
 
 template <class F>
-CoefficientSet<F> compute_coefficients(const typename F::freq_t& fe,
-                                       const GainCorrectionT<F>& corr,
+CoefficientSet<F> compute_coefficients(const typename F::freq_t& fe, const GainCorrectionT<F>& corr,
                                        const CoreConfigT<F>& cfg) {
 #pragma HLS INLINE
   return run_coefficient_engine<F>(fe, corr, cfg);
@@ -182,8 +181,8 @@ template <class F>
 typename F::slow_t slew_budget(const CoreConfigT<F>& cfg, uint32_t periods) {
 #pragma HLS INLINE
   typedef typename F::slow_t S;
-  const uint32_t n = periods < uint32_t(kCoefficientLatency + 1) ? periods
-                                                                  : uint32_t(kCoefficientLatency + 1);
+  const uint32_t n =
+      periods < uint32_t(kCoefficientLatency + 1) ? periods : uint32_t(kCoefficientLatency + 1);
   return cfg.tuner.slew_step * S(n);
 }
 
@@ -260,7 +259,8 @@ void core_reset(const CoreConfigT<F>& cfg_in, CoreStateT<F>& st) {
 
 // Host API of the tuner (AXI access is the RTL step's): freeze, reset to
 // design, save and load of the table (n entries: false, nothing done, unless
-// n is the table's bin count). Each acts at once; the next set request (a
+// n is the table's bin count), and of one bin (TUNER_CTRL's load: false for a
+// bin past the count). Each acts at once; the next set request (a
 // new estimate, the tuner's own slew) carries the result.
 template <class F>
 void core_tuner_freeze(CoreStateT<F>& st, bool frozen) {
@@ -277,6 +277,11 @@ bool core_tuner_save(const CoreStateT<F>& st, TunerBinT<F>* out, int n) {
 template <class F>
 bool core_tuner_load(CoreStateT<F>& st, const TunerBinT<F>* in, int n) {
   return st.tuner.load_table(in, n);
+}
+
+template <class F>
+bool core_tuner_load_bin(CoreStateT<F>& st, int bin, const TunerBinT<F>& b) {
+  return st.tuner.load_bin(bin, b);
 }
 
 template <class F>
@@ -344,8 +349,8 @@ CHANNELS:
   // full output (the float controller's rules): never while the window
   // fades or the reference or a sensor is missing, and only once the set in
   // force carries what it has learned at fe (to within one slew step).
-  tr.tuner_engaged = on && st.ramp >= 1 && est.valid && !est.ref_lost && !sensor.fault &&
-                     c.gains.feasible;
+  tr.tuner_engaged =
+      on && st.ramp >= 1 && est.valid && !est.ref_lost && !sensor.fault && c.gains.feasible;
   tr.tuner_updated = false;
   if (st.slew_periods < 0xffffffffu) ++st.slew_periods;
   if (cfg.tuner.enable) {
@@ -354,10 +359,9 @@ CHANNELS:
     target.stiffness = t.stiffness;
     target.beta = t.beta;
     bool sat = false;
-    const bool settled =
-        correction_distance(st.applied, target, est.fe, &sat) <=
-            slew_budget(cfg, kCoefficientLatency + 1) &&
-        !sat;
+    const bool settled = correction_distance(st.applied, target, est.fe, &sat) <=
+                             slew_budget(cfg, kCoefficientLatency + 1) &&
+                         !sat;
     TunerSampleT<F> ts;
     ts.table_a = tr.table.a;
     ts.absorber_a = tr.absorber.a;

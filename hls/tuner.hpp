@@ -443,6 +443,20 @@ class TunerT {
     restart(0);
     return true;
   }
+  // Load one bin (TUNER_CTRL's load command in the RTL): false, nothing done
+  // (no restart), for a bin at or past bins(); else as load_table() does for
+  // each. A bin not loaded yet keeps reading as before (the fill while not
+  // learned), so a table restored bin by bin between steps ends equal to
+  // load_table()'s.
+  bool load_bin(int i, const TunerBinT<F>& b) {
+    if (i < 0 || i >= bins_) return false;
+    stiff_[i] = clamp(b.stiffness, cfg_.max_s);
+    beta_[i] = clamp(b.beta, cfg_.max_b);
+    floor_[i] = no_floor();
+    learned_[i] = true;
+    restart(0);
+    return true;
+  }
   // The correction at fe (what the engine adds to its design set): linear
   // between the two bins around fe, clamped to the end bins.
   TunerBinT<F> correction_at(const freq_t& fe) const {

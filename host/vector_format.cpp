@@ -18,6 +18,10 @@ const std::vector<std::string>& vector_columns() {
                                              "reset",
                                              "config_write",
                                              "config_id",
+                                             "tuner_cmd",
+                                             "tuner_bin",
+                                             "tuner_stiffness",
+                                             "tuner_beta",
                                              "accel_table",
                                              "accel_absorber",
                                              "reference",
@@ -56,7 +60,8 @@ namespace {
 const char* kFormats =
     "accel_*,reference=24-bit ADC code; dac,float_dac=16-bit DAC code; fe=Q8.32 Hz; "
     "period=Q16.32 samples; a1,a2=Q4.44 FS; v1,x1,v2,x2=Q10.46 FS; gamma,beta=Q20.44 "
-    "(core units); g_p,g_v=Q8.40; force,command=Q8.40 DAC FS; ramp=UQ1.31; flags 0/1";
+    "(core units); g_p,g_v=Q8.40; force,command=Q8.40 DAC FS; ramp=UQ1.31; flags 0/1; "
+    "tuner_cmd=TUNER_CTRL code; tuner_stiffness,tuner_beta=Q20.44 (core units)";
 
 [[noreturn]] void fail(const std::string& src, size_t line, const std::string& what) {
   throw atmd::InputError(src + ":" + std::to_string(line) + ": " + what);
@@ -177,7 +182,9 @@ VectorSet parse_vectors(const std::string& text, const std::string& src) {
     const auto& cols = vector_columns();
     for (size_t c = 0; c < cols.size(); ++c) expect += (c ? "," : "") + cols[c];
     if (line != expect)
-      fail(src, ln, "column header differs from format 1: expected '" + expect + "'");
+      fail(src, ln,
+           "column header differs from format " + std::to_string(kVectorFormatVersion) +
+               ": expected '" + expect + "'");
   }
   const auto& cols = vector_columns();
   while (next()) {
@@ -220,6 +227,19 @@ VectorSet parse_vectors(const std::string& text, const std::string& src) {
         fail(src, ln, "field '" + cols[static_cast<size_t>(c)] + "': not 0 or 1");
     if (r.v[kConfigId] < 0 || r.v[kConfigId] >= static_cast<std::int64_t>(s.configs.size()))
       fail(src, ln, "field 'config_id': no such config");
+    const std::int64_t cmd = r.v[kTunerCmd];
+    if (cmd != 0 && cmd != kTunerCmdFreeze && cmd != kTunerCmdUnfreeze &&
+        cmd != kTunerCmdResetToDesign && cmd != kTunerCmdLoadBin)
+      fail(src, ln,
+           "field 'tuner_cmd': not 0 or a TUNER_CTRL command that changes the tuner (1, 2, 3, 5)");
+    if (cmd == kTunerCmdLoadBin) {
+      if (r.v[kTunerBin] < 0 || r.v[kTunerBin] >= kTunerMaxBins)
+        fail(src, ln, "field 'tuner_bin': outside 0.." + std::to_string(kTunerMaxBins - 1));
+    } else {
+      for (int c : {kTunerBin, kTunerStiffness, kTunerBeta})
+        if (r.v[c] != 0)
+          fail(src, ln, "field '" + cols[static_cast<size_t>(c)] + "': not 0 without a bin load");
+    }
     for (const RawRange& f : trace_ranges())
       if (r.v[f.column] < f.lo || r.v[f.column] > f.hi)
         fail(src, ln,

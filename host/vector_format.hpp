@@ -11,7 +11,7 @@
 //   # generator: atmd <version>
 //   # formats: <column>=<Q format>, ...
 //   # config <id>: <one-line JSON of the controller configuration>
-//   n,reset,config_write,config_id,accel_table,...   (header)
+//   n,reset,config_write,config_id,tuner_cmd,...     (header)
 //   0,0,0,0,-1234,...                                 (one row per period)
 //
 // CSV of integers so standard tools read it; a strict reader here, because
@@ -25,9 +25,10 @@
 
 namespace atmd_hls {
 
-inline constexpr int kVectorFormatVersion = 2;  // 2: sensor_stuck, sensor_fault
+// 2: sensor_stuck, sensor_fault; 3: the tuner's host commands (tuner_cmd ..)
+inline constexpr int kVectorFormatVersion = 3;
 
-// Column names, in file order; fixed for format version 1.
+// Column names, in file order; fixed for the format version.
 const std::vector<std::string>& vector_columns();
 
 // Indices of the columns, for readable code.
@@ -36,6 +37,13 @@ enum VectorColumn : int {
   kReset,
   kConfigWrite,
   kConfigId,
+  // One TUNER_CTRL command a period, before its samples (0: none): freeze,
+  // unfreeze, reset to design, or load tuner_stiffness and tuner_beta
+  // (raw Q20.44, the register's values) into bin tuner_bin (0 unless a load).
+  kTunerCmd,
+  kTunerBin,
+  kTunerStiffness,
+  kTunerBeta,
   kAccelTable,
   kAccelAbsorber,
   kReference,  // inputs

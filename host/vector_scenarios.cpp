@@ -20,8 +20,10 @@ const char* kGenerator = "atmd 0.1.0";
 
 struct Event {
   double t;
-  enum Kind { Reset, Config } kind;
-  int config_id;
+  // TunerRestore loads the table saved by the last TunerSave (the host's
+  // save: every bin read), one bin a period from t.
+  enum Kind { Reset, Config, TunerFreeze, TunerUnfreeze, TunerReset, TunerSave, TunerRestore } kind;
+  int config_id = 0;
 };
 
 struct Plan {
@@ -259,6 +261,20 @@ Plan plan_for(const std::string& name) {
     p.configs = {s.controller, b, c, s.controller};
     p.events = {{0.6, Event::Config, 1}, {1.0, Event::Config, 2}, {1.4, Event::Config, 3}};
     p.seconds = 2.0;
+  } else if (name == "tuner") {
+    // The self-tuner on a spring 3 % stiffer than commissioning measured
+    // (14 dB without it): learning for 1.2 s, frozen for 0.2 s, the table
+    // saved and reset to design, restored bin by bin (one TUNER_CTRL load a
+    // period), learning on from it.
+    s.rig.k2 *= 1.03;
+    s.controller.tuner_enable = true;
+    s.fe_of_t = [](double) { return 50.0; };
+    p.events = {{1.2, Event::TunerFreeze},
+                {1.4, Event::TunerUnfreeze},
+                {1.5, Event::TunerSave},
+                {1.5, Event::TunerReset},
+                {1.6, Event::TunerRestore}};
+    p.seconds = 2.0;
   } else if (name == "smoke") {  // short, committed: start-up, ramp, a step
     s.fe_of_t = [](double t) { return t < 0.12 ? 50.0 : 51.0; };
     p.seconds = 0.2;
@@ -295,6 +311,29 @@ void fill_outputs(VectorRow& r, const HlsControllerPort& h) {
 }
 
 }  // namespace
+
+void apply_tuner_command(const VectorRow& r, CoreState& st) {
+  switch (r.v[kTunerCmd]) {
+    case kTunerCmdFreeze:
+      core_tuner_freeze(st, true);
+      break;
+    case kTunerCmdUnfreeze:
+      core_tuner_freeze(st, false);
+      break;
+    case kTunerCmdResetToDesign:
+      core_tuner_reset_to_design(st);
+      break;
+    case kTunerCmdLoadBin: {
+      TunerBinT<DefaultFormats> b;
+      b.stiffness = atmd_from_raw<DefaultFormats::slow_t>(r.v[kTunerStiffness]);
+      b.beta = atmd_from_raw<DefaultFormats::slow_t>(r.v[kTunerBeta]);
+      core_tuner_load_bin(st, static_cast<int>(r.v[kTunerBin]), b);
+      break;
+    }
+    default:
+      break;
+  }
+}
 
 void fill_expected(VectorRow& r, const CoreOutputs& o, const CoreStatus& st, const CoreTrace& t) {
   r.v[kDac] = o.dac;
@@ -350,6 +389,7 @@ const std::vector<VectorScenario>& vector_scenarios() {
       {"high-reference", "250 -> 550 Hz reference, valid to 1 kHz: fe saturates; averaging 1-8",
        25000},
       {"engine-extremes", "configurations at the slow format's edges, then a restart", 16500},
+      {"tuner", "k2 +3 %: the self-tuner learning, frozen, reset, restored bin by bin", 100000},
       {"smoke", "0.2 s: start-up, ramp and a 50 -> 51 Hz step (committed)", 10000},
       {"smoke-events", "0.2 s: a configuration write and a reset (committed)", 10000},
   };
@@ -376,27 +416,67 @@ VectorSet generate_vectors(const std::string& name, std::uint64_t seed, long per
   atmd::Controller open_loop(p.configs[0]);  // float reference for random inputs
   int cfg_id = 0;
   size_t next_event = 0;
+  // The host's saved table (HLS bins; the float's own for its reference DAC
+  // column) and the next bin of a restore under way (-1: none).
+  std::vector<TunerBinT<DefaultFormats> > saved;
+  std::vector<atmd::TunerCorrection> saved_float;
+  int restore_bin = -1;
   for (long k = 0; k < n; ++k) {
     VectorRow& r = set.rows[static_cast<size_t>(k)];
     r = VectorRow{};
     r.v[kN] = k;
     const double t = static_cast<double>(k) * Ts;
+    auto tuner_cmd = [&](std::uint32_t cmd) {
+      if (r.v[kTunerCmd] != 0)
+        throw std::logic_error("vector scenario " + name + ": two tuner commands in one period");
+      r.v[kTunerCmd] = cmd;
+    };
     // Events take effect at the start of this period, in both models.
     while (next_event < p.events.size() && p.events[next_event].t <= t + 0.5 * Ts) {
       const Event& e = p.events[next_event++];
-      if (e.kind == Event::Reset) {
-        r.v[kReset] = 1;
-        hls.reset();
-        flt.reset();
-        open_loop.reset();
-      } else {
-        cfg_id = e.config_id;
-        r.v[kConfigWrite] = 1;
-        // The core latches a write after this period's samples; the float
-        // model is reconfigured after its step below, to match.
+      switch (e.kind) {
+        case Event::Reset:
+          r.v[kReset] = 1;
+          hls.reset();
+          flt.reset();
+          open_loop.reset();
+          break;
+        case Event::Config:
+          cfg_id = e.config_id;
+          r.v[kConfigWrite] = 1;
+          // The core latches a write after this period's samples; the float
+          // model is reconfigured after its step below, to match.
+          break;
+        case Event::TunerFreeze:
+        case Event::TunerUnfreeze:
+          tuner_cmd(e.kind == Event::TunerFreeze ? kTunerCmdFreeze : kTunerCmdUnfreeze);
+          flt.tuner().set_frozen(e.kind == Event::TunerFreeze);
+          break;
+        case Event::TunerReset:
+          tuner_cmd(kTunerCmdResetToDesign);
+          flt.tuner().reset_to_design();
+          break;
+        case Event::TunerSave:  // reads only: no command in the vectors
+          saved.resize(static_cast<size_t>(hls.state().tuner.bins()));
+          core_tuner_save(hls.state(), saved.data(), static_cast<int>(saved.size()));
+          saved_float = flt.tuner().table();
+          break;
+        case Event::TunerRestore:
+          restore_bin = 0;
+          flt.tuner().load_table(saved_float);  // the float reference: whole, at once
+          break;
       }
     }
+    if (restore_bin >= 0) {
+      tuner_cmd(kTunerCmdLoadBin);
+      const TunerBinT<DefaultFormats>& b = saved.at(static_cast<size_t>(restore_bin));
+      r.v[kTunerBin] = restore_bin;
+      r.v[kTunerStiffness] = raw(b.stiffness);
+      r.v[kTunerBeta] = raw(b.beta);
+      if (++restore_bin == static_cast<int>(saved.size())) restore_bin = -1;
+    }
     r.v[kConfigId] = cfg_id;
+    apply_tuner_command(r, hls.state());  // the row's command, as replay and the RTL apply it
     atmd::ControllerInputs in;
     int float_dac;
     if (p.random_inputs) {
@@ -434,6 +514,7 @@ std::optional<VectorMismatch> replay_hls(const VectorSet& set) {
   for (const VectorRow& r : set.rows) {
     if (r.v[kReset]) hls.reset();
     if (r.v[kConfigWrite]) hls.reconfigure(set.configs.at(static_cast<size_t>(r.v[kConfigId])));
+    apply_tuner_command(r, hls.state());
     atmd::ControllerInputs in;
     in.accel_table = static_cast<std::int32_t>(r.v[kAccelTable]);
     in.accel_absorber = static_cast<std::int32_t>(r.v[kAccelAbsorber]);

@@ -3,8 +3,8 @@
 // Vector scenarios: the golden model's plant in closed loop with the float
 // controller produces realistic ADC codes; the HLS core sees the same codes
 // every period and its outputs and trace are the expected values. Mid-run
-// events (reset, configuration writes) go to both. Reproducible bit for bit
-// from the seed (same toolchain: the noise is std::mt19937_64 through libm).
+// events (reset, configuration writes, the tuner's host commands) go to both. Reproducible bit for
+// bit from the seed (same toolchain: the noise is std::mt19937_64 through libm).
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -36,6 +36,10 @@ ScenarioLoop scenario_loop(const std::string& name);
 // A period's outputs and trace of the core into a row's expected columns
 // (dac .. ramp), as raw bits.
 void fill_expected(VectorRow& r, const CoreOutputs& o, const CoreStatus& st, const CoreTrace& t);
+
+// A row's tuner command (tuner_cmd ..) on the HLS core's state, as the RTL
+// takes it from TUNER_CTRL before the period's samples.
+void apply_tuner_command(const VectorRow& r, CoreState& st);
 
 // periods <= 0: the scenario's default length. Throws atmd::InputError for an
 // unknown name.

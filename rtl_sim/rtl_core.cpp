@@ -218,6 +218,15 @@ void RtlCore::tuner_load_bin(int bin, std::int64_t stiffness, std::int64_t beta)
   tuner_command(atmd_hls::kTunerCmdLoadBin);
 }
 
+void RtlCore::tuner_row_command(const atmd_hls::VectorRow& row) {
+  const auto cmd = static_cast<std::uint32_t>(row.v[atmd_hls::kTunerCmd]);
+  if (cmd == atmd_hls::kTunerCmdLoadBin)
+    tuner_load_bin(static_cast<int>(row.v[atmd_hls::kTunerBin]), row.v[atmd_hls::kTunerStiffness],
+                   row.v[atmd_hls::kTunerBeta]);
+  else if (cmd != 0)
+    tuner_command(cmd);
+}
+
 void RtlCore::restart() { axi_write(atmd_hls::kRegCtrl, atmd_hls::kCtrlRestart); }
 
 void RtlCore::commit(const atmd_hls::CoreConfig& cfg) {

@@ -57,6 +57,8 @@ class RtlCore {
   void tuner_command(std::uint32_t cmd);
   void tuner_read_bin(int bin, std::int64_t* stiffness, std::int64_t* beta);
   void tuner_load_bin(int bin, std::int64_t stiffness, std::int64_t beta);
+  // A vector row's tuner command (tuner_cmd ..: none, or one of the above).
+  void tuner_row_command(const atmd_hls::VectorRow& row);
 
   // Clocks from the strobe's sampling edge to valid_o, last period.
   [[nodiscard]] int latency_clocks() const { return latency_; }

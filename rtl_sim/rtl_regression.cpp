@@ -31,6 +31,7 @@ RegressionResult run(const VectorSet& set, const RegressionOptions& o, long stop
     if (e.v[atmd_hls::kReset]) core.restart();
     if (e.v[atmd_hls::kConfigWrite])
       core.commit(packed.at(static_cast<size_t>(e.v[atmd_hls::kConfigId])));
+    core.tuner_row_command(e);
     VectorRow got = e;
     core.step(static_cast<std::int32_t>(e.v[atmd_hls::kAccelTable]),
               static_cast<std::int32_t>(e.v[atmd_hls::kAccelAbsorber]),
@@ -94,13 +95,25 @@ std::string format_mismatch(const RegressionMismatch& m) {
 }
 
 const std::vector<RegressionJob>& ci_regression_jobs() {
-  static const std::vector<RegressionJob> j = {
-      {"fig20-entry", 40000},    {"window-entry", 0},        {"limits", 0},
-      {"fig15", 60000},          {"engine", 60000},          {"frequency-steps", 60000},
-      {"reference-loss", 80000}, {"noisy-reference", 30000}, {"adc-clipping", 75000},
-      {"stuck-sensor", 100000},  {"grid-ramp", 80000},       {"window-edges", 60000},
-      {"random-inputs", 30000},  {"reset-mid-run", 0},       {"config-changes", 0},
-      {"saturation", 0},         {"high-reference", 0},      {"engine-extremes", 0}};
+  static const std::vector<RegressionJob> j = {{"fig20-entry", 40000},
+                                               {"window-entry", 0},
+                                               {"limits", 0},
+                                               {"fig15", 60000},
+                                               {"engine", 60000},
+                                               {"frequency-steps", 60000},
+                                               {"reference-loss", 80000},
+                                               {"noisy-reference", 30000},
+                                               {"adc-clipping", 75000},
+                                               {"stuck-sensor", 100000},
+                                               {"grid-ramp", 80000},
+                                               {"window-edges", 60000},
+                                               {"random-inputs", 30000},
+                                               {"reset-mid-run", 0},
+                                               {"config-changes", 0},
+                                               {"saturation", 0},
+                                               {"high-reference", 0},
+                                               {"engine-extremes", 0},
+                                               {"tuner", 0}};
   return j;
 }
 

@@ -45,6 +45,26 @@ void write_sim_vectors(const std::filesystem::path& path, const atmd_hls::Vector
       std::snprintf(b, sizeof b, "W %03x %08x\n", atmd_hls::kRegCtrl, atmd_hls::kCtrlCommit);
       o << b;
     }
+    // The tuner's command as RtlCore issues it (TUNER_BIN and the data
+    // registers first for a load); it acts before this period's step.
+    if (const auto cmd = static_cast<std::uint32_t>(r.v[atmd_hls::kTunerCmd]); cmd != 0) {
+      if (cmd == atmd_hls::kTunerCmdLoadBin) {
+        const auto s = static_cast<std::uint64_t>(r.v[atmd_hls::kTunerStiffness]);
+        const auto bt = static_cast<std::uint64_t>(r.v[atmd_hls::kTunerBeta]);
+        const std::pair<std::uint32_t, std::uint32_t> w[] = {
+            {atmd_hls::kRegTunerBin, static_cast<std::uint32_t>(r.v[atmd_hls::kTunerBin])},
+            {atmd_hls::kRegTunerStiffness, static_cast<std::uint32_t>(s)},
+            {atmd_hls::kRegTunerStiffness + 4u, static_cast<std::uint32_t>(s >> 32)},
+            {atmd_hls::kRegTunerBeta, static_cast<std::uint32_t>(bt)},
+            {atmd_hls::kRegTunerBeta + 4u, static_cast<std::uint32_t>(bt >> 32)}};
+        for (const auto& [a, d] : w) {
+          std::snprintf(b, sizeof b, "W %03x %08x\n", a, d);
+          o << b;
+        }
+      }
+      std::snprintf(b, sizeof b, "W %03x %08x\n", atmd_hls::kRegTunerCtrl, cmd);
+      o << b;
+    }
     o << "S";
     for (int c : {atmd_hls::kAccelTable, atmd_hls::kAccelAbsorber, atmd_hls::kReference}) {
       std::snprintf(b, sizeof b, " %06x", static_cast<unsigned>(r.v[c]) & 0xFFFFFFu);

@@ -184,6 +184,8 @@ StatusRun status_against_hls(const atmd_hls::VectorSet& set) {
       compare(true);
       ++n.commits;
     }
+    core.tuner_row_command(r);
+    atmd_hls::apply_tuner_command(r, *st);
     const auto a = static_cast<std::int32_t>(r.v[atmd_hls::kAccelTable]);
     const auto b = static_cast<std::int32_t>(r.v[atmd_hls::kAccelAbsorber]);
     const auto ref = static_cast<std::int32_t>(r.v[atmd_hls::kReference]);

@@ -66,6 +66,8 @@ void replay_with_driver(const std::string& file) {
   bool verdict_due = false;
   for (const atmd_hls::VectorRow& e : set.rows) {
     const long n = static_cast<long>(e.v[atmd_hls::kN]);
+    // The driver has no tuner calls yet; the committed sets give it none.
+    ASSERT_EQ(e.v[atmd_hls::kTunerCmd], 0) << file << " period " << n;
     if (e.v[atmd_hls::kReset]) {
       ASSERT_EQ(atmd_restart(&rig.dev, 0), ATMD_OK) << "period " << n;
       ++restarts;

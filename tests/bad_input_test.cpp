@@ -268,10 +268,12 @@ TEST_F(BadVectors, EmptyMissingOrDirectory) {
 
 TEST_F(BadVectors, WrongMagicOrVersion) {
   EXPECT_STARTS_WITH(error_with(1, "n,reset,config_write"), at(1) + ": not an atmd vector file");
-  EXPECT_STARTS_WITH(error_with(1, "# atmd-vectors 3"),
-                     at(1) + ": unsupported format version '3' (this reader: 2)");
+  EXPECT_STARTS_WITH(error_with(1, "# atmd-vectors 4"),
+                     at(1) + ": unsupported format version '4' (this reader: 3)");
+  EXPECT_STARTS_WITH(error_with(1, "# atmd-vectors 2"),  // before the tuner's commands
+                     at(1) + ": unsupported format version '2' (this reader: 3)");
   EXPECT_STARTS_WITH(error_with(1, "# atmd-vectors 1"),  // before sensor_stuck/sensor_fault
-                     at(1) + ": unsupported format version '1' (this reader: 2)");
+                     at(1) + ": unsupported format version '1' (this reader: 3)");
   EXPECT_STARTS_WITH(error_with(1, "# atmd-vectors 1.0"), at(1) + ": unsupported format version");
 }
 
@@ -298,7 +300,7 @@ TEST_F(BadVectors, WrongHeaderLines) {
   EXPECT_STARTS_WITH(error_with(kConfigLine, "# config 1: {}"),
                      at(kConfigLine) + ": config lines must be numbered 0, 1, ... in order");
   EXPECT_STARTS_WITH(error_with(kHeaderLine, "n,reset,config_write,config_id,oops"),
-                     at(kHeaderLine) + ": column header differs from format 1");
+                     at(kHeaderLine) + ": column header differs from format 3");
 }
 
 TEST_F(BadVectors, BadConfigLines) {
@@ -341,6 +343,28 @@ TEST_F(BadVectors, BadFields) {
   EXPECT_EQ(bad(kFe, std::to_string((1LL << 39) - 1)), "");  // the largest Q8.32 value is fine
   EXPECT_STARTS_WITH(error_with(line, good_[line - 1] + ",7"),
                      at(line) + ": extra field after 'float_dac'");
+  // The tuner's command: one that changes the tuner (a bin read does not),
+  // its bin and values only with a load, the bin within the table's limit.
+  EXPECT_STARTS_WITH(bad(kTunerCmd, "4"), at(line) + ": field 'tuner_cmd': not 0 or a TUNER_CTRL");
+  EXPECT_STARTS_WITH(bad(kTunerCmd, "-1"), at(line) + ": field 'tuner_cmd': not 0 or a TUNER_CTRL");
+  EXPECT_STARTS_WITH(bad(kTunerBin, "3"),
+                     at(line) + ": field 'tuner_bin': not 0 without a bin load");
+  EXPECT_STARTS_WITH(bad(kTunerBeta, "-5"),
+                     at(line) + ": field 'tuner_beta': not 0 without a bin load");
+  const auto load = [&](const std::string& bin) {
+    std::string r = row_with(1, kTunerCmd, "5");
+    std::vector<std::string> f;
+    std::stringstream ss(r);
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    f[kTunerBin] = bin;
+    f[kTunerStiffness] = "-9223372036854775808";  // any raw Q20.44: the core clamps it
+    r.clear();
+    for (size_t k = 0; k < f.size(); ++k) r += (k ? "," : "") + f[k];
+    return error_with(line, r);
+  };
+  EXPECT_EQ(load("256"), "");  // the last bin of the largest table
+  EXPECT_STARTS_WITH(load("257"), at(line) + ": field 'tuner_bin': outside 0..256");
+  EXPECT_STARTS_WITH(load("-1"), at(line) + ": field 'tuner_bin': outside 0..256");
 }
 
 // ------------------------------------------------------------- the CLI

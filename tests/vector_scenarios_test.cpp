@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <map>
 #include <set>
@@ -20,7 +21,9 @@
 #include <vector>
 
 #include "atmd_core.hpp"
+#include "host/hls_controller_port.hpp"
 #include "host/pack_config.hpp"
+#include "host/register_map.hpp"
 
 namespace atmd_hls {
 namespace {
@@ -28,7 +31,6 @@ namespace {
 typedef DefaultFormats F;
 typedef F::slow_t S;
 __extension__ typedef __int128 i128;  // exact differences of two raw values
-
 
 // Raw bounds of the trace formats.
 const std::int64_t kMax48 = (std::int64_t(1) << 47) - 1, kMin48 = -kMax48 - 1;
@@ -213,6 +215,91 @@ TEST(VectorScenarios, EngineExtremesSaturateTheSlowPath) {
   EXPECT_GT(gp_lo, 0);
   EXPECT_GT(gv_hi, 0);
   EXPECT_GT(gv_lo, 0);
+}
+
+// The tuner's host commands as the vectors carry them: learning, nothing
+// learned while frozen, every bin 0 after the reset to design, the saved
+// table back bit for bit after the last bin's load, and the gains in force
+// back on the learned set 0.15 s later (the slew's way back, no update in
+// between: each load restarts the lock-in).
+TEST(VectorScenarios, TunerLearnsIsFrozenResetAndRestoredBinByBin) {
+  const VectorSet s = generate_vectors("tuner", 1, 0);
+  ASSERT_TRUE(s.configs[0].tuner_enable);
+  HlsControllerPort h(s.configs[0]);
+  auto& tuner = h.state().tuner;
+  const int bins = tuner.bins();
+  ASSERT_GT(bins, 2);
+  std::vector<TunerBinT<F> > saved(static_cast<size_t>(bins)), now(saved);
+  auto raw_table = [&](std::vector<TunerBinT<F> >& t) {
+    EXPECT_TRUE(core_tuner_save(h.state(), t.data(), bins));
+    std::vector<std::int64_t> r;
+    for (const auto& b : t) {
+      r.push_back(static_cast<std::int64_t>(atmd_raw(b.stiffness)));
+      r.push_back(static_cast<std::int64_t>(atmd_raw(b.beta)));
+    }
+    return r;
+  };
+  std::vector<std::int64_t> before_reset;
+  std::uint32_t updates_at_freeze = 0, updates_at_reset = 0;
+  std::int64_t gamma_before_reset = 0;
+  long freeze = -1, unfreeze = -1, reset = -1, loads = 0, restored = -1, differing = 0;
+  for (const VectorRow& r : s.rows) {
+    const long n = static_cast<long>(r.v[kN]);
+    switch (r.v[kTunerCmd]) {
+      case kTunerCmdFreeze:
+        freeze = n;
+        updates_at_freeze = tuner.updates();
+        break;
+      case kTunerCmdUnfreeze:
+        unfreeze = n;
+        EXPECT_TRUE(tuner.frozen());
+        EXPECT_EQ(tuner.updates(), updates_at_freeze) << "an update while frozen";
+        break;
+      case kTunerCmdResetToDesign:
+        reset = n;
+        before_reset = raw_table(saved);
+        updates_at_reset = tuner.updates();
+        gamma_before_reset = s.rows[static_cast<size_t>(n - 1)].v[kGamma];
+        break;
+      case kTunerCmdLoadBin:
+        EXPECT_EQ(r.v[kTunerBin], loads) << "bins in order, one a period";
+        if (++loads == bins) restored = n;
+        break;
+      default:
+        break;
+    }
+    apply_tuner_command(r, h.state());
+    if (n == reset) {
+      const std::vector<std::int64_t> cleared = raw_table(now);
+      EXPECT_TRUE(std::all_of(cleared.begin(), cleared.end(), [](std::int64_t v) {
+        return v == 0;
+      })) << "a bin left after the reset to design";
+    }
+    if (n == restored) EXPECT_EQ(raw_table(now), before_reset) << "the restored table";
+    if (restored >= 0 && n == restored + 7500) {
+      EXPECT_EQ(r.v[kGamma], gamma_before_reset) << "the learned set in force again";
+      EXPECT_EQ(tuner.updates(), updates_at_reset);
+    }
+    atmd::ControllerInputs in;
+    in.accel_table = static_cast<std::int32_t>(r.v[kAccelTable]);
+    in.accel_absorber = static_cast<std::int32_t>(r.v[kAccelAbsorber]);
+    in.reference = static_cast<std::int32_t>(r.v[kReference]);
+    h.step(in);
+    VectorRow got = r;
+    fill_expected(got, h.outputs(), h.status(), h.trace());
+    for (int c = kDac; c < kFloatDac; ++c) differing += got.v[c] != r.v[c];
+  }
+  std::printf("tuner scenario: %u updates by the freeze at %ld, %ld bin loads, table of %d bins\n",
+              updates_at_freeze, freeze, loads, bins);
+  EXPECT_GE(updates_at_freeze, 2u);
+  EXPECT_GT(unfreeze, freeze);
+  EXPECT_GT(reset, unfreeze);
+  EXPECT_EQ(loads, bins);
+  EXPECT_LT(restored + 7500, static_cast<long>(s.rows.size()));
+  EXPECT_NE(gamma_before_reset, s.rows.front().v[kGamma]) << "the tuner moved the gains";
+  EXPECT_TRUE(
+      std::any_of(before_reset.begin(), before_reset.end(), [](std::int64_t v) { return v != 0; }));
+  EXPECT_EQ(differing, 0) << "the replay on a fresh core";
 }
 
 }  // namespace

@@ -89,8 +89,8 @@ TEST(Vectors, MalformedFilesNameFileLineAndField) {
   EXPECT_NE(error_of("").find("v.csv:1: empty"), std::string::npos);
   EXPECT_NE(error_of("n,reset\n").find("not an atmd vector file"), std::string::npos);
   auto v = lines;
-  v[0] = "# atmd-vectors 3";
-  EXPECT_NE(error_of(join(v)).find("unsupported format version '3'"), std::string::npos);
+  v[0] = "# atmd-vectors 4";
+  EXPECT_NE(error_of(join(v)).find("unsupported format version '4'"), std::string::npos);
   v = lines;
   v.resize(first_row);  // header only
   EXPECT_NE(error_of(join(v)).find("no data rows"), std::string::npos);
@@ -99,12 +99,21 @@ TEST(Vectors, MalformedFilesNameFileLineAndField) {
   EXPECT_NE(error_of(join(v)).find("v.csv:" + std::to_string(first_row + 2) +
                                    ": truncated row: missing field 'float_dac'"),
             std::string::npos);
-  v = lines;
-  v[first_row] = "0,0,0,0,12x" + v[first_row].substr(v[first_row].find(',', 8));
-  EXPECT_NE(error_of(join(v)).find("field 'accel_table': not an integer"), std::string::npos);
-  v = lines;
-  v[first_row] = "0,0,0,0,99999999" + v[first_row].substr(v[first_row].find(',', 8));
-  EXPECT_NE(error_of(join(v)).find("field 'accel_table': outside the 24-bit ADC range"),
+  auto with_field = [&](int column, const std::string& value) {
+    std::vector<std::string> f;
+    std::stringstream ss(lines[first_row]);
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    f.at(static_cast<size_t>(column)) = value;
+    std::vector<std::string> w = lines;
+    w[first_row].clear();
+    for (size_t k = 0; k < f.size(); ++k) w[first_row] += (k ? "," : "") + f[k];
+    return w;
+  };
+  EXPECT_NE(
+      error_of(join(with_field(kAccelTable, "12x"))).find("field 'accel_table': not an integer"),
+      std::string::npos);
+  EXPECT_NE(error_of(join(with_field(kAccelTable, "99999999")))
+                .find("field 'accel_table': outside the 24-bit ADC range"),
             std::string::npos);
   v = lines;
   v[first_row] += ",5";
