@@ -164,6 +164,7 @@ Plan plan_for(const std::string& name) {
     // absorber code frozen for 65 600 periods: the monitor's 16-bit stuck
     // counter saturates; then live again.
     s.controller.Ts = 4e-3;
+    s.controller.tuner_enable = false;  // its phase-rate format holds Ts < 2^-14 s; open loop
     s.controller.hpf_hz = 0.02;
     s.controller.lpf_fc_min_hz = 20.0;  // below fs / 4
     s.controller.lpf_fc_max_hz = 60.0;

@@ -75,6 +75,7 @@ TEST(ClosedLoopChain, LiteralLawLosesMostOfTheAttenuation) {
   LoopSetup s;
   s.controller.beta_poly = fitted_beta();
   s.controller.chain_compensation = false;
+  s.controller.tuner_enable = false;  // the fixed schedule: the tuner would learn the chain's error
   const auto tab = attenuation_table(s, {45.0, 55.0}, {});
   for (const auto& p : tab) EXPECT_LT(p.att_db, 40.0) << p.fe_hz;
 }
@@ -83,6 +84,7 @@ TEST(ClosedLoopFrf, ExactLoopModelPredictsTheSimulation) {
   // The literal law leaves a response large enough to compare precisely.
   LoopSetup s;
   s.controller.chain_compensation = false;
+  s.controller.tuner_enable = false;  // the model's fixed gains
   s.boundary.accel.noise_ug_per_rthz = 0.0;
   for (double fe : {46.0, 53.0}) {
     const SteadyStateMetrics m = measure_steady_state(s, fe, {});

@@ -60,13 +60,15 @@ TEST(Driver, RigDefaultsPackLikeTheHost) {
   atmd_physical_config off = atmd_rig_default_config;
   off.enable = 0;
   EXPECT_EQ(driver_words(off), config_words(reset_config()));
-  // With the tuner on, its fields as the host packs them (and not all 0).
+  // The tuner on by default; off, its fields are 0 as the host packs them.
+  EXPECT_TRUE(c.tuner_enable);
+  EXPECT_EQ(atmd_rig_default_config.tuner_enable, 1);
   atmd::ControllerConfig t = c;
-  t.tuner_enable = true;
-  atmd_physical_config on = atmd_rig_default_config;
-  on.tuner_enable = 1;
+  t.tuner_enable = false;
+  atmd_physical_config no_tuner = atmd_rig_default_config;
+  no_tuner.tuner_enable = 0;
   const std::vector<std::uint32_t> w = config_words(pack_config<DefaultFormats>(t));
-  EXPECT_EQ(driver_words(on), w);
+  EXPECT_EQ(driver_words(no_tuner), w);
   EXPECT_NE(w, config_words(pack_config<DefaultFormats>(c)));
 }
 

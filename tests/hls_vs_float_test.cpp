@@ -19,6 +19,11 @@ LoopSetup rig() {
   // The identified absorber (eq. 8 on noisy bench sweeps), not the plant's:
   // the budget holds for the model a real controller starts from.
   s.controller = identified_controller(s.controller, s.rig);
+  // The fixed schedule: this is the fast path's and the engine's fixed-point
+  // budget. The tuner's float-vs-HLS agreement has its own tests
+  // (hls_tuner_core_test.cpp: a look near the noise gate may pass in one
+  // model and not the other, which no per-period DAC budget can absorb).
+  s.controller.tuner_enable = false;
   return s;
 }
 

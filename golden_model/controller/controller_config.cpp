@@ -131,6 +131,13 @@ ControllerConfig engine_controller_defaults() {
   // damping removed, the 55 Hz mode decays through c1 alone: 0.05 1/s still
   // admits beta = -c2 (the bound is -3.5 Ns/m there).
   c.guard_sigma = 0.05;
+  // The self-tuner stays off on the engine: its lock-in takes the coupled
+  // modes' take-over transient (decaying at 0.1-0.3 1/s, ten times slower
+  // than the rig's, past tuner_reflex_holdoff_s) for the residual at fe.
+  // Measured at 47 Hz from the passive steady state: two updates of
+  // -20 kN/m within 2 s, then the force limit binding and 40-80 um of case
+  // motion instead of the fixed schedule's 0.22 um.
+  c.tuner_enable = false;
   return c;
 }
 

@@ -99,7 +99,7 @@ struct ControllerConfig {
   double sensor_hold_s = 0.2;
 
   // --- self-tuner (tuner.hpp) ----------------------------------------------
-  bool tuner_enable = false;
+  bool tuner_enable = true;           // off: the fixed schedule, bit for bit as before the tuner
   double tuner_step = 0.8;            // fraction of the measured error removed per update
   double tuner_bin_hz = 0.5;          // correction table spacing over the window
   int tuner_periods = 10;             // shortest lock-in [excitation periods]

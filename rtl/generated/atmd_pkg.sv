@@ -349,35 +349,35 @@ package atmd_pkg;
 
   // Reset: the packed default rig configuration (atmd config --default).
   localparam logic [CfgBits-1:0] CfgReset = {
-    32'h00000000,  // word 106
-    32'h00000000,  // word 105
+    32'h000003fd,  // word 106
+    32'h592e5dc9,  // word 105
     32'h00000000,  // word 104
-    32'h00000000,  // word 103
-    32'h00000000,  // word 102
-    32'h00000000,  // word 101
-    32'h00000000,  // word 100
-    32'h00000000,  // word 99
-    32'h00000000,  // word 98
-    32'h00000000,  // word 97
-    32'h00000000,  // word 96
-    32'h00000000,  // word 95
-    32'h00000000,  // word 94
-    32'h00000000,  // word 93
-    32'h00000000,  // word 92
-    32'h00000000,  // word 91
-    32'h00000000,  // word 90
-    32'h00000000,  // word 89
-    32'h00000000,  // word 88
-    32'h00000000,  // word 87
-    32'h00000000,  // word 86
-    32'h00000000,  // word 85
-    32'h00000000,  // word 84
+    32'h4b4b612a,  // word 103
+    32'h1199999a,  // word 102
+    32'h0000031a,  // word 101
+    32'h52b1e28c,  // word 100
+    32'h0000d0e4,  // word 99
+    32'h2c3fb47b,  // word 98
+    32'h0000e5c7,  // word 97
+    32'hca461354,  // word 96
+    32'h00001cb8,  // word 95
+    32'hf948c26b,  // word 94
+    32'h0000905f,  // word 93
+    32'hb4ecb249,  // word 92
+    32'h00000ccc,  // word 91
+    32'hcccccccd,  // word 90
+    32'h000186a0,  // word 89
+    32'h00000005,  // word 88
+    32'h00000280,  // word 87
+    32'h0000000a,  // word 86
+    32'h00000015,  // word 85
+    32'h00002000,  // word 84
     32'h00000000,  // word 83
     32'h00000000,  // word 82
-    32'h00000000,  // word 81
-    32'h00000000,  // word 80
-    32'h00000000,  // word 79
-    32'h00000000,  // word 78
+    32'h20000000,  // word 81
+    32'h53e2d623,  // word 80
+    32'h8da3c400,  // word 79
+    32'h00000001,  // word 78
     32'h00002710,  // word 77
     32'h000003e8,  // word 76
     32'h00000007,  // word 75
