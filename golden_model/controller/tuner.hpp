@@ -31,7 +31,14 @@
 // within 2 s from 248 to 277 of the 726 feasible points, but learning on a
 // k2 +10 % plant stepped the DAC by 104 codes against the steady state's
 // 103, and the identified absorber at 50 Hz (seed 3) stopped at 57.7 dB
-// after one update. Each step is clamped (tuner_max_step_rel k2) so that
+// after one update. The full step only near the optimum (|E| <= max_step /
+// 128, ~16 N/m on the rig, above the ~6 N/m that 50 dB leaves at 50 Hz) was
+// tried too: the drift's worst block 50.1-51.8 dB over 12 seeds (49.3-50.5
+// without), but the steps that noise alone passes near the optimum then
+// land in full: k2 +1 %'s last 4 s fell to 62.6 dB on one seed (65.6-73.6
+// on the others), k2 +10 % stepped the DAC by 103 codes against 102, and the
+// identified absorber's median 60 dB time rose to 4.8 s; mu < 1 is what
+// averages those. Each step is clamped (tuner_max_step_rel k2) so that
 // one noisy measurement cannot throw the gains far, and every resulting set
 // passes the stability guard like any scheduled set (coefficients.hpp); a
 // beta the guard clamps is not pushed further (no wind-up).
