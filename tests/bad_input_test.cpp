@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <initializer_list>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -228,10 +229,14 @@ class BadVectors : public BadInput {
   }
   // A data row with one field replaced.
   std::string row_with(size_t row, int column, const std::string& value) const {
+    return row_with(row, {{column, value}});
+  }
+  std::string row_with(size_t row,
+                       std::initializer_list<std::pair<int, std::string> > fields) const {
     std::vector<std::string> f;
     std::stringstream ss(good_[kFirstRow - 1 + row]);
     for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
-    f[static_cast<size_t>(column)] = value;
+    for (const auto& [column, value] : fields) f[static_cast<size_t>(column)] = value;
     std::string s;
     for (size_t k = 0; k < f.size(); ++k) s += (k ? "," : "") + f[k];
     return s;
@@ -351,16 +356,10 @@ TEST_F(BadVectors, BadFields) {
                      at(line) + ": field 'tuner_bin': not 0 without a bin load");
   EXPECT_STARTS_WITH(bad(kTunerBeta, "-5"),
                      at(line) + ": field 'tuner_beta': not 0 without a bin load");
-  const auto load = [&](const std::string& bin) {
-    std::string r = row_with(1, kTunerCmd, "5");
-    std::vector<std::string> f;
-    std::stringstream ss(r);
-    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
-    f[kTunerBin] = bin;
-    f[kTunerStiffness] = "-9223372036854775808";  // any raw Q20.44: the core clamps it
-    r.clear();
-    for (size_t k = 0; k < f.size(); ++k) r += (k ? "," : "") + f[k];
-    return error_with(line, r);
+  const auto load = [&](const std::string& bin) {  // any raw Q20.44 value: the core clamps it
+    return error_with(line, row_with(1, {{kTunerCmd, "5"},
+                                         {kTunerBin, bin},
+                                         {kTunerStiffness, "-9223372036854775808"}}));
   };
   EXPECT_EQ(load("256"), "");  // the last bin of the largest table
   EXPECT_STARTS_WITH(load("257"), at(line) + ": field 'tuner_bin': outside 0..256");
