@@ -464,7 +464,6 @@ VectorSet generate_vectors(const std::string& name, std::uint64_t seed, long per
           break;
         case Event::TunerRestore:
           restore_bin = 0;
-          flt.tuner().load_table(saved_float);  // the float reference: whole, at once
           break;
       }
     }
@@ -474,6 +473,8 @@ VectorSet generate_vectors(const std::string& name, std::uint64_t seed, long per
       r.v[kTunerBin] = restore_bin;
       r.v[kTunerStiffness] = raw(b.stiffness);
       r.v[kTunerBeta] = raw(b.beta);
+      // The float reference restores its own saved bin in the same period.
+      flt.tuner().load_bin(restore_bin, saved_float.at(static_cast<size_t>(restore_bin)));
       if (++restore_bin == static_cast<int>(saved.size())) restore_bin = -1;
     }
     r.v[kConfigId] = cfg_id;

@@ -475,6 +475,40 @@ TEST(Tuner, ResetToDesignClearsAndBadTablesAreRefused) {
   EXPECT_THROW(bad.validate(), InputError);
 }
 
+TEST(Tuner, ABinByBinLoadEndsAsTheWholeTableAndClampsLikeTheCore) {
+  // The float side of TUNER_CTRL's load (hls/tuner.hpp load_bin): the same
+  // table as load_table() once every bin is in, values clamped to the
+  // table's bounds, bad bins refused.
+  ControllerConfig cfg;
+  cfg.tuner_enable = true;
+  Tuner whole(cfg), by_bin(cfg);
+  const size_t n = whole.table().size();
+  std::vector<TunerCorrection> bins(n);
+  for (size_t i = 0; i < n; ++i)
+    bins[i] = {10.0 * static_cast<double>(i) - 50.0, 0.01 * static_cast<double>(i)};
+  whole.load_table(bins);
+  for (size_t i = 0; i < n; ++i) {
+    by_bin.load_bin(static_cast<int>(i), bins[i]);
+    if (i == 0) {  // bin 1 not loaded yet: still the fill (the design value)
+      EXPECT_EQ(by_bin.table()[1].stiffness, 0.0);
+      EXPECT_EQ(by_bin.table()[0].stiffness, bins[0].stiffness);
+    }
+  }
+  for (size_t i = 0; i < n; ++i) {
+    EXPECT_EQ(by_bin.table()[i].stiffness, whole.table()[i].stiffness) << i;
+    EXPECT_EQ(by_bin.table()[i].beta, whole.table()[i].beta) << i;
+  }
+  for (double fe : {45.0, 47.3, 50.0, 54.9})
+    EXPECT_EQ(by_bin.correction_at(fe).stiffness, whole.correction_at(fe).stiffness) << fe;
+  by_bin.load_bin(3, {1e12, -1e12});
+  EXPECT_EQ(by_bin.table()[3].stiffness, cfg.tuner_max_rel * cfg.k2);
+  EXPECT_LT(by_bin.table()[3].beta, 0.0);
+  EXPECT_GT(by_bin.table()[3].beta, -1e3);  // the beta bound, not the value
+  EXPECT_THROW(by_bin.load_bin(-1, {}), InputError);
+  EXPECT_THROW(by_bin.load_bin(static_cast<int>(n), {}), InputError);
+  EXPECT_THROW(by_bin.load_bin(0, {std::nan(""), 0.0}), InputError);
+}
+
 TEST(Tuner, OverLimitPlantKeepsTheLimitAndDoesNotWindUp) {
   // 45 Hz with k2 +10 %: the tuned state needs ~1.14 A, more than the 1 A limit.
   const PlantPerturbation p{0.0, 0.1, 0.0, 1.0};

@@ -275,7 +275,9 @@ TEST(VectorScenarios, TunerLearnsIsFrozenResetAndRestoredBinByBin) {
         return v == 0;
       })) << "a bin left after the reset to design";
     }
-    if (n == restored) EXPECT_EQ(raw_table(now), before_reset) << "the restored table";
+    if (n == restored) {
+      EXPECT_EQ(raw_table(now), before_reset) << "the restored table";
+    }
     if (restored >= 0 && n == restored + 7500) {
       EXPECT_EQ(r.v[kGamma], gamma_before_reset) << "the learned set in force again";
       EXPECT_EQ(tuner.updates(), updates_at_reset);

@@ -105,6 +105,21 @@ void Tuner::load_table(const std::vector<TunerCorrection>& bins) {
   restart_measurement(0);
 }
 
+void Tuner::load_bin(int i, const TunerCorrection& b) {
+  if (i < 0 || i >= static_cast<int>(bins_.size()))
+    throw InputError("tuner bin " + std::to_string(i) + " is outside the table's " +
+                     std::to_string(bins_.size()) + " bins");
+  if (!std::isfinite(b.stiffness) || !std::isfinite(b.beta))
+    throw InputError("tuner table entry is not finite");
+  const ControllerConfig& c = *cfg_;
+  const double max_s = c.tuner_max_rel * c.k2, max_b = beta_bound(c);
+  const auto k = static_cast<size_t>(i);
+  bins_[k] = {std::clamp(b.stiffness, -max_s, max_s), std::clamp(b.beta, -max_b, max_b)};
+  learned_[k] = 1;
+  beta_floor_[k] = kNoFloor;
+  restart_measurement(0);
+}
+
 TunerCorrection Tuner::correction_at(double fe) const {
   if (!cfg_->tuner_enable) return {};
   const BinPosition p = locate(*cfg_, static_cast<int>(bins_.size()), fe);

@@ -191,6 +191,12 @@ class Tuner {
   // Every bin as correction_at() sees it (a bin not learned: the fill).
   [[nodiscard]] std::vector<TunerCorrection> table() const;
   void load_table(const std::vector<TunerCorrection>& bins);  // InputError on a size mismatch
+  // One bin, as the core's TUNER_CTRL load: clamped to the table's bounds,
+  // learned, its reflex floor cleared, the lock-in restarted; the other bins
+  // read as before (a bin not loaded yet: the fill), so a table restored bin
+  // by bin ends equal to load_table()'s. InputError for a bin outside the
+  // table or a value not finite.
+  void load_bin(int i, const TunerCorrection& b);
   [[nodiscard]] long updates() const { return updates_; }
   [[nodiscard]] long reflexes() const { return reflexes_; }  // growth reflexes taken
   // The last measured remaining stiffness E and its noise (RMS) [N/m].
