@@ -22,7 +22,9 @@ ScenarioResult hls_attenuation(const ScenarioContext& ctx);
 ScenarioResult rtl_regression_result(const ScenarioContext& ctx, const std::string& which,
                                      long periods, std::uint64_t seed, bool real_rate,
                                      const std::string& fst);
-ScenarioResult rtl_loop_result(const ScenarioContext& ctx, double sweep_s);
+// The attenuation table every table_step_hz over 45-55 Hz (after the
+// converged settle), then the Fig. 20 sweep in sweep_s.
+ScenarioResult rtl_loop_result(const ScenarioContext& ctx, double sweep_s, double table_step_hz);
 ScenarioResult rtl_resources_result();
 ScenarioResult rtl_icarus_result(const ScenarioContext& ctx, const std::string& which, long periods,
                                  std::uint64_t seed);

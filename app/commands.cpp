@@ -44,7 +44,7 @@ ScenarioContext make_context(const CommonOptions& c) {
   if (ec) throw InputError(c.out + ": cannot create output folder: " + ec.message());
   ctx.progress = !c.json && !c.no_progress && ProgressBar::stderr_is_terminal();
   ctx.threads = c.threads;
-  ctx.configured_absorber = !c.identified_absorber;
+  ctx.configured_absorber = c.configured_absorber;
   if (c.hls_core) {
     ctx.robustness_controller = [](const ControllerConfig& cfg) {
       return std::make_unique<atmd_hls::HlsControllerPort>(cfg);
@@ -159,7 +159,10 @@ int run_demo(const CommonOptions& c, const std::string& update_doc) {
 #ifdef ATMD_WITH_RTL
   if (ctx.progress) std::fprintf(stderr, "[rtl] Verilator regression and RTL in the loop\n");
   rs.push_back(rtl_regression_result(ctx, "ci", 0, 1, false, ""));
-  rs.push_back(rtl_loop_result(ctx, 60.0));
+  // RTL in the loop at ~570 periods/s while the tuner works (Verilator, 800
+  // clocks a period): three table points and a 20 s sweep keep the demo
+  // near an hour; `atmd rtl loop` runs the 21-point table and the 60 s sweep.
+  rs.push_back(rtl_loop_result(ctx, 20.0, 5.0));
   rs.push_back(rtl_resources_result());
 #endif
   const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -383,17 +386,24 @@ ScenarioResult hls_attenuation(const ScenarioContext& ctx) {
   r.name = "hls";
   LoopSetup s = loop_setup(ctx.cfg, PlantKind::Rig);
   s.controller = rig_commissioned_controller(ctx);
+  // The fixed-point budget is the fast path's, with the gains fixed: with the
+  // tuner on, an update that one model makes a period before the other, or a
+  // quantum apart, is a step in both DAC codes (the tuners' agreement is
+  // tests/hls_tuner_core_test.cpp's). The tuner-on table then shows the core
+  // converged as the float controller.
+  LoopSetup fixed = s;
+  fixed.controller.tuner_enable = false;
   std::ostringstream t;
   t << "HLS core (fixed point) vs float controller\n";
   // Bit accuracy on the Fig. 20 sweep, same ADC inputs.
-  LoopSetup sw = s;
+  LoopSetup sw = fixed;
   sw.fe_of_t = [](double tt) { return 40.0 + 20.0 * std::min(tt, 60.0) / 60.0; };
   r.summary["bit_accuracy"] = ojson::array();
   for (Measurement m : {Measurement::Relative, Measurement::Absolute}) {
     sw.controller.measurement = m;
     const atmd_hls::CompareStats st = atmd_hls::compare_with_float(sw, 60.0);
-    t << "  Fig. 20 sweep, " << to_string(m) << ": " << st.periods << " periods, DAC error RMS "
-      << st.dac_err_rms << " LSB, peak " << st.dac_err_peak
+    t << "  Fig. 20 sweep, tuner off, " << to_string(m) << ": " << st.periods
+      << " periods, DAC error RMS " << st.dac_err_rms << " LSB, peak " << st.dac_err_peak
       << " LSB (active), frequency error peak " << st.fe_err_peak << " Hz, math/overflow flags "
       << st.math_errors + st.saturations << "\n";
     r.summary["bit_accuracy"].push_back({{"measurement", to_string(m)},
@@ -405,46 +415,73 @@ ScenarioResult hls_attenuation(const ScenarioContext& ctx) {
     r.passed = r.passed && st.dac_err_rms <= 0.5 && st.dac_err_peak <= 2 &&
                st.fe_err_peak <= 1e-4 && st.math_errors + st.saturations == 0;
   }
-  // Closed loop with the core in the loop.
+  // Closed loop with the core in the loop: tuner off (the budget: within 0.3
+  // dB of the float) and on (converged: >= 60 dB, as the float).
   const std::vector<double> freqs = frequency_grid(45.0, 55.0, 0.5);
-  SteadyStateOptions opt;
-  opt.threads = ctx.threads;
-  t << "  closed loop, attenuation at fe [dB]:  fe   relative hls/float   absolute hls/float\n";
-  std::vector<std::vector<AttenuationPoint>> hls, flt;
-  for (Measurement m : {Measurement::Relative, Measurement::Absolute}) {
-    LoopSetup a = s;
-    a.controller.measurement = m;
-    ProgressBar bar(std::string("hls closed loop ") + to_string(m), 6 * freqs.size(), ctx.progress);
-    hls.push_back(attenuation_table(
-        a, freqs, opt, [&](size_t d, size_t) { bar.update(d); },
-        [](const ControllerConfig& cc) {
-          return std::make_unique<atmd_hls::HlsControllerPort>(cc);
-        }));
-    flt.push_back(attenuation_table(a, freqs, opt,
-                                    [&](size_t d, size_t) { bar.update(3 * freqs.size() + d); }));
-    bar.finish();
-  }
+  struct Tables {
+    std::vector<std::vector<AttenuationPoint>> hls, flt;
+  };
+  auto run_tables = [&](const LoopSetup& base, const SteadyStateOptions& opt, const char* what) {
+    Tables tb;
+    for (Measurement m : {Measurement::Relative, Measurement::Absolute}) {
+      LoopSetup a = base;
+      a.controller.measurement = m;
+      ProgressBar bar(std::string("hls closed loop, ") + what + ", " + to_string(m),
+                      6 * freqs.size(), ctx.progress);
+      tb.hls.push_back(attenuation_table(
+          a, freqs, opt, [&](size_t d, size_t) { bar.update(d); },
+          [](const ControllerConfig& cc) {
+            return std::make_unique<atmd_hls::HlsControllerPort>(cc);
+          }));
+      tb.flt.push_back(attenuation_table(
+          a, freqs, opt, [&](size_t d, size_t) { bar.update(3 * freqs.size() + d); }));
+      bar.finish();
+    }
+    return tb;
+  };
+  const SteadyStateOptions off_opt = converged_options(fixed.controller, ctx.threads);
+  const SteadyStateOptions on_opt = converged_options(s.controller, ctx.threads);
+  const Tables off = run_tables(fixed, off_opt, "tuner off");
+  const Tables on = s.controller.tuner_enable ? run_tables(s, on_opt, "tuner on") : off;
+  t << "  closed loop, attenuation at fe [dB], HLS / float: tuner off after " << off_opt.settle_s
+    << " s, tuner on after " << on_opt.settle_s << " s\n"
+    << "       fe   relative off      absolute off      relative on       absolute on\n";
   r.summary["closed_loop"] = ojson::array();
-  double worst_diff = 0, worst_att = 1e9;
+  double worst_diff = 0, worst_on = 1e9, worst_on_float = 1e9, worst_diff_on = 0;
   for (size_t i = 0; i < freqs.size(); ++i) {
-    char line[160];
-    std::snprintf(line, sizeof line, "      %5.1f   %6.1f / %6.1f        %6.1f / %6.1f\n", freqs[i],
-                  hls[0][i].att_db, flt[0][i].att_db, hls[1][i].att_db, flt[1][i].att_db);
+    char line[200];
+    std::snprintf(
+        line, sizeof line,
+        "    %5.1f   %5.1f / %5.1f     %5.1f / %5.1f     %5.1f / %5.1f     %5.1f / %5.1f\n",
+        freqs[i], off.hls[0][i].att_db, off.flt[0][i].att_db, off.hls[1][i].att_db,
+        off.flt[1][i].att_db, on.hls[0][i].att_db, on.flt[0][i].att_db, on.hls[1][i].att_db,
+        on.flt[1][i].att_db);
     t << line;
-    for (int m = 0; m < 2; ++m) {
-      worst_diff = std::max(worst_diff, std::abs(hls[static_cast<size_t>(m)][i].att_db -
-                                                 flt[static_cast<size_t>(m)][i].att_db));
-      worst_att = std::min(worst_att, hls[static_cast<size_t>(m)][i].att_db);
+    for (size_t m = 0; m < 2; ++m) {
+      worst_diff = std::max(worst_diff, std::abs(off.hls[m][i].att_db - off.flt[m][i].att_db));
+      worst_diff_on = std::max(worst_diff_on, std::abs(on.hls[m][i].att_db - on.flt[m][i].att_db));
+      worst_on = std::min(worst_on, on.hls[m][i].att_db);
+      worst_on_float = std::min(worst_on_float, on.flt[m][i].att_db);
     }
     r.summary["closed_loop"].push_back({{"fe_hz", freqs[i]},
-                                        {"relative_hls_db", hls[0][i].att_db},
-                                        {"relative_float_db", flt[0][i].att_db},
-                                        {"absolute_hls_db", hls[1][i].att_db},
-                                        {"absolute_float_db", flt[1][i].att_db}});
+                                        {"relative_off_hls_db", off.hls[0][i].att_db},
+                                        {"relative_off_float_db", off.flt[0][i].att_db},
+                                        {"absolute_off_hls_db", off.hls[1][i].att_db},
+                                        {"absolute_off_float_db", off.flt[1][i].att_db},
+                                        {"relative_on_hls_db", on.hls[0][i].att_db},
+                                        {"relative_on_float_db", on.flt[0][i].att_db},
+                                        {"absolute_on_hls_db", on.hls[1][i].att_db},
+                                        {"absolute_on_float_db", on.flt[1][i].att_db}});
   }
-  t << "  worst HLS attenuation " << worst_att << " dB (target >= 60), largest |HLS - float| "
-    << worst_diff << " dB (target <= 2)\n";
-  r.passed = r.passed && worst_att >= 60.0 && worst_diff <= 2.0;
+  t << "  tuner off: largest |HLS - float| " << worst_diff << " dB (target <= 0.3)\n"
+    << "  tuner on: worst HLS attenuation " << worst_on << " dB (target >= 60; float "
+    << worst_on_float << " dB), largest |HLS - float| " << worst_diff_on
+    << " dB (above 60 dB the residual is where each tuner's noise gate stops it)\n";
+  r.summary["worst_diff_off_db"] = worst_diff;
+  r.summary["worst_hls_on_db"] = worst_on;
+  r.summary["worst_float_on_db"] = worst_on_float;
+  r.summary["worst_diff_on_db"] = worst_diff_on;
+  r.passed = r.passed && worst_on >= 60.0 && worst_diff <= 0.3;
   r.text = t.str();
   return r;
 }

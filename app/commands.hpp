@@ -15,7 +15,7 @@ struct CommonOptions {
   bool json = false;
   bool no_progress = false;
   int threads = 2;
-  bool identified_absorber = false;  // !ScenarioContext::configured_absorber
+  bool configured_absorber = false;  // ScenarioContext::configured_absorber
   bool hls_core = false;             // ScenarioContext::robustness_controller: the HLS core
 };
 
@@ -48,8 +48,9 @@ int run_bench(const CommonOptions& c, int repeats);
 int run_hls_study(const CommonOptions& c);
 int run_hls_attenuation(const CommonOptions& c);
 int run_rtl_generate(const std::string& root);
-int run_rtl(const CommonOptions& c, const std::string& action, const std::string& which, long periods,
-            std::uint64_t seed, bool real_rate, const std::string& fst, double sweep_s);
+int run_rtl(const CommonOptions& c, const std::string& action, const std::string& which,
+            long periods, std::uint64_t seed, bool real_rate, const std::string& fst,
+            double sweep_s, double table_step_hz);
 // doc/register-map.md with its register table replaced by the generated one.
 std::string doc_with_regmap(const std::string& doc, const std::string& path);
 // `text` with the lines between <!-- name:begin --> and <!-- name:end --> replaced

@@ -27,10 +27,10 @@ int main(int argc, char** argv) {
         ->capture_default_str()
         ->check(CLI::Range(1, 64));
     sub->add_flag("--no-progress", common.no_progress, "never draw progress bars");
-    sub->add_flag("--identified-absorber", common.identified_absorber,
-                  "rig controller with the added-mass identification's k2 and fa_hz (noisy "
-                  "synthetic bench sweeps) instead of the configuration's (for the default "
-                  "rig the plant's own: the perfect model)");
+    sub->add_flag("--configured-absorber", common.configured_absorber,
+                  "rig controller with the configuration's k2 and fa_hz (for the default rig "
+                  "the plant's own: the perfect model) instead of the added-mass "
+                  "identification's (noisy synthetic bench sweeps, the default)");
     sub->add_flag("--hls-core", common.hls_core,
                   "robustness scenario: the HLS core (fixed point, its tuner) as the controller "
                   "under test instead of the float one");
@@ -127,7 +127,7 @@ int main(int argc, char** argv) {
   long rtl_periods = 0;
   std::uint64_t rtl_seed = 1;
   bool rtl_real = false;
-  double rtl_sweep = 60.0;
+  double rtl_sweep = 60.0, rtl_table_step = 0.5;
   auto* rtl = app.add_subcommand(
       "rtl",
       "the RTL core: regress (Verilator bit accuracy) | loop (RTL in the loop) | bench | icarus");
@@ -147,11 +147,16 @@ int main(int argc, char** argv) {
   rtl->add_option("--sweep-s", rtl_sweep, "loop: Fig. 20 sweep duration [s]")
       ->capture_default_str()
       ->check(CLI::Range(1.0, 600.0));
+  rtl->add_option("--table-step-hz", rtl_table_step,
+                  "loop: attenuation table spacing over 45-55 Hz [Hz]")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 10.0));
   add_common(rtl);
 
   std::string gen_root = ".";
-  auto* gen = app.add_subcommand(
-      "rtl-generate", "write rtl/generated/ (ROM, register map), driver/generated/ (C headers) and the table of doc/register-map.md");
+  auto* gen = app.add_subcommand("rtl-generate",
+                                 "write rtl/generated/ (ROM, register map), driver/generated/ (C "
+                                 "headers) and the table of doc/register-map.md");
   gen->add_option("--root", gen_root, "project root")->capture_default_str();
 
   auto* bench =
@@ -183,7 +188,7 @@ int main(int argc, char** argv) {
     if (rtl->parsed()) {
 #ifdef ATMD_WITH_RTL
       return run_rtl(common, rtl_action, rtl_which, rtl_periods, rtl_seed, rtl_real, rtl_fst,
-                     rtl_sweep);
+                     rtl_sweep, rtl_table_step);
 #else
       throw InputError("rtl: this atmd was built without the Verilated core (ATMD_WITH_RTL=OFF)");
 #endif

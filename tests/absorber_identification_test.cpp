@@ -11,6 +11,8 @@
 #include <numbers>
 
 #include "io/errors.hpp"
+#include "scenarios/beta_source.hpp"
+#include "scenarios/scenario.hpp"
 
 namespace atmd {
 namespace {
@@ -92,6 +94,23 @@ TEST(AbsorberIdentification, TheControllerGetsTheIdentifiedValuesOnly) {
       static_cast<unsigned long long>(AddedMassExperiment{}.seed), id.k2,
       100 * (id.k2 / truth.k2 - 1), id.m2, 100 * (id.m2 / truth.m2 - 1), id.fa_hz,
       1e3 * (id.fa_hz - true_fa_hz(truth)), id.c2_ref, id.c2_slope);
+}
+
+TEST(AbsorberIdentification, ScenariosDefaultToTheIdentifiedAbsorber) {
+  // The rig scenarios' controller: the identification's k2 and fa unless a
+  // run asks for the configuration's (`--configured-absorber`).
+  ScenarioContext ctx;
+  EXPECT_FALSE(ctx.configured_absorber);
+  const AbsorberIdentification id = identify_absorber(ctx.cfg.rig);
+  const ControllerConfig c = rig_identified_controller(ctx);
+  EXPECT_EQ(c.k2, id.k2);
+  EXPECT_EQ(c.fa_hz, id.fa_hz);
+  EXPECT_NE(c.k2, ctx.cfg.rig.k2);
+  EXPECT_NE(c.fa_hz, true_fa_hz(ctx.cfg.rig));
+  EXPECT_TRUE(c.tuner_enable);  // it learns what the identification misses
+  ctx.configured_absorber = true;
+  EXPECT_EQ(rig_identified_controller(ctx).k2, ctx.cfg.rig_controller.k2);
+  EXPECT_EQ(rig_identified_controller(ctx).fa_hz, ctx.cfg.rig_controller.fa_hz);
 }
 
 TEST(AbsorberIdentification, Deterministic) {

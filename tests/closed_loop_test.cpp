@@ -110,8 +110,9 @@ TEST(ClosedLoopStability, AllPolesInsideTheUnitCircleAcrossTheWindow) {
 
 TEST(ClosedLoopScenarios, Fig14ReachesFortyDecibelsWithinOneSecondOfEachStep) {
   ScenarioContext ctx;
-  // The perfect model on purpose, as above: with the identified absorber the
-  // steps settle to 39-56 dB, model-limited (the scenario's own default).
+  // The perfect model on purpose, as above: this is the schedule's own step
+  // response. With the identified absorber (the scenario's default) the
+  // tuner takes the 50 Hz step to 59.9 dB, 40 dB after 0.98 s (doc/results.md).
   ctx.configured_absorber = true;
   ctx.out_dir = temp_out("fig14");
   const ScenarioResult r = find_scenario("fig14")->run(ctx);

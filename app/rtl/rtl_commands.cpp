@@ -145,7 +145,7 @@ ScenarioResult rtl_regression_result(const ScenarioContext& ctx, const std::stri
   return r;
 }
 
-ScenarioResult rtl_loop_result(const ScenarioContext& ctx, double sweep_s) {
+ScenarioResult rtl_loop_result(const ScenarioContext& ctx, double sweep_s, double table_step_hz) {
   ScenarioResult r;
   r.name = "rtl_in_the_loop";
   LoopSetup s = loop_setup(ctx.cfg, PlantKind::Rig);
@@ -153,9 +153,11 @@ ScenarioResult rtl_loop_result(const ScenarioContext& ctx, double sweep_s) {
   std::ostringstream t;
   t << "RTL in the loop (Verilated atmd_core drives the rig plant; the HLS core alongside)\n";
   // Attenuation table: the RTL's must equal the HLS core's exactly.
-  const std::vector<double> freqs = frequency_grid(45.0, 55.0, 0.5);
-  SteadyStateOptions opt;
-  opt.threads = ctx.threads;
+  const std::vector<double> freqs = frequency_grid(45.0, 55.0, table_step_hz);
+  const SteadyStateOptions opt = converged_options(s.controller, ctx.threads);
+  t << "  table after " << opt.settle_s << " s"
+    << (s.controller.tuner_enable ? " (the tuner's convergence)" : "") << ", measured over "
+    << opt.measure_s << " s\n";
   ProgressBar bar("rtl attenuation table", 6 * freqs.size(), ctx.progress);
   const auto rtl = attenuation_table(
       s, freqs, opt, [&](size_t d, size_t) { bar.update(d); },
@@ -347,12 +349,13 @@ ScenarioResult rtl_icarus_result(const ScenarioContext& ctx, const std::string& 
 
 int run_rtl(const CommonOptions& c, const std::string& action, const std::string& which,
             long periods, std::uint64_t seed, bool real_rate, const std::string& fst,
-            double sweep_s) {
+            double sweep_s, double table_step_hz) {
   const ScenarioContext ctx = make_context(c);
   if (action == "regress")
     return report(c, "rtl regress",
                   {rtl_regression_result(ctx, which, periods, seed, real_rate, fst)});
-  if (action == "loop") return report(c, "rtl loop", {rtl_loop_result(ctx, sweep_s)});
+  if (action == "loop")
+    return report(c, "rtl loop", {rtl_loop_result(ctx, sweep_s, table_step_hz)});
   if (action == "icarus")
     return report(
         c, "rtl icarus",

@@ -13,6 +13,13 @@ ControllerFactory float_controller_factory() {
   return [](const ControllerConfig& c) { return std::make_unique<FloatControllerPort>(c); };
 }
 
+SteadyStateOptions converged_options(const ControllerConfig& c, int threads) {
+  SteadyStateOptions o;
+  if (c.tuner_enable) o.settle_s = kTunerConvergedSettleS;
+  o.threads = threads;
+  return o;
+}
+
 SteadyStateMetrics measure_steady_state(const LoopSetup& s0, double fe,
                                         const SteadyStateOptions& opt,
                                         const ControllerFactory& make) {

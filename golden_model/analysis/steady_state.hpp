@@ -24,6 +24,13 @@ struct SteadyStateOptions {
   int threads = 2;
 };
 
+// An attenuation figure "after convergence": with the self-tuner on, the
+// settle is its convergence budget from the design values (60 dB within
+// 10 s at the slowest plant it must handle: doc/controller.md), not the
+// loop's 3 s; without it the default.
+constexpr double kTunerConvergedSettleS = 10.0;
+SteadyStateOptions converged_options(const ControllerConfig& c, int threads);
+
 struct SteadyStateMetrics {
   double a1_amp = 0;             // table acceleration at fe [m/s^2]
   double a1_rms = 0;             // table acceleration, total RMS (noise, sidebands) [m/s^2]

@@ -19,14 +19,13 @@ struct ScenarioContext {
   std::filesystem::path out_dir = "out";
   bool progress = false;  // draw progress bars on stderr
   int threads = 2;
-  // The rig controller keeps the configuration's k2 and fa_hz (true; for
-  // the default rig the plant's own values, the perfect model) or takes the
-  // added-mass identification's (false; scenarios/beta_source.hpp: the
-  // plant's truth never reaches the controller). The default stays the
-  // configured absorber until the self-tuner, on by default, recovers what
-  // the identification's error costs (issue 12); `--identified-absorber`
-  // runs every rig scenario on the identified one.
-  bool configured_absorber = true;
+  // The rig controller takes the added-mass identification's k2 and fa_hz
+  // (false, the default: scenarios/beta_source.hpp, the plant's truth never
+  // reaches the controller; the self-tuner, on by default, learns what the
+  // identification's error costs) or keeps the configuration's (true,
+  // `--configured-absorber`: for the default rig the plant's own values, the
+  // perfect model, for the runs that want it).
+  bool configured_absorber = false;
   // The controller under test in the robustness scenario (empty: the float
   // controller; the CLI's --hls-core gives the HLS core, tuner included).
   ControllerFactory robustness_controller;

@@ -47,8 +47,7 @@ ScenarioResult run_attenuation(const ScenarioContext& ctx, double lo, double hi,
   base.controller.window_lo_hz = lo;
   base.controller.window_hi_hz = hi;
   const std::vector<double> freqs = frequency_grid(lo, hi, 0.5);
-  SteadyStateOptions opt;
-  opt.threads = ctx.threads;
+  const SteadyStateOptions opt = converged_options(base.controller, ctx.threads);
   std::ostringstream t;
   t << "Rig steady-state attenuation at fe vs passive TMD (coil open), window " << fmt(lo, 1) << "-"
     << fmt(hi, 1) << " Hz, measured frequency, accel noise "
@@ -56,8 +55,9 @@ ScenarioResult run_attenuation(const ScenarioContext& ctx, double lo, double hi,
     << "-bit ADC, k2 " << fmt(base.controller.k2, 1) << " N/m and fa "
     << fmt(base.controller.fa_hz, 4) << " Hz "
     << (ctx.configured_absorber ? "as configured" : "identified (eq. 8)")
-    << ", beta from characterization" << (base.controller.tuner_enable ? ", self-tuner on" : "")
-    << "\n";
+    << ", beta from characterization"
+    << (base.controller.tuner_enable ? ", self-tuner on from the design values" : "")
+    << ", measured over " << fmt(opt.measure_s, 0) << " s after " << fmt(opt.settle_s, 0) << " s\n";
   const auto csv = ctx.out_dir / (name + ".csv");
   CsvWriter w(csv,
               {"fe_hz", "relative_att_db", "relative_att_rms_db", "absolute_att_db",
