@@ -444,8 +444,9 @@ ScenarioResult hls_attenuation(const ScenarioContext& ctx) {
   const Tables off = run_tables(fixed, off_opt, "tuner off");
   const Tables on = s.controller.tuner_enable ? run_tables(s, on_opt, "tuner on") : off;
   t << "  closed loop, attenuation at fe [dB], HLS / float: tuner off after " << off_opt.settle_s
-    << " s, tuner on after " << on_opt.settle_s << " s\n"
-    << "       fe   relative off      absolute off      relative on       absolute on\n";
+    << " s, tuner on after " << on_opt.settle_s << " s"
+    << (s.controller.tuner_enable ? "" : " (the configuration has it off: the same runs)")
+    << "\n       fe   relative off      absolute off      relative on       absolute on\n";
   r.summary["closed_loop"] = ojson::array();
   double worst_diff = 0, worst_on = 1e9, worst_on_float = 1e9, worst_diff_on = 0;
   for (size_t i = 0; i < freqs.size(); ++i) {
