@@ -159,9 +159,10 @@ int run_demo(const CommonOptions& c, const std::string& update_doc) {
 #ifdef ATMD_WITH_RTL
   if (ctx.progress) std::fprintf(stderr, "[rtl] Verilator regression and RTL in the loop\n");
   rs.push_back(rtl_regression_result(ctx, "ci", 0, 1, false, ""));
-  // RTL in the loop at ~570 periods/s while the tuner works (Verilator, 800
-  // clocks a period): three table points and a 20 s sweep keep the demo
-  // near an hour; `atmd rtl loop` runs the 21-point table and the 60 s sweep.
+  // RTL in the loop at ~560 periods/s while the tuner works (Verilator, 800
+  // clocks a period): three table points and a 20 s sweep keep it near a
+  // quarter hour (the demo 27 min); `atmd rtl loop` runs the 21-point table
+  // and the 60 s sweep.
   rs.push_back(rtl_loop_result(ctx, 20.0, 5.0));
   rs.push_back(rtl_resources_result());
 #endif

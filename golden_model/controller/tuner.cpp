@@ -25,9 +25,11 @@ BinPosition locate(const ControllerConfig& c, int n, double fe) {
   const int i = std::min(static_cast<int>(u), n - 2);
   return {i, u - i};
 }
-// The bound on a learned beta: tuner_max_rel k2 of stiffness at the window's top.
+// The bound on a learned stiffness, tuner_max_rel k2, and on a learned
+// beta: that much stiffness at the window's top.
+double stiffness_bound(const ControllerConfig& c) { return c.tuner_max_rel * c.k2; }
 double beta_bound(const ControllerConfig& c) {
-  return c.tuner_max_rel * c.k2 / (kTwoPi * c.window_hi_hz);
+  return stiffness_bound(c) / (kTwoPi * c.window_hi_hz);
 }
 }  // namespace
 
@@ -112,7 +114,7 @@ void Tuner::load_bin(int i, const TunerCorrection& b) {
   if (!std::isfinite(b.stiffness) || !std::isfinite(b.beta))
     throw InputError("tuner table entry is not finite");
   const ControllerConfig& c = *cfg_;
-  const double max_s = c.tuner_max_rel * c.k2, max_b = beta_bound(c);
+  const double max_s = stiffness_bound(c), max_b = beta_bound(c);
   const auto k = static_cast<size_t>(i);
   bins_[k] = {std::clamp(b.stiffness, -max_s, max_s), std::clamp(b.beta, -max_b, max_b)};
   learned_[k] = 1;
@@ -310,8 +312,7 @@ bool Tuner::step(const TunerInputs& in) {
   const BinPosition p = locate(c, static_cast<int>(bins_.size()), fe_start_);
   double w0 = 1.0 - p.w, w1 = p.w, norm = w0 * w0 + w1 * w1;
   if (!learned_[p.i] || !learned_[p.i + 1]) w0 = w1 = norm = 1.0;
-  const double max_s = c.tuner_max_rel * c.k2;
-  const double max_b = beta_bound(c);
+  const double max_s = stiffness_bound(c), max_b = beta_bound(c);
   auto move = [&](int i, double w) {
     TunerCorrection& b = write_bin(i);
     b.stiffness = std::clamp(b.stiffness + w / norm * d.real(), -max_s, max_s);
